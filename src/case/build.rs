@@ -1,0 +1,242 @@
+//! Building the initial state of a case: fluid lattice, wall geometry (parry shapes) and
+//! their boundary particles.
+
+use super::validate::invalid;
+use super::{BoxSide, Case, InitialDensity, WallSpec};
+use crate::boundary::sampling::{Side, box_corners, sample_polyline};
+use crate::equations::eos::Eos;
+use crate::error::CaseError;
+use crate::math::{Vec2, to_parry};
+use crate::particles::{Boundary, Fluid, Owner, OwnerKind};
+use parry2d_f64::math::Pose;
+use parry2d_f64::shape::{Cuboid, Polyline, SharedShape};
+
+/// One wall: its parry shape (for queries and, later, rapier colliders) and its outline.
+#[derive(Clone)]
+pub struct WallGeometry {
+    /// The wall's name in the case.
+    pub name: String,
+    /// The parry shape in its local frame.
+    pub shape: SharedShape,
+    /// Where the shape sits.
+    pub pose: Pose,
+    /// Whether the shape is a solid the fluid must stay out of (a box obstacle).
+    pub solid: bool,
+    /// The outline (world frame).
+    pub outline: Vec<Vec2>,
+    /// Whether the outline is closed.
+    pub closed: bool,
+    /// The fluid side of the outline.
+    pub side: Side,
+    /// Removed when the settling phase ends.
+    pub settling_only: bool,
+}
+
+impl std::fmt::Debug for WallGeometry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("WallGeometry")
+            .field("name", &self.name)
+            .field("outline", &self.outline)
+            .finish()
+    }
+}
+
+/// Everything a simulation starts from.
+#[derive(Debug)]
+pub struct InitialState {
+    /// Fluid particles.
+    pub fluid: Fluid,
+    /// Boundary particles of every wall.
+    pub boundary: Boundary,
+    /// The walls' geometry.
+    pub walls: Vec<WallGeometry>,
+    /// Fluid particles removed because they started inside or too close to a wall.
+    pub removed: usize,
+    /// Lower-left corner of the domain (m).
+    pub domain_min: Vec2,
+    /// Upper-right corner of the domain (m).
+    pub domain_max: Vec2,
+    /// x of the leftmost wall (m), for the column-height diagnostic.
+    pub left_wall_x: f64,
+}
+
+fn v(a: [f64; 2]) -> Vec2 {
+    Vec2::new(a[0], a[1])
+}
+
+/// Builds the geometry of each wall.
+pub fn wall_geometry(case: &Case) -> Vec<WallGeometry> {
+    case.walls
+        .iter()
+        .map(|(name, w)| (w.settling_only(), name, w))
+        .map(|(settling_only, name, w)| match w {
+            WallSpec::Polyline {
+                points,
+                closed,
+                fluid_side,
+                ..
+            } => {
+                let pts: Vec<Vec2> = points.iter().map(|&p| v(p)).collect();
+                let mut verts: Vec<_> = pts.iter().map(|&p| to_parry(p)).collect();
+                if *closed {
+                    verts.push(verts[0]);
+                }
+                WallGeometry {
+                    name: name.clone(),
+                    shape: SharedShape::new(Polyline::new(verts, None)),
+                    pose: Pose::identity(),
+                    solid: false,
+                    outline: pts,
+                    closed: *closed,
+                    side: *fluid_side,
+                    settling_only,
+                }
+            }
+            WallSpec::Box {
+                center,
+                half_extents,
+                angle,
+                fluid_side,
+                ..
+            } => WallGeometry {
+                name: name.clone(),
+                shape: SharedShape::new(Cuboid::new(to_parry(v(*half_extents)))),
+                pose: Pose::new(to_parry(v(*center)), *angle),
+                solid: *fluid_side == BoxSide::Outside,
+                outline: box_corners(v(*center), v(*half_extents), *angle),
+                closed: true,
+                // Corners run counter-clockwise: the interior is on the left.
+                side: match fluid_side {
+                    BoxSide::Outside => Side::Right,
+                    BoxSide::Inside => Side::Left,
+                },
+                settling_only,
+            },
+            WallSpec::Segment {
+                a, b, fluid_side, ..
+            } => WallGeometry {
+                name: name.clone(),
+                shape: SharedShape::segment(to_parry(v(*a)), to_parry(v(*b))),
+                pose: Pose::identity(),
+                solid: false,
+                outline: vec![v(*a), v(*b)],
+                closed: false,
+                side: *fluid_side,
+                settling_only,
+            },
+        })
+        .collect()
+}
+
+impl Case {
+    /// Builds the initial fluid and boundary particles. `text`/`origin` locate errors.
+    pub fn build(&self, text: &str, origin: &str, eos: &Eos) -> Result<InitialState, CaseError> {
+        let dx = self.discretization.dx;
+        let spacing = 0.5 * dx;
+        let walls = wall_geometry(self);
+
+        let mut boundary = Boundary {
+            spacing,
+            ..Default::default()
+        };
+        for (k, w) in walls.iter().enumerate() {
+            boundary.owners.push(Owner {
+                name: w.name.clone(),
+                kind: OwnerKind::Wall,
+                settling_only: w.settling_only,
+            });
+            for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
+                boundary.pos.push(s.pos);
+                boundary.normal.push(s.normal);
+                boundary.vel.push(Vec2::zeros());
+                boundary.owner.push(k as u32);
+            }
+        }
+
+        // Bounding box of the walls (the fluid must start inside it).
+        let (mut wmin, mut wmax) = (Vec2::repeat(f64::INFINITY), Vec2::repeat(f64::NEG_INFINITY));
+        for p in walls.iter().flat_map(|w| w.outline.iter()) {
+            wmin = wmin.inf(p);
+            wmax = wmax.sup(p);
+        }
+
+        let g = self.g();
+        let rho0 = self.fluid.density;
+        let mut fluid = Fluid::default();
+        let mut removed = 0;
+        for (bi, b) in self.fluid.blocks.iter().enumerate() {
+            let (lo, hi) = (v(b.min), v(b.max));
+            if !walls.is_empty()
+                && (hi.x <= wmin.x || lo.x >= wmax.x || hi.y <= wmin.y || lo.y >= wmax.y)
+            {
+                return Err(invalid(
+                    text,
+                    origin,
+                    &format!("fluid.blocks.{bi}"),
+                    format!(
+                        "the block [{}, {}] × [{}, {}] lies outside every wall (walls span [{}, {}] × [{}, {}])",
+                        lo.x, hi.x, lo.y, hi.y, wmin.x, wmax.x, wmin.y, wmax.y
+                    ),
+                ));
+            }
+            let nx = ((hi.x - lo.x) / dx + 1e-9).floor() as usize;
+            let ny = ((hi.y - lo.y) / dx + 1e-9).floor() as usize;
+            for iy in 0..ny {
+                for ix in 0..nx {
+                    let p = lo + Vec2::new((ix as f64 + 0.5) * dx, (iy as f64 + 0.5) * dx);
+                    if walls.iter().any(|w| too_close(w, p, spacing)) {
+                        removed += 1;
+                        continue;
+                    }
+                    let rho = match self.fluid.initial {
+                        InitialDensity::Hydrostatic => eos.hydrostatic_density(rho0, g, hi.y - p.y),
+                        InitialDensity::Uniform => rho0,
+                    };
+                    // Mass from the initial density, so every particle starts with volume dx².
+                    fluid.push(p, v(b.velocity), rho, rho * dx * dx);
+                }
+            }
+        }
+        if fluid.is_empty() {
+            return Err(invalid(
+                text,
+                origin,
+                "fluid.blocks",
+                "every fluid particle starts inside or on a wall: the fluid is empty",
+            ));
+        }
+
+        let (mut dmin, mut dmax) = (wmin, wmax);
+        for p in &fluid.pos {
+            dmin = dmin.inf(p);
+            dmax = dmax.sup(p);
+        }
+        let (domain_min, domain_max) = match &self.domain {
+            Some(d) => (v(d.min), v(d.max)),
+            None => {
+                let pad = 0.25 * (dmax - dmin).max() + 4.0 * self.h();
+                (dmin - Vec2::repeat(pad), dmax + Vec2::repeat(pad))
+            }
+        };
+        let left_wall_x = if walls.is_empty() { dmin.x } else { wmin.x };
+        Ok(InitialState {
+            fluid,
+            boundary,
+            walls,
+            removed,
+            domain_min,
+            domain_max,
+            left_wall_x,
+        })
+    }
+}
+
+/// A lattice point inside a solid wall, or closer to a wall's line than half the boundary
+/// spacing less than the lattice offset (a block that touches a wall sits `dx/2` away).
+fn too_close(w: &WallGeometry, p: Vec2, spacing: f64) -> bool {
+    let q = to_parry(p);
+    if w.solid && w.shape.contains_point(&w.pose, q) {
+        return true;
+    }
+    w.shape.distance_to_point(&w.pose, q, false) < 0.999 * spacing
+}

@@ -1,0 +1,146 @@
+//! Integral diagnostics of a state (one `timeseries.csv` row) and divergence detection.
+//!
+//! Sums run sequentially in particle order (which depends on positions only), so the
+//! numbers do not depend on the thread count.
+
+use crate::error::RunError;
+use crate::math::Vec2;
+use crate::particles::Fluid;
+use rayon::prelude::*;
+
+/// One row of `timeseries.csv`.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct Diagnostics {
+    /// Simulated time (s).
+    pub time: f64,
+    /// Step number.
+    pub step: u64,
+    /// Current time step (s).
+    pub dt: f64,
+    /// Fluid particles.
+    pub particles: usize,
+    /// `Σ m` (kg per metre of depth).
+    pub fluid_mass: f64,
+    /// `Σ ½ m |v|²` (J/m).
+    pub kinetic_energy: f64,
+    /// `-Σ m g·x` (J/m), relative to the origin.
+    pub potential_energy: f64,
+    /// Largest particle speed (m/s).
+    pub max_speed: f64,
+    /// The fluid's right edge: largest particle x plus dx/2 (a particle stands for a dx-wide
+    /// square), m.
+    pub front_x: f64,
+    /// Top of the fluid at the left wall: highest particle within 2 dx of it, plus dx/2 (m).
+    pub column_height: f64,
+    /// Smallest density (kg/m³).
+    pub rho_min: f64,
+    /// Largest density (kg/m³).
+    pub rho_max: f64,
+    /// Largest pressure (Pa).
+    pub p_max: f64,
+}
+
+impl Diagnostics {
+    /// CSV header, in field order.
+    pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max";
+
+    /// Measures `fluid`.
+    pub fn measure(fluid: &Fluid, gravity: Vec2, dx: f64, left_wall_x: f64) -> Self {
+        let mut d = Diagnostics {
+            particles: fluid.len(),
+            front_x: f64::NEG_INFINITY,
+            column_height: f64::NEG_INFINITY,
+            rho_min: f64::INFINITY,
+            rho_max: f64::NEG_INFINITY,
+            p_max: f64::NEG_INFINITY,
+            ..Default::default()
+        };
+        for i in 0..fluid.len() {
+            let (m, x, v) = (fluid.mass[i], fluid.pos[i], fluid.vel[i]);
+            d.fluid_mass += m;
+            d.kinetic_energy += 0.5 * m * v.norm_squared();
+            d.potential_energy -= m * gravity.dot(&x);
+            d.max_speed = d.max_speed.max(v.norm());
+            d.front_x = d.front_x.max(x.x + 0.5 * dx);
+            if x.x < left_wall_x + 2.0 * dx {
+                d.column_height = d.column_height.max(x.y + 0.5 * dx);
+            }
+            d.rho_min = d.rho_min.min(fluid.rho[i]);
+            d.rho_max = d.rho_max.max(fluid.rho[i]);
+            d.p_max = d.p_max.max(fluid.pressure[i]);
+        }
+        if !d.column_height.is_finite() {
+            d.column_height = 0.0;
+        }
+        d
+    }
+
+    /// The CSV row, in [`Diagnostics::HEADER`] order.
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{:.9e},{},{:.6e},{},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+            self.time,
+            self.step,
+            self.dt,
+            self.particles,
+            self.fluid_mass,
+            self.kinetic_energy,
+            self.potential_energy,
+            self.max_speed,
+            self.front_x,
+            self.column_height,
+            self.rho_min,
+            self.rho_max,
+            self.p_max
+        )
+    }
+}
+
+/// The first particle (in storage order) whose state is not finite or that left the domain.
+pub fn check_state(
+    fluid: &Fluid,
+    min: Vec2,
+    max: Vec2,
+    time: f64,
+    step: u64,
+) -> Result<(), RunError> {
+    let bad = (0..fluid.len()).into_par_iter().position_first(|i| {
+        let (x, v, r) = (fluid.pos[i], fluid.vel[i], fluid.rho[i]);
+        !(x.x.is_finite() && x.y.is_finite() && v.x.is_finite() && v.y.is_finite() && r.is_finite())
+            || x.x < min.x
+            || x.y < min.y
+            || x.x > max.x
+            || x.y > max.y
+            || r <= 0.0
+    });
+    match bad {
+        None => Ok(()),
+        Some(i) => {
+            let (x, v, r) = (fluid.pos[i], fluid.vel[i], fluid.rho[i]);
+            let reason = if !(x.x.is_finite() && x.y.is_finite()) {
+                "has a non-finite position".to_string()
+            } else if !(v.x.is_finite() && v.y.is_finite()) {
+                "has a non-finite velocity".to_string()
+            } else if !r.is_finite() || r <= 0.0 {
+                format!("has density {r}")
+            } else {
+                format!(
+                    "left the domain [{:.3}, {:.3}] × [{:.3}, {:.3}] with speed {:.3} m/s",
+                    min.x,
+                    max.x,
+                    min.y,
+                    max.y,
+                    v.norm()
+                )
+            };
+            Err(RunError::Diverged {
+                time,
+                step,
+                particle: fluid.id[i],
+                reason,
+                x: x.x,
+                y: x.y,
+            })
+        }
+    }
+}

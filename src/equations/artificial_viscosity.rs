@@ -1,0 +1,39 @@
+//! Monaghan (1992) artificial viscosity: for `v_ij·x_ij < 0`,
+//! `Π_ij = (-α c̄_ij μ_ij + β μ_ij²)/ρ̄_ij`, `μ_ij = h v_ij·x_ij / (r² + 0.01 h²)`, entering the
+//! momentum sum as `-m_j Π_ij ∇_i W_ij` (physics.md, Section 2.7).
+
+use crate::math::Vec2;
+
+/// Coefficients of the artificial viscosity.
+#[derive(Debug, Clone, Copy)]
+pub struct Monaghan1992Viscosity {
+    /// Linear (bulk) coefficient α.
+    pub alpha: f64,
+    /// Quadratic (von Neumann–Richtmyer) coefficient β.
+    pub beta: f64,
+}
+
+impl Monaghan1992Viscosity {
+    /// One neighbour's contribution `-m_j Π_ij ∇_i W_ij` (zero for separating pairs).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn term(
+        &self,
+        h: f64,
+        m_j: f64,
+        c_mean: f64,
+        rho_mean: f64,
+        v_ij: Vec2,
+        x_ij: Vec2,
+        r2: f64,
+        grad_w: Vec2,
+    ) -> Vec2 {
+        let vx = v_ij.dot(&x_ij);
+        if vx >= 0.0 {
+            return Vec2::zeros();
+        }
+        let mu = h * vx / (r2 + 0.01 * h * h);
+        let pi = (-self.alpha * c_mean * mu + self.beta * mu * mu) / rho_mean;
+        -m_j * pi * grad_w
+    }
+}

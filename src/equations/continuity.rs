@@ -1,0 +1,11 @@
+//! Mass conservation in continuity form (Eq. 26):
+//! `dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`.
+
+use crate::math::Vec2;
+
+/// One neighbour's contribution to `Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`; the sum is multiplied by
+/// `ρ_i` once per particle.
+#[inline(always)]
+pub fn continuity_term(volume_j: f64, v_ij: Vec2, grad_w: Vec2) -> f64 {
+    volume_j * v_ij.dot(&grad_w)
+}

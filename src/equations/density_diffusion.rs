@@ -1,0 +1,61 @@
+//! Density diffusion (δ-SPH), beyond the paper: without it the continuity density of a
+//! violent free-surface flow carries high-frequency pressure noise (the paper's Fig. 8).
+//!
+//! `D_i = 2 δ h c0 Σ_j [(ρ_j - ρ_i) - Δρ^H_ji] (x_ji · ∇_i W_ij / r²) (m_j/ρ_j)`
+//! - Molteni & Colagrossi (2009): `Δρ^H = 0`.
+//! - Fourtakas et al. (2019): `Δρ^H_ji = ρ0 g·(x_j - x_i)/c0²`, the hydrostatic density
+//!   difference between the two particles, so that a fluid at rest under gravity does not
+//!   diffuse (here linearised in `g z / c0²`, which is below the Mach-number error of WCSPH).
+
+use crate::math::Vec2;
+use serde::{Deserialize, Serialize};
+
+/// Which density-diffusion term.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DiffusionModel {
+    /// Molteni & Colagrossi 2009.
+    MolteniColagrossi,
+    /// Fourtakas et al. 2019 (hydrostatic part removed).
+    Fourtakas,
+}
+
+/// A resolved density-diffusion term.
+#[derive(Debug, Clone, Copy)]
+pub struct DensityDiffusion {
+    /// `2 δ h c0` (m²/s).
+    pub coefficient: f64,
+    /// `ρ0 g / c0²` (kg/m⁴·m... per metre of height): zero for Molteni–Colagrossi.
+    pub hydrostatic: Vec2,
+}
+
+impl DensityDiffusion {
+    /// Builds the term for `δ`, smoothing length `h`, sound speed `c0`.
+    pub fn new(model: DiffusionModel, delta: f64, h: f64, c0: f64, rho0: f64, g: Vec2) -> Self {
+        let hydrostatic = match model {
+            DiffusionModel::MolteniColagrossi => Vec2::zeros(),
+            DiffusionModel::Fourtakas => rho0 * g / (c0 * c0),
+        };
+        Self {
+            coefficient: 2.0 * delta * h * c0,
+            hydrostatic,
+        }
+    }
+
+    /// One neighbour's contribution, with `x_ij = x_i - x_j` and the uncorrected `∇_i W_ij`.
+    #[inline(always)]
+    pub fn term(
+        &self,
+        rho_i: f64,
+        rho_j: f64,
+        volume_j: f64,
+        x_ij: Vec2,
+        r2: f64,
+        grad_w: Vec2,
+    ) -> f64 {
+        // Δρ^H_ji = ρ0 g·(x_j - x_i)/c0² = -hydrostatic·x_ij
+        let drho = (rho_j - rho_i) + self.hydrostatic.dot(&x_ij);
+        // x_ji·∇_iW = -x_ij·∇_iW ≥ 0
+        self.coefficient * drho * (-x_ij.dot(&grad_w)) / r2 * volume_j
+    }
+}

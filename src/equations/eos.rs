@@ -1,0 +1,75 @@
+//! Equations of state `P(ρ)`: Morris (Eq. 37) and Tait (Eq. 38).
+
+use serde::{Deserialize, Serialize};
+
+/// Which equation of state a case uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EosKind {
+    /// Morris et al. 1997, low Reynolds number: `P = c² ρ` (Eq. 37).
+    Morris,
+    /// Tait / Cole, free-surface flows: `P = B ((ρ/ρ0)^γ - 1)`, `B = c² ρ0 / γ` (Eq. 38).
+    Tait,
+}
+
+/// A resolved equation of state.
+#[derive(Debug, Clone, Copy)]
+pub enum Eos {
+    /// `P = c² ρ` (Eq. 37).
+    Morris1997 {
+        /// Sound speed (m/s).
+        c: f64,
+    },
+    /// `P = B ((ρ/ρ0)^γ - 1)` (Eq. 38).
+    Tait {
+        /// Reference density (kg/m³).
+        rho0: f64,
+        /// Reference sound speed (m/s).
+        c0: f64,
+        /// Polytropic exponent γ (7 for water).
+        gamma: f64,
+    },
+}
+
+impl Eos {
+    /// Builds the equation of state of `kind`.
+    pub fn new(kind: EosKind, rho0: f64, c0: f64, gamma: f64) -> Self {
+        match kind {
+            EosKind::Morris => Eos::Morris1997 { c: c0 },
+            EosKind::Tait => Eos::Tait { rho0, c0, gamma },
+        }
+    }
+
+    /// Pressure (Pa) at density `rho`.
+    #[inline]
+    pub fn pressure(&self, rho: f64) -> f64 {
+        match *self {
+            Eos::Morris1997 { c } => c * c * rho,
+            Eos::Tait { rho0, c0, gamma } => {
+                let b = c0 * c0 * rho0 / gamma;
+                b * ((rho / rho0).powf(gamma) - 1.0)
+            }
+        }
+    }
+
+    /// Reference sound speed (m/s).
+    pub fn c0(&self) -> f64 {
+        match *self {
+            Eos::Morris1997 { c } => c,
+            Eos::Tait { c0, .. } => c0,
+        }
+    }
+
+    /// Density whose pressure is the hydrostatic `ρ0 g depth` above the EOS's own zero
+    /// (Eq. 43 as corrected in physics.md): Tait `ρ0 (1 + ρ0 g d / B)^{1/γ}`, Morris
+    /// `ρ0 + ρ0 g d / c²`.
+    pub fn hydrostatic_density(&self, rho0: f64, g: f64, depth: f64) -> f64 {
+        match *self {
+            Eos::Morris1997 { c } => rho0 + rho0 * g * depth / (c * c),
+            Eos::Tait { rho0, c0, gamma } => {
+                let b = c0 * c0 * rho0 / gamma;
+                rho0 * (1.0 + rho0 * g * depth / b).powf(1.0 / gamma)
+            }
+        }
+    }
+}

@@ -1,0 +1,94 @@
+//! Typed errors of the library. The CLI turns them into friendly messages and exit codes.
+
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// A problem with a case file or its overrides: always the user's input, exit code 2.
+#[derive(Debug, Error)]
+pub enum CaseError {
+    /// The file could not be read.
+    #[error("cannot read case file {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The TOML does not parse or does not match the case schema (unknown key, wrong type).
+    #[error("{origin}: {message}")]
+    Parse {
+        /// File name (and "with --set overrides" where they apply).
+        origin: String,
+        /// The parser's message, which names the line and the key.
+        message: String,
+    },
+    /// A `--set KEY=VALUE` that cannot be applied.
+    #[error("--set {assignment}: {message}")]
+    Override {
+        /// The assignment as given.
+        assignment: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value that parses but is impossible or inconsistent.
+    #[error("{origin}{}: `{key}`: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
+    Invalid {
+        /// File name.
+        origin: String,
+        /// Dotted key path (`discretization.dx`).
+        key: String,
+        /// Line of the key in the resolved case, where known.
+        line: Option<usize>,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// Why a run stopped before its end time.
+#[derive(Debug, Error)]
+pub enum RunError {
+    /// A particle reached NaN or left the domain (exit code 3).
+    #[error(
+        "simulation diverged at t = {time:.6} s (step {step}): fluid particle {particle} {reason} at ({x:.4}, {y:.4}) m"
+    )]
+    Diverged {
+        /// Simulated time (s).
+        time: f64,
+        /// Step number.
+        step: u64,
+        /// Original id of the particle.
+        particle: u32,
+        /// What happened ("has a NaN velocity", "left the domain").
+        reason: String,
+        /// Last position, x (m).
+        x: f64,
+        /// Last position, y (m).
+        y: f64,
+    },
+    /// The user interrupted the run (exit code 130).
+    #[error("interrupted at t = {time:.6} s (step {step})")]
+    Interrupted {
+        /// Simulated time (s).
+        time: f64,
+        /// Step number.
+        step: u64,
+    },
+    /// Writing output failed.
+    #[error("cannot write {path}: {message}")]
+    Output {
+        /// The file or folder.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
+}
+
+impl RunError {
+    /// Wraps an I/O error for `path`.
+    pub fn output(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Self {
+        RunError::Output {
+            path: path.into(),
+            message: e.to_string(),
+        }
+    }
+}

@@ -1,0 +1,75 @@
+//! Second-order time integration: kick–drift–kick leapfrog (velocity Verlet) with one rate
+//! evaluation per step, density kicked like velocity.
+//!
+//! With rates `a_n, Dρ_n, ξ_n` (XSPH) from the previous evaluation:
+//! 1. `v½ = v_n + dt/2 a_n`, `ρ½ = ρ_n + dt/2 Dρ_n`;
+//! 2. `x_{n+1} = x_n + dt (v½ + ξ_n)`;
+//! 3. evaluate at `x_{n+1}` with the predicted `v* = v½ + dt/2 a_n`, `ρ* = ρ½ + dt/2 Dρ_n`;
+//! 4. `v_{n+1} = v½ + dt/2 a_{n+1}`, `ρ_{n+1} = ρ½ + dt/2 Dρ_{n+1}`.
+//!
+//! The scheme is time-reversible and symplectic for position-dependent forces (the pressure
+//! and wall forces, which set the stability limit); the velocity-dependent viscous terms use
+//! the predicted velocity, which keeps second order. See [`crate::scheme::Scheme::time_step`]
+//! for the step limits.
+
+use crate::particles::Fluid;
+use rayon::prelude::*;
+
+/// Steps 1–3: first kick, drift, prediction. `kick_density` is false for summation density.
+pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
+    let half = 0.5 * dt;
+    let Fluid {
+        pos,
+        vel,
+        vel_half,
+        rho,
+        rho_half,
+        acc,
+        drho,
+        xsph,
+        ..
+    } = fluid;
+    pos.par_iter_mut()
+        .zip(vel.par_iter_mut())
+        .zip(vel_half.par_iter_mut())
+        .zip(acc.par_iter())
+        .zip(xsph.par_iter())
+        .for_each(|((((x, v), vh), a), xs)| {
+            *vh = *v + half * a;
+            *x += dt * (*vh + xs);
+            *v = *vh + half * a;
+        });
+    if kick_density {
+        rho.par_iter_mut()
+            .zip(rho_half.par_iter_mut())
+            .zip(drho.par_iter())
+            .for_each(|((r, rh), d)| {
+                *rh = *r + half * d;
+                *r = *rh + half * d;
+            });
+    }
+}
+
+/// Step 4: second kick with the new rates.
+pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
+    let half = 0.5 * dt;
+    let Fluid {
+        vel,
+        vel_half,
+        rho,
+        rho_half,
+        acc,
+        drho,
+        ..
+    } = fluid;
+    vel.par_iter_mut()
+        .zip(vel_half.par_iter())
+        .zip(acc.par_iter())
+        .for_each(|((v, vh), a)| *v = *vh + half * a);
+    if kick_density {
+        rho.par_iter_mut()
+            .zip(rho_half.par_iter())
+            .zip(drho.par_iter())
+            .for_each(|((r, rh), d)| *r = *rh + half * d);
+    }
+}

@@ -1,0 +1,54 @@
+use super::Kernel;
+use std::f64::consts::PI;
+
+/// Monaghan's cubic B-spline (Monaghan & Lattanzio 1985), support `2h`,
+/// 2D normalisation `σ = 10 / (7 π h²)`:
+/// `W = σ (1 - 3/2 q² + 3/4 q³)` for `q < 1`, `σ (2 - q)³ / 4` for `1 ≤ q < 2`.
+#[derive(Debug, Clone, Copy)]
+pub struct CubicSpline {
+    h: f64,
+    inv_h: f64,
+    sigma: f64,
+}
+
+impl Kernel for CubicSpline {
+    fn new(h: f64) -> Self {
+        Self {
+            h,
+            inv_h: 1.0 / h,
+            sigma: 10.0 / (7.0 * PI * h * h),
+        }
+    }
+    #[inline(always)]
+    fn h(&self) -> f64 {
+        self.h
+    }
+    #[inline(always)]
+    fn support(&self) -> f64 {
+        2.0 * self.h
+    }
+    #[inline(always)]
+    fn w(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q < 1.0 {
+            self.sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            self.sigma * 0.25 * t * t * t
+        } else {
+            0.0
+        }
+    }
+    #[inline(always)]
+    fn dw_dr(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q < 1.0 {
+            self.sigma * self.inv_h * (-3.0 * q + 2.25 * q * q)
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            -self.sigma * self.inv_h * 0.75 * t * t
+        } else {
+            0.0
+        }
+    }
+}

@@ -1,0 +1,41 @@
+//! Smoothing kernels `W(r, h)` in 2D.
+//!
+//! Each kernel is a small `Copy` value that knows its smoothing length, so the pair loops are
+//! generic over [`Kernel`] and monomorphised once per case: no dynamic dispatch per pair.
+
+mod cubic_spline;
+mod wendland_c2;
+
+pub use cubic_spline::CubicSpline;
+pub use wendland_c2::WendlandC2;
+
+/// A radially symmetric 2D smoothing kernel with compact support.
+pub trait Kernel: Copy + Send + Sync + 'static {
+    /// Builds the kernel for smoothing length `h` (m).
+    fn new(h: f64) -> Self;
+    /// The smoothing length `h` (m).
+    fn h(&self) -> f64;
+    /// The support radius (m): `W = 0` for `r >= support`.
+    fn support(&self) -> f64;
+    /// `W(r)` (1/m²).
+    fn w(&self, r: f64) -> f64;
+    /// `dW/dr` (1/m³); non-positive.
+    fn dw_dr(&self, r: f64) -> f64;
+}
+
+/// Which kernel a case uses (chosen once, from the case file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelKind {
+    /// Monaghan's cubic B-spline, support `2h` (the seed paper's kernel).
+    CubicSpline,
+    /// Wendland C2, support `2h`.
+    WendlandC2,
+}
+
+impl KernelKind {
+    /// Support radius as a multiple of `h`.
+    pub fn support_factor(self) -> f64 {
+        2.0
+    }
+}

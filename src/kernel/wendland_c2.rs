@@ -1,0 +1,51 @@
+use super::Kernel;
+use std::f64::consts::PI;
+
+/// Wendland C2 (Wendland 1995), support `2h`, 2D normalisation `α = 7 / (4 π h²)`:
+/// `W = α (1 - q/2)⁴ (2q + 1)` for `q < 2`. Free of the pairing instability at large
+/// neighbour counts.
+#[derive(Debug, Clone, Copy)]
+pub struct WendlandC2 {
+    h: f64,
+    inv_h: f64,
+    alpha: f64,
+}
+
+impl Kernel for WendlandC2 {
+    fn new(h: f64) -> Self {
+        Self {
+            h,
+            inv_h: 1.0 / h,
+            alpha: 7.0 / (4.0 * PI * h * h),
+        }
+    }
+    #[inline(always)]
+    fn h(&self) -> f64 {
+        self.h
+    }
+    #[inline(always)]
+    fn support(&self) -> f64 {
+        2.0 * self.h
+    }
+    #[inline(always)]
+    fn w(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q < 2.0 {
+            let t = 1.0 - 0.5 * q;
+            let t2 = t * t;
+            self.alpha * t2 * t2 * (2.0 * q + 1.0)
+        } else {
+            0.0
+        }
+    }
+    #[inline(always)]
+    fn dw_dr(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q < 2.0 {
+            let t = 1.0 - 0.5 * q;
+            -5.0 * self.alpha * self.inv_h * q * t * t * t
+        } else {
+            0.0
+        }
+    }
+}

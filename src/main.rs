@@ -1,0 +1,227 @@
+//! The `sphfsi` command line: run, check and list cases.
+
+use clap::{Parser, Subcommand};
+use sphfsi::case::Case;
+use sphfsi::run::{Error, RunOptions, run};
+use sphfsi::{CaseError, RunError, Simulation};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+const EXIT_CODES: &str = "Exit codes:
+  0    the run completed (or the check passed)
+  2    bad input: the case file does not parse, has an unknown key, or an impossible value
+  3    the simulation diverged (NaN, or a particle left the domain); frames written so far are kept
+  130  interrupted (Ctrl-C); frames written so far are kept";
+
+#[derive(Parser)]
+#[command(name = "sphfsi", version, about = "2D weakly compressible SPH with repulsive walls and rapier rigid bodies", after_help = EXIT_CODES)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case and write its results (ParaView series, CSV, summary).
+    #[command(after_help = EXIT_CODES)]
+    Run {
+        /// The case file (TOML).
+        case: PathBuf,
+        /// Output folder [default: out/<case name>/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Override a key by its dotted path, e.g. --set time.end=0.5 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Worker threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Validate a case and print what it would run.
+    #[command(after_help = EXIT_CODES)]
+    Check {
+        /// The case file (TOML).
+        case: PathBuf,
+        /// Override a key by its dotted path (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// List the cases in a folder.
+    List {
+        /// The folder.
+        #[arg(default_value = "cases")]
+        dir: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run {
+            case,
+            out,
+            set,
+            quiet,
+            threads,
+        } => cmd_run(&case, out, &set, quiet, threads),
+        Command::Check { case, set } => cmd_check(&case, &set),
+        Command::List { dir } => cmd_list(&dir),
+    }
+}
+
+fn bad_input(e: &CaseError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(2)
+}
+
+fn cmd_run(
+    path: &Path,
+    out: Option<PathBuf>,
+    set: &[String],
+    quiet: bool,
+    threads: Option<usize>,
+) -> ExitCode {
+    if let Some(n) = threads {
+        if n == 0
+            || rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build_global()
+                .is_err()
+        {
+            eprintln!("error: --threads must be a positive number");
+            return ExitCode::from(2);
+        }
+    }
+    let loaded = match Case::load(path, set) {
+        Ok(l) => l,
+        Err(e) => return bad_input(&e),
+    };
+    let out_dir = out.unwrap_or_else(|| PathBuf::from("out").join(&loaded.case.name));
+    let interrupt = Arc::new(AtomicBool::new(false));
+    {
+        let flag = interrupt.clone();
+        // A second Ctrl-C while the first is being handled exits at once.
+        let _ = ctrlc::set_handler(move || {
+            if flag.swap(true, Ordering::Relaxed) {
+                std::process::exit(130);
+            }
+        });
+    }
+    let opts = RunOptions {
+        out_dir: out_dir.clone(),
+        quiet,
+        interrupt: Some(interrupt),
+    };
+    match run(&loaded, &opts) {
+        Ok(s) => {
+            if !quiet {
+                println!(
+                    "{}: {} fluid particles, {} steps to t = {:.4} s in {:.1} s ({:.2e} particle-steps/s); results in {}",
+                    s.case,
+                    s.fluid_particles,
+                    s.steps,
+                    s.end_time,
+                    s.wall_time_s,
+                    s.particle_steps_per_second,
+                    out_dir.display()
+                );
+            }
+            ExitCode::SUCCESS
+        }
+        Err(Error::Case(e)) => bad_input(&e),
+        Err(Error::Run(e)) => {
+            eprintln!("error: {e}");
+            eprintln!("results written so far are in {}", out_dir.display());
+            match e {
+                RunError::Diverged { .. } => ExitCode::from(3),
+                RunError::Interrupted { .. } => ExitCode::from(130),
+                RunError::Output { .. } => ExitCode::from(1),
+            }
+        }
+    }
+}
+
+fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
+    let loaded = match Case::load(path, set) {
+        Ok(l) => l,
+        Err(e) => return bad_input(&e),
+    };
+    let sim = match Simulation::new(&loaded) {
+        Ok(s) => s,
+        Err(e) => return bad_input(&e),
+    };
+    let c = &loaded.case;
+    let steps = (c.time.end / sim.dt).ceil();
+    let n = sim.fluid.len();
+    // Rough cost from the benchmark's throughput on this kind of machine (see README).
+    let rate = 2.0e6;
+    println!("case        {} ({})", c.name, loaded.origin);
+    if !c.description.is_empty() {
+        println!("            {}", c.description);
+    }
+    println!(
+        "fluid       {n} particles ({} removed at walls), dx = {} m, h = {:.4e} m ({} × dx), kernel {:?}",
+        sim.removed,
+        c.discretization.dx,
+        sim.scheme.h,
+        c.discretization.h_factor,
+        c.discretization.kernel
+    );
+    println!(
+        "boundary    {} particles on {} walls, spacing {} m",
+        sim.boundary.len(),
+        c.walls.len(),
+        sim.boundary.spacing
+    );
+    println!(
+        "fluid       ρ0 = {} kg/m³, c = {:.4} m/s, μ = {} Pa·s, EOS {:?}",
+        c.fluid.density, sim.scheme.c0, c.fluid.viscosity, c.fluid.eos
+    );
+    println!(
+        "scheme      density {:?}, viscosity {:?}, artificial α = {}, XSPH ε = {}, reinit {:?}, KGC every {:?}, diffusion coefficient {:.3e}",
+        sim.scheme.density,
+        sim.scheme.viscosity,
+        sim.scheme.artificial.alpha,
+        sim.scheme.xsph_epsilon,
+        sim.scheme.reinit,
+        sim.scheme.kgc_every,
+        sim.scheme.diffusion.coefficient
+    );
+    println!(
+        "time        end {} s, output every {} s, first dt {:.3e} s, about {steps:.0} steps",
+        c.time.end, c.time.output_interval, sim.dt
+    );
+    println!(
+        "cost        about {:.2e} particle-steps, {:.0} s at {rate:.0e} particle-steps/s",
+        steps * n as f64,
+        steps * n as f64 / rate
+    );
+    ExitCode::SUCCESS
+}
+
+fn cmd_list(dir: &Path) -> ExitCode {
+    let entries = match std::fs::read_dir(dir) {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("error: cannot list {}: {e}", dir.display());
+            return ExitCode::from(2);
+        }
+    };
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    for f in files {
+        match Case::load(&f, &[]) {
+            Ok(l) => println!("{:<28} {}", f.display(), l.case.description),
+            Err(e) => println!("{:<28} (invalid: {e})", f.display()),
+        }
+    }
+    ExitCode::SUCCESS
+}

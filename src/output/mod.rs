@@ -1,0 +1,28 @@
+//! Everything a run writes under its output folder:
+//! `case.toml`, `fluid.pvd` + `fluid/*.vtu`, `boundary.pvd` + `boundary/*.vtu`,
+//! `timeseries.csv`, `summary.json`.
+//!
+//! Each file is complete after every output time (rows flushed, the PVD rewritten by
+//! rename), so a run that diverges or is interrupted keeps everything written so far.
+
+pub mod csv;
+pub mod progress;
+pub mod summary;
+pub mod vtk;
+
+use crate::error::RunError;
+use std::path::{Path, PathBuf};
+
+/// Writes `contents` to `path` through a temporary file and a rename, so a reader never
+/// sees half a file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, contents).map_err(|e| RunError::output(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| RunError::output(path, e))
+}
+
+/// Creates `dir` (and parents).
+pub fn create_dir(dir: &Path) -> Result<PathBuf, RunError> {
+    std::fs::create_dir_all(dir).map_err(|e| RunError::output(dir, e))?;
+    Ok(dir.to_path_buf())
+}

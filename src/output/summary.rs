@@ -1,0 +1,40 @@
+//! `summary.json`: what ran, how far, how fast, and how it ended.
+
+use serde::Serialize;
+
+/// The contents of `summary.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// sphfsi version.
+    pub version: String,
+    /// Case name.
+    pub case: String,
+    /// `completed`, `diverged`, `interrupted` or `failed`.
+    pub status: String,
+    /// The error message, if the run did not complete.
+    pub message: Option<String>,
+    /// Fluid particles.
+    pub fluid_particles: usize,
+    /// Boundary particles.
+    pub boundary_particles: usize,
+    /// Fluid particles removed at start-up (inside or too close to a wall).
+    pub removed_particles: usize,
+    /// Smoothing length (m).
+    pub h: f64,
+    /// Particle spacing (m).
+    pub dx: f64,
+    /// Sound speed (m/s).
+    pub sound_speed: f64,
+    /// Simulated time reached (s).
+    pub end_time: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Frames written.
+    pub frames: usize,
+    /// Wall-clock time (s).
+    pub wall_time_s: f64,
+    /// Fluid particle-steps per second of wall time.
+    pub particle_steps_per_second: f64,
+    /// Threads used.
+    pub threads: usize,
+}

@@ -1,0 +1,136 @@
+//! ParaView output: one `.vtu` (XML unstructured grid of vertex cells) per output time via
+//! vtkio, and a `.pvd` collection that lists them with their times.
+
+use super::write_atomic;
+use crate::error::RunError;
+use crate::particles::{Boundary, Fluid};
+use std::path::{Path, PathBuf};
+use vtkio::model::*;
+
+fn scalars(name: &str, data: Vec<f64>) -> Attribute {
+    Attribute::DataArray(DataArrayBase {
+        name: name.to_string(),
+        elem: ElementType::Scalars {
+            num_comp: 1,
+            lookup_table: None,
+        },
+        data: IOBuffer::F64(data),
+    })
+}
+
+fn vectors(name: &str, data: Vec<f64>) -> Attribute {
+    Attribute::DataArray(DataArrayBase {
+        name: name.to_string(),
+        elem: ElementType::Vectors,
+        data: IOBuffer::F64(data),
+    })
+}
+
+fn ids(name: &str, data: Vec<i32>) -> Attribute {
+    Attribute::DataArray(DataArrayBase {
+        name: name.to_string(),
+        elem: ElementType::Scalars {
+            num_comp: 1,
+            lookup_table: None,
+        },
+        data: IOBuffer::I32(data),
+    })
+}
+
+fn xyz(v: &[crate::math::Vec2]) -> Vec<f64> {
+    v.iter().flat_map(|p| [p.x, p.y, 0.0]).collect()
+}
+
+fn write_points(
+    path: &Path,
+    points: Vec<f64>,
+    n: usize,
+    point_data: Vec<Attribute>,
+) -> Result<(), RunError> {
+    let vtk = Vtk {
+        version: Version { major: 1, minor: 0 },
+        title: String::new(),
+        byte_order: ByteOrder::LittleEndian,
+        file_path: None,
+        data: DataSet::inline(UnstructuredGridPiece {
+            points: IOBuffer::F64(points),
+            cells: Cells {
+                cell_verts: VertexNumbers::XML {
+                    connectivity: (0..n as u64).collect(),
+                    offsets: (1..=n as u64).collect(),
+                },
+                types: vec![CellType::Vertex; n],
+            },
+            data: Attributes {
+                point: point_data,
+                cell: vec![],
+            },
+        }),
+    };
+    vtk.export(path).map_err(|e| RunError::output(path, e))
+}
+
+/// Writes the fluid particles with every per-particle field.
+pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
+    let n = f.len();
+    let data = vec![
+        vectors("velocity", xyz(&f.vel)),
+        scalars("pressure", f.pressure.clone()),
+        scalars("density", f.rho.clone()),
+        scalars("mass", f.mass.clone()),
+        vectors("acceleration", xyz(&f.acc)),
+        scalars("density_rate", f.drho.clone()),
+        vectors("xsph_correction", xyz(&f.xsph)),
+        Attribute::DataArray(DataArrayBase {
+            name: "viscous_stress".into(),
+            elem: ElementType::Generic(3),
+            data: IOBuffer::F64(f.tau.iter().flatten().copied().collect()),
+        }),
+        scalars("speed", f.vel.iter().map(|v| v.norm()).collect()),
+        ids("id", f.id.iter().map(|&i| i as i32).collect()),
+    ];
+    write_points(path, xyz(&f.pos), n, data)
+}
+
+/// Writes the boundary particles with normals, velocities and owners.
+pub fn write_boundary(path: &Path, b: &Boundary) -> Result<(), RunError> {
+    let n = b.len();
+    let data = vec![
+        vectors("normal", xyz(&b.normal)),
+        vectors("velocity", xyz(&b.vel)),
+        ids("owner", b.owner.iter().map(|&o| o as i32).collect()),
+    ];
+    write_points(path, xyz(&b.pos), n, data)
+}
+
+/// A `.pvd` collection being built frame by frame.
+#[derive(Debug)]
+pub struct PvdSeries {
+    path: PathBuf,
+    entries: Vec<(f64, String)>,
+}
+
+impl PvdSeries {
+    /// A new, empty series written to `path`.
+    pub fn new(path: PathBuf) -> Self {
+        Self {
+            path,
+            entries: Vec::new(),
+        }
+    }
+
+    /// Adds a frame (`file` relative to the `.pvd`) and rewrites the collection.
+    pub fn push(&mut self, time: f64, file: String) -> Result<(), RunError> {
+        self.entries.push((time, file));
+        let mut s = String::from(
+            "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n",
+        );
+        for (t, f) in &self.entries {
+            s.push_str(&format!(
+                "    <DataSet timestep=\"{t:.9e}\" group=\"\" part=\"0\" file=\"{f}\"/>\n"
+            ));
+        }
+        s.push_str("  </Collection>\n</VTKFile>\n");
+        write_atomic(&self.path, s.as_bytes())
+    }
+}

@@ -1,0 +1,176 @@
+//! Particle storage, struct of arrays: one `Vec` per field, indexed by particle.
+//!
+//! Fluid particles are kept sorted by neighbour-grid cell (see [`crate::neighbors`]), so the
+//! neighbours of a particle are a few contiguous index ranges; [`Fluid::permute`] applies a
+//! new order to every field at once. `id` keeps each particle's original number across reorders.
+
+use crate::math::{Mat2, Vec2};
+
+/// Fluid particles and their per-step rates.
+#[derive(Debug, Clone, Default)]
+pub struct Fluid {
+    /// Original particle number (stable across reorders).
+    pub id: Vec<u32>,
+    /// Position (m).
+    pub pos: Vec<Vec2>,
+    /// Velocity at the current evaluation (m/s): full-step value between steps.
+    pub vel: Vec<Vec2>,
+    /// Velocity after the first half kick (scratch of the integrator).
+    pub vel_half: Vec<Vec2>,
+    /// Density (kg/m³): full-step value between steps.
+    pub rho: Vec<f64>,
+    /// Density after the first half kick (scratch of the integrator).
+    pub rho_half: Vec<f64>,
+    /// Mass per unit depth (kg/m); constant.
+    pub mass: Vec<f64>,
+    /// Pressure from the equation of state (Pa).
+    pub pressure: Vec<f64>,
+    /// Acceleration `dv/dt` (m/s²).
+    pub acc: Vec<Vec2>,
+    /// Density rate `dρ/dt` (kg/m³/s).
+    pub drho: Vec<f64>,
+    /// XSPH velocity correction `ṽ - v` (m/s), Eq. 39.
+    pub xsph: Vec<Vec2>,
+    /// Viscous (deviatoric) stress `τ = μ ε̇` as (xx, yy, xy) (Pa), Eq. 36.
+    pub tau: Vec<[f64; 3]>,
+    /// Randles–Libersky kernel-gradient correction matrix `L_i` (identity when off).
+    pub grad_corr: Vec<Mat2>,
+}
+
+impl Fluid {
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// True when there are no particles.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// Appends one particle at rest with the given density and mass.
+    pub fn push(&mut self, pos: Vec2, vel: Vec2, rho: f64, mass: f64) {
+        self.id.push(self.pos.len() as u32);
+        self.pos.push(pos);
+        self.vel.push(vel);
+        self.vel_half.push(vel);
+        self.rho.push(rho);
+        self.rho_half.push(rho);
+        self.mass.push(mass);
+        self.pressure.push(0.0);
+        self.acc.push(Vec2::zeros());
+        self.drho.push(0.0);
+        self.xsph.push(Vec2::zeros());
+        self.tau.push([0.0; 3]);
+        self.grad_corr.push(Mat2::identity());
+    }
+
+    /// Reorders every field so that new index `k` holds old particle `perm[k]`.
+    /// `scratch` is reused between calls so no step allocates.
+    pub fn permute(&mut self, perm: &[u32], scratch: &mut PermuteScratch) {
+        permute_field(&mut self.id, perm, &mut scratch.u32s);
+        permute_field(&mut self.pos, perm, &mut scratch.vecs);
+        permute_field(&mut self.vel, perm, &mut scratch.vecs);
+        permute_field(&mut self.vel_half, perm, &mut scratch.vecs);
+        permute_field(&mut self.acc, perm, &mut scratch.vecs);
+        permute_field(&mut self.xsph, perm, &mut scratch.vecs);
+        permute_field(&mut self.rho, perm, &mut scratch.scalars);
+        permute_field(&mut self.rho_half, perm, &mut scratch.scalars);
+        permute_field(&mut self.mass, perm, &mut scratch.scalars);
+        permute_field(&mut self.pressure, perm, &mut scratch.scalars);
+        permute_field(&mut self.drho, perm, &mut scratch.scalars);
+        permute_field(&mut self.tau, perm, &mut scratch.tensors);
+        permute_field(&mut self.grad_corr, perm, &mut scratch.mats);
+    }
+
+    /// Approximate bytes of memory held per fluid particle (fields above plus grid and
+    /// scratch), used to refuse runs that cannot fit in memory.
+    pub const BYTES_PER_PARTICLE: usize = 4 + 5 * 16 + 6 * 8 + 24 + 32 + 4 + 4 + 16 + 32;
+}
+
+/// Reusable buffers for [`Fluid::permute`].
+#[derive(Debug, Default)]
+pub struct PermuteScratch {
+    u32s: Vec<u32>,
+    vecs: Vec<Vec2>,
+    scalars: Vec<f64>,
+    tensors: Vec<[f64; 3]>,
+    mats: Vec<Mat2>,
+}
+
+fn permute_field<T: Copy>(field: &mut Vec<T>, perm: &[u32], scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.extend(perm.iter().map(|&p| field[p as usize]));
+    std::mem::swap(field, scratch);
+}
+
+/// What a boundary particle belongs to.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OwnerKind {
+    /// A fixed wall of the case (`walls.<name>`).
+    Wall,
+    /// A rigid body (`bodies.<name>`), moved by the coupling.
+    Body,
+}
+
+/// One wall or body that owns boundary particles.
+#[derive(Debug, Clone)]
+pub struct Owner {
+    /// The name of the wall or body in the case file.
+    pub name: String,
+    /// Wall or body.
+    pub kind: OwnerKind,
+    /// Removed when the settling phase ends (a gate).
+    pub settling_only: bool,
+}
+
+/// Repulsive boundary particles (Monaghan & Kos 1999) of walls and bodies, spaced `Δp = dx/2`.
+///
+/// A boundary particle knows its owner, its outward (fluid-side) unit normal and its velocity,
+/// so the same force loop serves fixed walls and moving bodies.
+#[derive(Debug, Clone, Default)]
+pub struct Boundary {
+    /// Position (m).
+    pub pos: Vec<Vec2>,
+    /// Unit normal pointing into the fluid.
+    pub normal: Vec<Vec2>,
+    /// Velocity of the wall material at the particle (m/s).
+    pub vel: Vec<Vec2>,
+    /// Index into [`Boundary::owners`].
+    pub owner: Vec<u32>,
+    /// Walls and bodies, in case-file order.
+    pub owners: Vec<Owner>,
+    /// Spacing `Δp` between boundary particles (m).
+    pub spacing: f64,
+}
+
+impl Boundary {
+    /// Number of boundary particles.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// True when there are no boundary particles.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// Keeps only the particles whose owner satisfies `keep`.
+    pub fn retain_owners(&mut self, keep: impl Fn(u32) -> bool) {
+        let perm: Vec<u32> = (0..self.len() as u32)
+            .filter(|&k| keep(self.owner[k as usize]))
+            .collect();
+        self.permute(&perm);
+    }
+
+    /// Reorders every per-particle field so that new index `k` holds old particle `perm[k]`
+    /// (a shorter `perm` keeps only the particles it names).
+    pub fn permute(&mut self, perm: &[u32]) {
+        let mut v = Vec::new();
+        permute_field(&mut self.pos, perm, &mut v);
+        permute_field(&mut self.normal, perm, &mut v);
+        permute_field(&mut self.vel, perm, &mut v);
+        let mut o = Vec::new();
+        permute_field(&mut self.owner, perm, &mut o);
+    }
+}

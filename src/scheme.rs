@@ -1,0 +1,373 @@
+//! The SPH scheme: options resolved once from the case, and the neighbour passes that sum
+//! the equations.
+//!
+//! Every pass is a gather: particle `i` reads its neighbours and writes only its own
+//! entries, so each is a plain rayon `par_iter` with no locks and a result independent of
+//! the thread count. The pair loops are generic over the kernel and over the few options
+//! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`), so each combination is
+//! compiled once and no option is tested per pair.
+
+use crate::boundary::MonaghanKos1999;
+use crate::case::{Case, DensityForm, ViscosityModel};
+use crate::corrections::ReinitMethod;
+use crate::corrections::kernel_gradient::{correction_matrix, moment_term};
+use crate::corrections::mls::MlsSums;
+use crate::corrections::shepard::ShepardSums;
+use crate::corrections::xsph::xsph_term;
+use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
+use crate::equations::continuity::continuity_term;
+use crate::equations::density_diffusion::DensityDiffusion;
+use crate::equations::eos::Eos;
+use crate::equations::momentum::{stress_over_rho2, stress_term};
+use crate::equations::morris_viscosity::morris_term;
+use crate::equations::strain_rate::{velocity_gradient_term, viscous_stress};
+use crate::equations::summation::summation_term;
+use crate::kernel::{Kernel, KernelKind};
+use crate::math::{Mat2, Vec2};
+use crate::neighbors::{CellGrid, CellIndex};
+use crate::particles::{Boundary, Fluid};
+use rayon::prelude::*;
+
+/// `VISC` values of [`force_pass`].
+pub mod visc {
+    /// Pressure (and artificial viscosity) only.
+    pub const NONE: u8 = 0;
+    /// Full stress tensor: τ from the first pass enters σ.
+    pub const STRESS: u8 = 1;
+    /// Morris et al. 1997 laminar term.
+    pub const MORRIS: u8 = 2;
+}
+
+/// The scheme of a case, with every option resolved.
+#[derive(Debug, Clone)]
+pub struct Scheme {
+    /// Kernel.
+    pub kernel: KernelKind,
+    /// Smoothing length (m).
+    pub h: f64,
+    /// Particle spacing (m).
+    pub dx: f64,
+    /// Reference density (kg/m³).
+    pub rho0: f64,
+    /// Reference sound speed (m/s).
+    pub c0: f64,
+    /// Dynamic viscosity (Pa·s).
+    pub mu: f64,
+    /// Equation of state.
+    pub eos: Eos,
+    /// Body force per unit mass (m/s²).
+    pub gravity: Vec2,
+    /// Continuity or summation.
+    pub density: DensityForm,
+    /// Physical viscosity.
+    pub viscosity: ViscosityModel,
+    /// Artificial viscosity (α = β = 0 when off).
+    pub artificial: Monaghan1992Viscosity,
+    /// XSPH ε (0 when off).
+    pub xsph_epsilon: f64,
+    /// Density diffusion (coefficient 0 when off).
+    pub diffusion: DensityDiffusion,
+    /// Density re-initialisation and its interval.
+    pub reinit: Option<(ReinitMethod, u64)>,
+    /// Kernel-gradient correction interval.
+    pub kgc_every: Option<u64>,
+    /// Repulsive walls.
+    pub wall: MonaghanKos1999,
+    /// Acoustic time-step constant.
+    pub cfl: f64,
+    /// Force time-step constant.
+    pub force_factor: f64,
+    /// Viscous time-step constant.
+    pub viscous_factor: f64,
+}
+
+impl Scheme {
+    /// Resolves the scheme of `case`.
+    pub fn from_case(case: &Case) -> Self {
+        let h = case.h();
+        let c0 = case.sound_speed();
+        let rho0 = case.fluid.density;
+        let gravity = Vec2::new(case.gravity[0], case.gravity[1]);
+        let eos = Eos::new(case.fluid.eos, rho0, c0, case.fluid.gamma);
+        let s = &case.scheme;
+        let artificial = s
+            .artificial_viscosity
+            .as_ref()
+            .map(|a| Monaghan1992Viscosity {
+                alpha: a.alpha,
+                beta: a.beta,
+            })
+            .unwrap_or(Monaghan1992Viscosity {
+                alpha: 0.0,
+                beta: 0.0,
+            });
+        let diffusion = match &s.density_diffusion {
+            Some(d) => DensityDiffusion::new(d.model, d.delta, h, c0, rho0, gravity),
+            None => DensityDiffusion {
+                coefficient: 0.0,
+                hydrostatic: Vec2::zeros(),
+            },
+        };
+        Self {
+            kernel: case.discretization.kernel,
+            h,
+            dx: case.discretization.dx,
+            rho0,
+            c0,
+            mu: case.fluid.viscosity,
+            eos,
+            gravity,
+            density: s.density,
+            viscosity: s.viscosity,
+            artificial,
+            xsph_epsilon: s.xsph.as_ref().map_or(0.0, |x| x.epsilon),
+            diffusion,
+            reinit: s.density_reinit.as_ref().map(|r| (r.method, r.every)),
+            kgc_every: s.kernel_gradient_correction.as_ref().map(|k| k.every),
+            wall: MonaghanKos1999 {
+                beta: case.boundary.beta_factor * c0 * c0,
+                h,
+                spacing: 0.5 * case.discretization.dx,
+            },
+            cfl: case.time.cfl,
+            force_factor: case.time.force_factor,
+            viscous_factor: case.time.viscous_factor,
+        }
+    }
+
+    /// The time step allowed by the acoustic, force and viscous limits for the given
+    /// largest speed and acceleration.
+    pub fn time_step(&self, max_speed: f64, max_acc: f64) -> f64 {
+        let acoustic = self.cfl * self.h / (self.c0 + max_speed);
+        let force = if max_acc > 0.0 {
+            self.force_factor * (self.h / max_acc).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        let viscous = if self.mu > 0.0 {
+            self.viscous_factor * self.h * self.h * self.rho0 / self.mu
+        } else {
+            f64::INFINITY
+        };
+        acoustic.min(force).min(viscous)
+    }
+}
+
+/// The neighbour search state a pass reads.
+#[derive(Clone, Copy)]
+pub struct Neighbours<'a> {
+    /// The grid.
+    pub grid: &'a CellGrid,
+    /// Fluid particles by cell (the fluid arrays are in this order).
+    pub fluid: &'a CellIndex,
+    /// Boundary particles by cell (the boundary arrays are in this order).
+    pub boundary: &'a CellIndex,
+}
+
+/// Calls `f(j, x_ij, r2, r)` for every fluid neighbour `j ≠ i` of `x_i` within the support.
+#[inline(always)]
+fn for_each_fluid_neighbour(
+    nb: Neighbours<'_>,
+    pos: &[Vec2],
+    i: usize,
+    support2: f64,
+    mut f: impl FnMut(usize, Vec2, f64, f64),
+) {
+    let xi = pos[i];
+    for range in nb.grid.neighbour_ranges(nb.fluid, xi) {
+        for j in range {
+            let x_ij = xi - pos[j];
+            let r2 = x_ij.norm_squared();
+            if r2 < support2 && j != i {
+                f(j, x_ij, r2, r2.sqrt());
+            }
+        }
+    }
+}
+
+/// Summation density (Eq. 27), self included.
+pub fn summation_density<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid) {
+    let s2 = k.support() * k.support();
+    let (pos, mass) = (&fluid.pos, &fluid.mass);
+    fluid.rho.par_iter_mut().enumerate().for_each(|(i, rho)| {
+        let mut sum = summation_term(mass[i], k.w(0.0));
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r| {
+            sum += summation_term(mass[j], k.w(r))
+        });
+        *rho = sum;
+    });
+}
+
+/// Refreshes the Randles–Libersky matrices `L_i` (uncorrected gradients).
+pub fn refresh_gradient_correction<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid) {
+    let s2 = k.support() * k.support();
+    let (pos, mass, rho) = (&fluid.pos, &fluid.mass, &fluid.rho);
+    fluid
+        .grad_corr
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(i, l)| {
+            let mut m = Mat2::zeros();
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
+                let grad = x_ij * (k.dw_dr(r) / r);
+                m += moment_term(mass[j] / rho[j], -x_ij, grad);
+            });
+            *l = correction_matrix(&m);
+        });
+}
+
+/// Shepard or MLS density re-initialisation; `out` receives the filtered densities.
+pub fn reinitialise_density<K: Kernel>(
+    k: K,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    method: ReinitMethod,
+    out: &mut Vec<f64>,
+) {
+    let s2 = k.support() * k.support();
+    let (pos, mass, rho) = (&fluid.pos, &fluid.mass, &fluid.rho);
+    let w0 = k.w(0.0);
+    out.resize(fluid.len(), 0.0);
+    match method {
+        ReinitMethod::Shepard => out.par_iter_mut().enumerate().for_each(|(i, o)| {
+            let mut s = ShepardSums::default();
+            s.add(mass[i], rho[i], w0);
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r| s.add(mass[j], rho[j], k.w(r)));
+            *o = s.density();
+        }),
+        ReinitMethod::Mls => out.par_iter_mut().enumerate().for_each(|(i, o)| {
+            let mut s = MlsSums::default();
+            s.add(mass[i], rho[i], Vec2::zeros(), w0);
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
+                s.add(mass[j], rho[j], x_ij, k.w(r))
+            });
+            *o = s.density(k.h());
+        }),
+    }
+}
+
+/// First pass: density rate (Eq. 26 plus density diffusion), velocity gradient and viscous
+/// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`).
+pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+) {
+    let s2 = k.support() * k.support();
+    let continuity = s.density == DensityForm::Continuity;
+    let Fluid {
+        pos,
+        vel,
+        rho,
+        mass,
+        grad_corr,
+        drho,
+        xsph,
+        tau,
+        ..
+    } = fluid;
+    let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
+    drho.par_iter_mut()
+        .zip(xsph.par_iter_mut())
+        .zip(tau.par_iter_mut())
+        .enumerate()
+        .for_each(|(i, ((drho_i, xsph_i), tau_i))| {
+            let (vi, rhoi, li) = (vel[i], rho[i], grad_corr[i]);
+            let mut div = 0.0;
+            let mut diff = 0.0;
+            let mut g = Mat2::zeros();
+            let mut xs = Vec2::zeros();
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
+                let grad0 = x_ij * (k.dw_dr(r) / r);
+                let grad = li * grad0;
+                let volj = mass[j] / rho[j];
+                let v_ij = vi - vel[j];
+                div += continuity_term(volj, v_ij, grad);
+                diff += s.diffusion.term(rhoi, rho[j], volj, x_ij, r2, grad0);
+                if STRAIN {
+                    g += velocity_gradient_term(volj, -v_ij, grad);
+                }
+                if XSPH {
+                    xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
+                }
+            });
+            *drho_i = if continuity { rhoi * div + diff } else { 0.0 };
+            *tau_i = if STRAIN {
+                viscous_stress(s.mu, &g)
+            } else {
+                [0.0; 3]
+            };
+            *xsph_i = s.xsph_epsilon * xs;
+        });
+}
+
+/// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris
+/// viscosity (when `VISC == MORRIS`), repulsive walls (Eqs. 40–42) and gravity.
+/// `sigma` holds `σ_i/ρ_i²` of every particle (see [`stress_over_rho2`]).
+pub fn force_pass<K: Kernel, const VISC: u8>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+    sigma: &[[f64; 3]],
+    boundary: &Boundary,
+) {
+    let s2 = k.support() * k.support();
+    let h = k.h();
+    let Fluid {
+        pos,
+        vel,
+        rho,
+        mass,
+        grad_corr,
+        acc,
+        ..
+    } = fluid;
+    let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
+    acc.par_iter_mut().enumerate().for_each(|(i, acc_i)| {
+        let (xi, vi, rhoi, li, si) = (pos[i], vel[i], rho[i], grad_corr[i], sigma[i]);
+        let mut a = s.gravity;
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
+            let grad = li * (x_ij * (k.dw_dr(r) / r));
+            let v_ij = vi - vel[j];
+            a += stress_term(mass[j], si, sigma[j], grad);
+            a += s.artificial.term(
+                h,
+                mass[j],
+                s.c0,
+                0.5 * (rhoi + rho[j]),
+                v_ij,
+                x_ij,
+                r2,
+                grad,
+            );
+            if VISC == visc::MORRIS {
+                a += morris_term(s.mu, h, mass[j], rhoi, rho[j], v_ij, x_ij, r2, grad);
+            }
+        });
+        for range in nb.grid.neighbour_ranges(nb.boundary, xi) {
+            for kb in range {
+                a += s
+                    .wall
+                    .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
+            }
+        }
+        *acc_i = a;
+    });
+}
+
+/// `σ_i/ρ_i²` and the pressure of every particle, from the equation of state.
+pub fn update_pressure(eos: &Eos, fluid: &mut Fluid, sigma: &mut Vec<[f64; 3]>) {
+    sigma.resize(fluid.len(), [0.0; 3]);
+    let (rho, tau) = (&fluid.rho, &fluid.tau);
+    fluid
+        .pressure
+        .par_iter_mut()
+        .zip(sigma.par_iter_mut())
+        .enumerate()
+        .for_each(|(i, (p, sg))| {
+            *p = eos.pressure(rho[i]);
+            *sg = stress_over_rho2(*p, tau[i], rho[i]);
+        });
+}

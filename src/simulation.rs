@@ -1,0 +1,288 @@
+//! A running simulation: the state, the neighbour search, and one time step.
+
+use crate::case::InitialState;
+use crate::case::{Case, DensityForm, LoadedCase, ViscosityModel};
+use crate::coupling::{Coupling, NoBodies};
+use crate::diagnostics::{Diagnostics, check_state};
+use crate::error::{CaseError, RunError};
+use crate::integrator::{final_kick, kick_drift_predict};
+use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
+use crate::math::Vec2;
+use crate::neighbors::{CellGrid, CellIndex};
+use crate::particles::{Boundary, Fluid, PermuteScratch};
+use crate::scheme::{self, Neighbours, Scheme, visc};
+
+/// The state of a run and everything needed to advance it.
+pub struct Simulation {
+    /// The resolved case.
+    pub case: Case,
+    /// The scheme.
+    pub scheme: Scheme,
+    /// Fluid particles (sorted by cell).
+    pub fluid: Fluid,
+    /// Boundary particles (sorted by cell).
+    pub boundary: Boundary,
+    /// Fluid particles removed at start-up (inside or too close to a wall).
+    pub removed: usize,
+    /// Simulated time (s).
+    pub time: f64,
+    /// Steps taken.
+    pub step: u64,
+    /// The next time step (s).
+    pub dt: f64,
+    /// Domain corners (m): a particle outside stops the run.
+    pub domain: (Vec2, Vec2),
+    /// x of the leftmost wall (m).
+    pub left_wall_x: f64,
+    coupling: Box<dyn Coupling>,
+    grid: CellGrid,
+    fluid_index: CellIndex,
+    boundary_index: CellIndex,
+    scratch: PermuteScratch,
+    sigma: Vec<[f64; 3]>,
+    reinit_buffer: Vec<f64>,
+}
+
+/// Calls `$body` with `K` bound to the case's kernel type.
+macro_rules! with_kernel {
+    ($kind:expr, $k:ident, $body:expr) => {
+        match $kind {
+            KernelKind::CubicSpline => {
+                type $k = CubicSpline;
+                $body
+            }
+            KernelKind::WendlandC2 => {
+                type $k = WendlandC2;
+                $body
+            }
+        }
+    };
+}
+
+impl Simulation {
+    /// Builds the initial state of a loaded case and evaluates the first rates.
+    pub fn new(loaded: &LoadedCase) -> Result<Self, CaseError> {
+        let case = loaded.case.clone();
+        let scheme = Scheme::from_case(&case);
+        let InitialState {
+            fluid,
+            boundary,
+            walls: _,
+            removed,
+            domain_min,
+            domain_max,
+            left_wall_x,
+        } = case.build(&loaded.text, &loaded.origin, &scheme.eos)?;
+        let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h);
+        let mut sim = Simulation {
+            case,
+            scheme,
+            fluid,
+            boundary,
+            removed,
+            time: 0.0,
+            step: 0,
+            dt: 0.0,
+            domain: (domain_min, domain_max),
+            left_wall_x,
+            coupling: Box::new(NoBodies),
+            grid,
+            fluid_index: CellIndex::default(),
+            boundary_index: CellIndex::default(),
+            scratch: PermuteScratch::default(),
+            sigma: Vec::new(),
+            reinit_buffer: Vec::new(),
+        };
+        sim.sort_boundary();
+        sim.evaluate();
+        sim.dt = sim.next_dt();
+        Ok(sim)
+    }
+
+    fn sort_boundary(&mut self) {
+        let perm = self
+            .boundary_index
+            .sort(&self.grid, &self.boundary.pos)
+            .to_vec();
+        self.boundary.permute(&perm);
+    }
+
+    /// Reorders the fluid by cell and rebuilds the cell index.
+    fn sort_fluid(&mut self) {
+        self.fluid_index.sort(&self.grid, &self.fluid.pos);
+        self.fluid
+            .permute(self.fluid_index.perm(), &mut self.scratch);
+    }
+
+    /// Evaluates all rates at the current positions, velocities and densities.
+    fn evaluate(&mut self) {
+        if self.coupling.update_boundaries(&mut self.boundary) {
+            self.sort_boundary();
+        }
+        self.sort_fluid();
+        with_kernel!(self.scheme.kernel, K, self.evaluate_with::<K>());
+    }
+
+    fn evaluate_with<K: Kernel>(&mut self) {
+        let k = K::new(self.scheme.h);
+        let nb = Neighbours {
+            grid: &self.grid,
+            fluid: &self.fluid_index,
+            boundary: &self.boundary_index,
+        };
+        let s = &self.scheme;
+        if let Some(every) = s.kgc_every {
+            if self.step.is_multiple_of(every) {
+                scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
+            }
+        }
+        if s.density == DensityForm::Summation {
+            scheme::summation_density(k, nb, &mut self.fluid);
+        }
+        let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
+        let xsph = s.xsph_epsilon > 0.0;
+        match (strain, xsph) {
+            (true, true) => scheme::rate_pass::<K, true, true>(k, s, nb, &mut self.fluid),
+            (true, false) => scheme::rate_pass::<K, true, false>(k, s, nb, &mut self.fluid),
+            (false, true) => scheme::rate_pass::<K, false, true>(k, s, nb, &mut self.fluid),
+            (false, false) => scheme::rate_pass::<K, false, false>(k, s, nb, &mut self.fluid),
+        }
+        scheme::update_pressure(&s.eos, &mut self.fluid, &mut self.sigma);
+        let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
+        match s.viscosity {
+            ViscosityModel::Morris if s.mu > 0.0 => {
+                scheme::force_pass::<K, { visc::MORRIS }>(k, s, nb, f, sg, b)
+            }
+            ViscosityModel::StressTensor => {
+                scheme::force_pass::<K, { visc::STRESS }>(k, s, nb, f, sg, b)
+            }
+            _ => scheme::force_pass::<K, { visc::NONE }>(k, s, nb, f, sg, b),
+        }
+    }
+
+    fn reinitialise_density(&mut self) {
+        let Some((method, every)) = self.scheme.reinit else {
+            return;
+        };
+        if !self.step.is_multiple_of(every) {
+            return;
+        }
+        let nb = Neighbours {
+            grid: &self.grid,
+            fluid: &self.fluid_index,
+            boundary: &self.boundary_index,
+        };
+        with_kernel!(self.scheme.kernel, K, {
+            scheme::reinitialise_density(
+                K::new(self.scheme.h),
+                nb,
+                &self.fluid,
+                method,
+                &mut self.reinit_buffer,
+            )
+        });
+        std::mem::swap(&mut self.fluid.rho, &mut self.reinit_buffer);
+    }
+
+    /// The time step the current rates allow.
+    fn next_dt(&self) -> f64 {
+        use rayon::prelude::*;
+        let vmax = self
+            .fluid
+            .vel
+            .par_iter()
+            .map(|v| v.norm_squared())
+            .reduce(|| 0.0, f64::max)
+            .sqrt();
+        let amax = self
+            .fluid
+            .acc
+            .par_iter()
+            .map(|a| a.norm_squared())
+            .reduce(|| 0.0, f64::max)
+            .sqrt();
+        self.scheme.time_step(vmax, amax)
+    }
+
+    /// Advances by one step of at most `max_dt` (to land on output times exactly).
+    pub fn advance(&mut self, max_dt: f64) -> Result<(), RunError> {
+        let dt = self.dt.min(max_dt);
+        let kick_density = self.scheme.density == DensityForm::Continuity;
+        kick_drift_predict(&mut self.fluid, dt, kick_density);
+        self.time += dt;
+        self.step += 1;
+        self.evaluate();
+        final_kick(&mut self.fluid, dt, kick_density);
+        self.coupling
+            .transmit_forces(&self.fluid, &self.boundary, dt);
+        self.reinitialise_density();
+        check_state(
+            &self.fluid,
+            self.domain.0,
+            self.domain.1,
+            self.time,
+            self.step,
+        )?;
+        self.dt = self.next_dt();
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(RunError::Diverged {
+                time: self.time,
+                step: self.step,
+                particle: 0,
+                reason: format!("made the time step {}", self.dt),
+                x: f64::NAN,
+                y: f64::NAN,
+            });
+        }
+        Ok(())
+    }
+
+    /// The damped settling phase of `[settling]` (nothing without it): advances with the
+    /// velocities damped, then removes the settling-only walls and restarts the clock and
+    /// the step count at zero with the fluid at rest.
+    pub fn settle(&mut self) -> Result<(), RunError> {
+        let Some(spec) = self.case.settling.clone() else {
+            return Ok(());
+        };
+        let tau = spec.damping_time.unwrap_or(spec.duration / 20.0);
+        while self.time < spec.duration {
+            let dt = self.dt.min(spec.duration - self.time);
+            self.advance(dt)?;
+            let damp = (-dt / tau).exp();
+            for v in &mut self.fluid.vel {
+                *v *= damp;
+            }
+        }
+        let owners = self.boundary.owners.clone();
+        self.boundary
+            .retain_owners(|o| !owners[o as usize].settling_only);
+        self.sort_boundary();
+        for v in &mut self.fluid.vel {
+            *v = Vec2::zeros();
+        }
+        self.time = 0.0;
+        self.step = 0;
+        self.evaluate();
+        self.dt = self.next_dt();
+        Ok(())
+    }
+
+    /// Pressure from the current (full-step) density, for output.
+    pub fn refresh_pressure(&mut self) {
+        scheme::update_pressure(&self.scheme.eos, &mut self.fluid, &mut self.sigma);
+    }
+
+    /// The diagnostics of the current state.
+    pub fn diagnostics(&self) -> Diagnostics {
+        let mut d = Diagnostics::measure(
+            &self.fluid,
+            self.scheme.gravity,
+            self.scheme.dx,
+            self.left_wall_x,
+        );
+        d.time = self.time;
+        d.step = self.step;
+        d.dt = self.dt;
+        d
+    }
+}
