@@ -165,6 +165,8 @@ pub struct Neighbours<'a> {
 }
 
 /// Calls `f(j, x_ij, r2, r)` for every fluid neighbour `j ≠ i` of `x_i` within the support.
+/// `r2 > 0` skips the particle itself and any neighbour at exactly the same point, whose
+/// pair terms have no direction (∇W = 0 there for both kernels).
 #[inline(always)]
 fn for_each_fluid_neighbour(
     nb: Neighbours<'_>,
@@ -178,7 +180,7 @@ fn for_each_fluid_neighbour(
         for j in range {
             let x_ij = xi - pos[j];
             let r2 = x_ij.norm_squared();
-            if r2 < support2 && j != i {
+            if r2 < support2 && r2 > 0.0 {
                 f(j, x_ij, r2, r2.sqrt());
             }
         }

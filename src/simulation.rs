@@ -72,7 +72,7 @@ impl Simulation {
             domain_min,
             domain_max,
             left_wall_x,
-        } = case.build(&loaded.text, &loaded.origin, &scheme.eos)?;
+        } = case.build(&loaded.source, &loaded.origin, &scheme.eos)?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h);
         let mut sim = Simulation {
             case,
@@ -264,6 +264,19 @@ impl Simulation {
         self.step = 0;
         self.evaluate();
         self.dt = self.next_dt();
+        Ok(())
+    }
+
+    /// Advances until `t_end` (landing on it exactly), calling `each_step` after every step.
+    pub fn advance_to(
+        &mut self,
+        t_end: f64,
+        mut each_step: impl FnMut(&Simulation),
+    ) -> Result<(), RunError> {
+        while self.time < t_end {
+            self.advance(t_end - self.time)?;
+            each_step(self);
+        }
         Ok(())
     }
 

@@ -454,6 +454,8 @@ pub struct LoadedCase {
     pub case: Case,
     /// The resolved TOML text (written to `case.toml` in the output folder).
     pub text: String,
+    /// The file's own text, in which error messages find the line of a key.
+    pub source: String,
     /// Where it came from, for messages.
     pub origin: String,
 }
@@ -475,6 +477,7 @@ impl Case {
         origin: &str,
         overrides: &[String],
     ) -> Result<LoadedCase, CaseError> {
+        let source = text.to_string();
         let (text, origin) = if overrides.is_empty() {
             (text.to_string(), origin.to_string())
         } else {
@@ -487,8 +490,13 @@ impl Case {
             origin: origin.clone(),
             message: e.to_string().trim_end().to_string(),
         })?;
-        case.validate(&text, &origin)?;
-        Ok(LoadedCase { case, text, origin })
+        case.validate(&source, &origin)?;
+        Ok(LoadedCase {
+            case,
+            text,
+            source,
+            origin,
+        })
     }
 
     /// Smoothing length `h = h_factor · dx` (m).

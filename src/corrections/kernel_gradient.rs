@@ -17,8 +17,10 @@ pub fn moment_term(volume_j: f64, x_ji: Vec2, grad_w: Vec2) -> Mat2 {
 /// `L_i = M_i⁻¹`, or the identity where `M_i` is ill-conditioned (too few neighbours).
 pub fn correction_matrix(m: &Mat2) -> Mat2 {
     let det = m.determinant();
-    // A full support gives M ≈ 1 (det ≈ 1); a lone particle with a few neighbours gives det → 0.
-    if det > 0.1 {
+    // A full support gives M ≈ 1 (det ≈ 1), a free-surface edge det ≈ 0.5 and a corner of
+    // the fluid det ≈ 0.05–0.25; a particle with one or two neighbours det → 0, where the
+    // inverse would amplify noise without bound.
+    if det > 0.01 {
         m.try_inverse().unwrap_or_else(Mat2::identity)
     } else {
         Mat2::identity()

@@ -1,0 +1,143 @@
+//! The command line: run with overrides, check, list, and a diverging run that stops with
+//! exit code 3 keeping what it wrote.
+
+mod common;
+
+use std::process::Command;
+
+fn sphfsi(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+        .args(args)
+        .current_dir(common::crate_path(""))
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("sphfsi-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn run_writes_every_output_and_applies_overrides() {
+    let out = tmp("run");
+    let o = sphfsi(&[
+        "run",
+        "cases/dam_break.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--set",
+        "time.end=0.02",
+        "--set",
+        "time.output_interval=0.01",
+        "--set",
+        "settling.duration=0.01",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "case.toml",
+        "fluid.pvd",
+        "boundary.pvd",
+        "timeseries.csv",
+        "summary.json",
+        "fluid/fluid_000002.vtu",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let case = std::fs::read_to_string(out.join("case.toml")).unwrap();
+    assert!(
+        case.contains("end = 0.02"),
+        "the resolved case records the override"
+    );
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count(),
+        1 + 3,
+        "header + rows at t = 0, 0.01, 0.02"
+    );
+    assert!(csv.starts_with("time,step,dt,particles,fluid_mass,kinetic_energy,"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "completed");
+    assert_eq!(summary["fluid_particles"], 1682);
+    let pvd = std::fs::read_to_string(out.join("fluid.pvd")).unwrap();
+    assert_eq!(pvd.matches("<DataSet").count(), 3);
+}
+
+#[test]
+fn a_diverging_run_exits_3_and_keeps_its_frames() {
+    let out = tmp("diverge");
+    // Gravity upwards: the water falls out of the open top of the tank and leaves the domain.
+    let o = sphfsi(&[
+        "run",
+        "cases/hydrostatic.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--set",
+        "gravity=[0.0, 9.81]",
+        "--set",
+        "settling.duration=0.001",
+        "--set",
+        "time.output_interval=0.05",
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("diverged at t = ") && stderr.contains("left the domain"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "diverged");
+    let frames = summary["frames"].as_u64().unwrap();
+    assert!(frames >= 2, "frames before the divergence are kept");
+    let pvd = std::fs::read_to_string(out.join("fluid.pvd")).unwrap();
+    assert_eq!(pvd.matches("<DataSet").count() as u64, frames);
+    assert_eq!(
+        std::fs::read_to_string(out.join("timeseries.csv"))
+            .unwrap()
+            .lines()
+            .count() as u64,
+        frames + 1
+    );
+}
+
+#[test]
+fn check_and_list_describe_the_cases() {
+    let o = sphfsi(&["check", "cases/dam_break.toml"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        s.contains("1682 particles") && s.contains("h = ") && s.contains("steps"),
+        "{s}"
+    );
+    let o = sphfsi(&["list"]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        s.contains("cases/dam_break.toml") && s.contains("cases/hydrostatic.toml"),
+        "{s}"
+    );
+    let o = sphfsi(&["--help"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("130"));
+}
+
+#[test]
+fn a_bad_override_is_refused_with_exit_2() {
+    for set in [
+        "time.end",
+        "time.end=-1",
+        "discretization.dx.deeper=1",
+        "fluid.blocks.7.min=[0,0]",
+    ] {
+        let o = sphfsi(&["check", "cases/dam_break.toml", "--set", set]);
+        assert_eq!(o.status.code(), Some(2), "{set}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).starts_with("error: "),
+            "{set}"
+        );
+    }
+}

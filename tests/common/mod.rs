@@ -1,0 +1,57 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use sphfsi::{Case, LoadedCase, Simulation};
+use std::path::{Path, PathBuf};
+
+/// Path of a file in the crate.
+pub fn crate_path(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+/// Loads `cases/<name>.toml` with overrides.
+pub fn load(name: &str, overrides: &[&str]) -> LoadedCase {
+    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    Case::load(&crate_path(&format!("cases/{name}.toml")), &o).expect("case loads")
+}
+
+/// A settled simulation of `cases/<name>.toml`.
+pub fn settled(name: &str, overrides: &[&str]) -> Simulation {
+    let mut sim = Simulation::new(&load(name, overrides)).expect("case builds");
+    sim.settle().expect("settling does not diverge");
+    sim
+}
+
+/// Reads a reference CSV (lines starting with '#' are its source; one header line).
+pub fn reference(rel: &str) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(crate_path(rel)).expect("reference file");
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.trim().parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect()
+}
+
+/// Least-squares slope of y over x.
+pub fn slope(pts: &[(f64, f64)]) -> f64 {
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+/// Linear interpolation in a table sorted by x.
+pub fn interp(pts: &[(f64, f64)], x: f64) -> f64 {
+    let k = pts
+        .windows(2)
+        .position(|w| w[0].0 <= x && x <= w[1].0)
+        .expect("x inside the table");
+    let (a, b) = (pts[k], pts[k + 1]);
+    a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
+}

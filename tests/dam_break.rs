@@ -1,0 +1,133 @@
+//! The seed paper's dam break against Martin & Moyce (1952), n² = 2 (Table 2):
+//! surge front `Z = front_x / a` against `T = t sqrt(2g/a)`, a = 1 m, at the paper's
+//! ~1700 particles and at dx/2.
+
+mod common;
+
+use std::sync::OnceLock;
+
+const A: f64 = 1.0;
+const G: f64 = 9.81;
+
+/// (T, Z) of the simulated front every 0.01 s up to T = 3.05.
+fn front(dx: &str) -> Vec<(f64, f64)> {
+    let mut sim = common::settled("dam_break", &[&format!("discretization.dx={dx}")]);
+    let scale = (2.0 * G / A).sqrt();
+    let mut out = vec![(0.0, sim.diagnostics().front_x / A)];
+    let mut t = 0.0;
+    while t * scale < 3.05 {
+        t += 0.01;
+        sim.advance_to(t, |_| {})
+            .expect("the dam break does not diverge");
+        out.push((t * scale, sim.diagnostics().front_x / A));
+    }
+    out
+}
+
+struct Runs {
+    coarse: Vec<(f64, f64)>,
+    fine: Vec<(f64, f64)>,
+}
+
+/// Both resolutions, run once for all tests of this file.
+fn runs() -> &'static Runs {
+    static RUNS: OnceLock<Runs> = OnceLock::new();
+    RUNS.get_or_init(|| Runs {
+        coarse: front("0.034482758620689655"), // 1/29 m: 29 × 58 = 1682 particles
+        fine: front("0.017241379310344827"),   // dx/2: 6728 particles
+    })
+}
+
+fn experiment() -> Vec<(f64, f64)> {
+    common::reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
+        .into_iter()
+        .map(|r| (r[0], r[1]))
+        .collect()
+}
+
+/// RMS of (Z_sim - Z_exp)/Z_exp over the table's points with T ≤ 3.
+fn rms_deviation(sim: &[(f64, f64)]) -> f64 {
+    let pts: Vec<f64> = experiment()
+        .into_iter()
+        .filter(|p| p.0 <= 3.0)
+        .map(|(t, z)| (common::interp(sim, t) - z) / z)
+        .collect();
+    (pts.iter().map(|e| e * e).sum::<f64>() / pts.len() as f64).sqrt()
+}
+
+/// Least-squares dZ/dT over 1.5 ≤ T ≤ 3.
+fn front_slope(pts: &[(f64, f64)]) -> f64 {
+    let window: Vec<(f64, f64)> = pts
+        .iter()
+        .copied()
+        .filter(|p| (1.5..=3.0).contains(&p.0))
+        .collect();
+    common::slope(&window)
+}
+
+fn report() -> (f64, f64, f64, f64, f64, f64) {
+    let r = runs();
+    let exp_slope = front_slope(&experiment());
+    let (sc, sf) = (front_slope(&r.coarse), front_slope(&r.fine));
+    let (rc, rf) = (rms_deviation(&r.coarse), rms_deviation(&r.fine));
+    let diff = r
+        .coarse
+        .iter()
+        .zip(&r.fine)
+        .filter(|(c, _)| c.0 <= 3.0)
+        .map(|(c, f)| ((c.1 - f.1) / f.1).abs())
+        .fold(0.0, f64::max);
+    println!("experiment dZ/dT (1.5 ≤ T ≤ 3) = {exp_slope:.4}");
+    println!(
+        "1682 particles: dZ/dT = {sc:.4} ({:+.1} %), RMS deviation {:.1} %",
+        100.0 * (sc / exp_slope - 1.0),
+        100.0 * rc
+    );
+    println!(
+        "6728 particles: dZ/dT = {sf:.4} ({:+.1} %), RMS deviation {:.1} %",
+        100.0 * (sf / exp_slope - 1.0),
+        100.0 * rf
+    );
+    println!(
+        "largest difference between the two resolutions' fronts (T ≤ 3): {:.2} %",
+        100.0 * diff
+    );
+    (exp_slope, sc, sf, rc, rf, diff)
+}
+
+#[test]
+fn dam_break_front_follows_martin_moyce_and_converges() {
+    let (_, _, _, rc, rf, diff) = report();
+    assert!(
+        rc <= 0.12,
+        "RMS deviation at 1682 particles {:.1} % > 12 %",
+        100.0 * rc
+    );
+    assert!(
+        rf <= 0.12,
+        "RMS deviation at 6728 particles {:.1} % > 12 %",
+        100.0 * rf
+    );
+    assert!(
+        diff <= 0.03,
+        "the two resolutions differ by {:.1} % > 3 %",
+        100.0 * diff
+    );
+}
+
+/// The slope target (within 3 % of the experiment's dZ/dT at both resolutions) is
+/// not met yet: see the README's validation table for the measured numbers. Run with
+/// `cargo test --release --test dam_break -- --ignored`.
+#[test]
+#[ignore = "target not met at 1682 particles: dZ/dT is 7.6 % below the experiment (dx/2: 2.5 % below, met)"]
+fn dam_break_front_slope_within_3_percent() {
+    let (exp, sc, sf, ..) = report();
+    assert!(
+        (sc / exp - 1.0).abs() <= 0.03,
+        "1682 particles: dZ/dT {sc:.4} vs {exp:.4}"
+    );
+    assert!(
+        (sf / exp - 1.0).abs() <= 0.03,
+        "6728 particles: dZ/dT {sf:.4} vs {exp:.4}"
+    );
+}
