@@ -86,17 +86,16 @@ fn cmd_run(
     quiet: bool,
     threads: Option<usize>,
 ) -> ExitCode {
-    if let Some(n) = threads {
-        if n == 0
+    if let Some(n) = threads
+        && (n == 0
             || rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build_global()
-                .is_err()
+                .is_err())
         {
             eprintln!("error: --threads must be a positive number");
             return ExitCode::from(2);
         }
-    }
     let loaded = match Case::load(path, set) {
         Ok(l) => l,
         Err(e) => return bad_input(&e),

@@ -131,11 +131,10 @@ impl Simulation {
             boundary: &self.boundary_index,
         };
         let s = &self.scheme;
-        if let Some(every) = s.kgc_every {
-            if self.step.is_multiple_of(every) {
+        if let Some(every) = s.kgc_every
+            && self.step.is_multiple_of(every) {
                 scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
             }
-        }
         if s.density == DensityForm::Summation {
             scheme::summation_density(k, nb, &mut self.fluid);
         }

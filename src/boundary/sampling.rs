@@ -62,13 +62,11 @@ pub fn sample_polyline(points: &[Vec2], closed: bool, side: Side, spacing: f64) 
                     pos: a + d * (k as f64 / n as f64),
                     normal,
                 };
-                if k == 0 {
-                    if let Some(prev) = last {
-                        if (prev.pos - p.pos).norm() < 1e-12 && prev.normal.dot(&p.normal) > 0.999 {
+                if k == 0
+                    && let Some(prev) = last
+                        && (prev.pos - p.pos).norm() < 1e-12 && prev.normal.dot(&p.normal) > 0.999 {
                             continue;
                         }
-                    }
-                }
                 out.push(p);
             }
             last = out.last().copied();

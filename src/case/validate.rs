@@ -236,8 +236,8 @@ impl Case {
         if let Some(x) = &s.xsph {
             in_range(text, o, "scheme.xsph.epsilon", x.epsilon, 0.0, 1.0)?;
         }
-        if let Some(r) = &s.density_reinit {
-            if r.every == 0 {
+        if let Some(r) = &s.density_reinit
+            && r.every == 0 {
                 return Err(invalid(
                     text,
                     o,
@@ -245,9 +245,8 @@ impl Case {
                     "must be at least 1",
                 ));
             }
-        }
-        if let Some(k) = &s.kernel_gradient_correction {
-            if k.every == 0 {
+        if let Some(k) = &s.kernel_gradient_correction
+            && k.every == 0 {
                 return Err(invalid(
                     text,
                     o,
@@ -255,7 +254,6 @@ impl Case {
                     "must be at least 1",
                 ));
             }
-        }
         if let Some(dd) = &s.density_diffusion {
             in_range(
                 text,
@@ -266,8 +264,8 @@ impl Case {
                 1.0,
             )?;
         }
-        if let Some(dom) = &self.domain {
-            if !(dom.max[0] > dom.min[0] && dom.max[1] > dom.min[1]) {
+        if let Some(dom) = &self.domain
+            && !(dom.max[0] > dom.min[0] && dom.max[1] > dom.min[1]) {
                 return Err(invalid(
                     text,
                     o,
@@ -275,7 +273,6 @@ impl Case {
                     "must exceed domain.min in x and y",
                 ));
             }
-        }
         // Refuse a spacing the machine cannot hold before allocating anything.
         let n = self.lattice_count();
         let need = n.saturating_mul(Fluid::BYTES_PER_PARTICLE as u64);
