@@ -10,7 +10,10 @@ use std::time::Instant;
 fn main() {
     let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/dam_break.toml");
     println!("threads: {}", rayon::current_num_threads());
-    println!("{:>10} {:>8} {:>10} {:>16} {:>14}", "particles", "steps", "wall (s)", "particle-steps/s", "ns/particle-step");
+    println!(
+        "{:>10} {:>8} {:>10} {:>16} {:>14}",
+        "particles", "steps", "wall (s)", "particle-steps/s", "ns/particle-step"
+    );
     // dx = 1/29, 1/100 and 1/224 m: 1682, 20000 and 100352 particles in the 1 m × 2 m column.
     for (dx, steps) in [(1.0 / 29.0, 2000u64), (1.0 / 100.0, 300), (1.0 / 224.0, 80)] {
         let loaded = Case::load(&case, &[format!("discretization.dx={dx}")]).expect("case loads");
@@ -26,6 +29,13 @@ fn main() {
         let wall = t0.elapsed().as_secs_f64();
         let n = sim.fluid.len() as f64;
         let rate = n * steps as f64 / wall;
-        println!("{:>10} {:>8} {:>10.3} {:>16.3e} {:>14.1}", sim.fluid.len(), steps, wall, rate, 1e9 / rate);
+        println!(
+            "{:>10} {:>8} {:>10.3} {:>16.3e} {:>14.1}",
+            sim.fluid.len(),
+            steps,
+            wall,
+            rate,
+            1e9 / rate
+        );
     }
 }

@@ -92,10 +92,10 @@ fn cmd_run(
                 .num_threads(n)
                 .build_global()
                 .is_err())
-        {
-            eprintln!("error: --threads must be a positive number");
-            return ExitCode::from(2);
-        }
+    {
+        eprintln!("error: --threads must be a positive number");
+        return ExitCode::from(2);
+    }
     let loaded = match Case::load(path, set) {
         Ok(l) => l,
         Err(e) => return bad_input(&e),

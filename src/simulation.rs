@@ -132,9 +132,10 @@ impl Simulation {
         };
         let s = &self.scheme;
         if let Some(every) = s.kgc_every
-            && self.step.is_multiple_of(every) {
-                scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
-            }
+            && self.step.is_multiple_of(every)
+        {
+            scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
+        }
         if s.density == DensityForm::Summation {
             scheme::summation_density(k, nb, &mut self.fluid);
         }

@@ -64,9 +64,11 @@ pub fn sample_polyline(points: &[Vec2], closed: bool, side: Side, spacing: f64) 
                 };
                 if k == 0
                     && let Some(prev) = last
-                        && (prev.pos - p.pos).norm() < 1e-12 && prev.normal.dot(&p.normal) > 0.999 {
-                            continue;
-                        }
+                    && (prev.pos - p.pos).norm() < 1e-12
+                    && prev.normal.dot(&p.normal) > 0.999
+                {
+                    continue;
+                }
                 out.push(p);
             }
             last = out.last().copied();

@@ -237,23 +237,25 @@ impl Case {
             in_range(text, o, "scheme.xsph.epsilon", x.epsilon, 0.0, 1.0)?;
         }
         if let Some(r) = &s.density_reinit
-            && r.every == 0 {
-                return Err(invalid(
-                    text,
-                    o,
-                    "scheme.density_reinit.every",
-                    "must be at least 1",
-                ));
-            }
+            && r.every == 0
+        {
+            return Err(invalid(
+                text,
+                o,
+                "scheme.density_reinit.every",
+                "must be at least 1",
+            ));
+        }
         if let Some(k) = &s.kernel_gradient_correction
-            && k.every == 0 {
-                return Err(invalid(
-                    text,
-                    o,
-                    "scheme.kernel_gradient_correction.every",
-                    "must be at least 1",
-                ));
-            }
+            && k.every == 0
+        {
+            return Err(invalid(
+                text,
+                o,
+                "scheme.kernel_gradient_correction.every",
+                "must be at least 1",
+            ));
+        }
         if let Some(dd) = &s.density_diffusion {
             in_range(
                 text,
@@ -265,14 +267,15 @@ impl Case {
             )?;
         }
         if let Some(dom) = &self.domain
-            && !(dom.max[0] > dom.min[0] && dom.max[1] > dom.min[1]) {
-                return Err(invalid(
-                    text,
-                    o,
-                    "domain.max",
-                    "must exceed domain.min in x and y",
-                ));
-            }
+            && !(dom.max[0] > dom.min[0] && dom.max[1] > dom.min[1])
+        {
+            return Err(invalid(
+                text,
+                o,
+                "domain.max",
+                "must exceed domain.min in x and y",
+            ));
+        }
         // Refuse a spacing the machine cannot hold before allocating anything.
         let n = self.lattice_count();
         let need = n.saturating_mul(Fluid::BYTES_PER_PARTICLE as u64);

@@ -42,11 +42,13 @@ impl MlsSums {
         let s = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0 / h, 1.0 / h));
         let a = s * self.a * s;
         let a0 = a[(0, 0)];
-        if a0 > 0.0 && a.determinant() > 1e-6 * a0 * a0 * a0
-            && let Some(inv) = a.try_inverse() {
-                let beta = s * inv.column(0);
-                return beta.dot(&self.b);
-            }
+        if a0 > 0.0
+            && a.determinant() > 1e-6 * a0 * a0 * a0
+            && let Some(inv) = a.try_inverse()
+        {
+            let beta = s * inv.column(0);
+            return beta.dot(&self.b);
+        }
         self.shepard.density()
     }
 }
