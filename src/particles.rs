@@ -124,6 +124,18 @@ pub struct Owner {
     pub settling_only: bool,
 }
 
+impl Boundary {
+    /// Appends one particle.
+    pub fn push(&mut self, owner: u32, pos: Vec2, normal: Vec2, local: Vec2, local_normal: Vec2) {
+        self.pos.push(pos);
+        self.normal.push(normal);
+        self.vel.push(Vec2::zeros());
+        self.owner.push(owner);
+        self.local.push(local);
+        self.local_normal.push(local_normal);
+    }
+}
+
 /// Repulsive boundary particles (Monaghan & Kos 1999) of walls and bodies, spaced `Δp = dx/2`.
 ///
 /// A boundary particle knows its owner, its outward (fluid-side) unit normal and its velocity,
@@ -138,6 +150,10 @@ pub struct Boundary {
     pub vel: Vec<Vec2>,
     /// Index into [`Boundary::owners`].
     pub owner: Vec<u32>,
+    /// Position in the owner's frame (a body's frame; the world for walls).
+    pub local: Vec<Vec2>,
+    /// Normal in the owner's frame.
+    pub local_normal: Vec<Vec2>,
     /// Walls and bodies, in case-file order.
     pub owners: Vec<Owner>,
     /// Spacing `Δp` between boundary particles (m).
@@ -170,6 +186,8 @@ impl Boundary {
         permute_field(&mut self.pos, perm, &mut v);
         permute_field(&mut self.normal, perm, &mut v);
         permute_field(&mut self.vel, perm, &mut v);
+        permute_field(&mut self.local, perm, &mut v);
+        permute_field(&mut self.local_normal, perm, &mut v);
         let mut o = Vec::new();
         permute_field(&mut self.owner, perm, &mut o);
     }

@@ -7,13 +7,16 @@ use crate::error::{CaseError, RunError};
 use crate::output::csv::CsvWriter;
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
-use crate::output::vtk::{PvdSeries, write_boundary, write_fluid};
+use crate::output::vtk::{PvdSeries, write_bodies, write_boundary, write_fluid};
 use crate::output::{create_dir, write_atomic};
 use crate::simulation::Simulation;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
+
+/// Columns of `bodies.csv`.
+pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque";
 
 /// How to run.
 #[derive(Debug, Clone, Default)]
@@ -40,6 +43,8 @@ pub enum Error {
 struct Writer {
     dir: PathBuf,
     fluid_pvd: PvdSeries,
+    bodies_pvd: Option<PvdSeries>,
+    bodies_csv: Option<CsvWriter>,
     timeseries: CsvWriter,
     vtk: bool,
     frames: usize,
@@ -63,9 +68,25 @@ impl Writer {
             PvdSeries::new(dir.join("boundary.pvd"))
                 .push(0.0, "boundary/boundary_000000.vtu".into())?;
         }
+        let has_bodies = !sim.case.bodies.is_empty();
+        for f in ["bodies"] {
+            let d = dir.join(f);
+            if d.exists() {
+                std::fs::remove_dir_all(&d).map_err(|e| RunError::output(&d, e))?;
+            }
+        }
+        if has_bodies && vtk {
+            create_dir(&dir.join("bodies"))?;
+        }
         Ok(Self {
             dir: dir.to_path_buf(),
             fluid_pvd: PvdSeries::new(dir.join("fluid.pvd")),
+            bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
+            bodies_csv: if has_bodies {
+                Some(CsvWriter::create(&dir.join("bodies.csv"), BODIES_HEADER)?)
+            } else {
+                None
+            },
             timeseries: CsvWriter::create(&dir.join("timeseries.csv"), Diagnostics::HEADER)?,
             vtk,
             frames: 0,
@@ -79,6 +100,29 @@ impl Writer {
             let name = format!("fluid/fluid_{:06}.vtu", self.frames);
             write_fluid(&self.dir.join(&name), &sim.fluid)?;
             self.fluid_pvd.push(sim.time, name)?;
+        }
+        if let Some(csv) = &mut self.bodies_csv {
+            for b in sim.bodies() {
+                csv.row(&format!(
+                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+                    sim.time,
+                    b.name,
+                    b.position.x,
+                    b.position.y,
+                    b.angle,
+                    b.velocity.x,
+                    b.velocity.y,
+                    b.angular_velocity,
+                    b.fluid_force.x,
+                    b.fluid_force.y,
+                    b.fluid_torque
+                ))?;
+            }
+        }
+        if let Some(pvd) = &mut self.bodies_pvd {
+            let name = format!("bodies/bodies_{:06}.vtu", self.frames);
+            write_bodies(&self.dir.join(&name), sim)?;
+            pvd.push(sim.time, name)?;
         }
         self.frames += 1;
         Ok(())

@@ -373,3 +373,30 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid, sigma: &mut Vec<[f64; 3]>) 
             *sg = stress_over_rho2(*p, tau[i], rho[i]);
         });
 }
+
+/// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
+/// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
+pub fn boundary_reactions(
+    support: f64,
+    wall: &MonaghanKos1999,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &Boundary,
+    out: &mut Vec<Vec2>,
+) {
+    let s2 = support * support;
+    out.resize(boundary.len(), Vec2::zeros());
+    out.par_iter_mut().enumerate().for_each(|(k, r)| {
+        let (xk, nk) = (boundary.pos[k], boundary.normal[k]);
+        let mut sum = Vec2::zeros();
+        for range in nb.grid.neighbour_ranges(nb.fluid, xk) {
+            for i in range {
+                let x_ik = fluid.pos[i] - xk;
+                if x_ik.norm_squared() < s2 {
+                    sum -= fluid.mass[i] * wall.acceleration(x_ik, nk);
+                }
+            }
+        }
+        *r = sum;
+    });
+}

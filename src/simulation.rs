@@ -1,8 +1,10 @@
 //! A running simulation: the state, the neighbour search, and one time step.
 
 use crate::case::InitialState;
+use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, LoadedCase, ViscosityModel};
-use crate::coupling::{Coupling, NoBodies};
+use crate::coupling::rapier::RapierCoupling;
+use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{Diagnostics, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
@@ -34,7 +36,15 @@ pub struct Simulation {
     pub domain: (Vec2, Vec2),
     /// x of the leftmost wall (m).
     pub left_wall_x: f64,
+    /// The fluid's force on each boundary particle (N/m), when computed (bodies present, or
+    /// `compute_reactions` set).
+    pub reactions: Vec<Vec2>,
+    /// Compute `reactions` every step even without bodies.
+    pub compute_reactions: bool,
+    /// Bodies held in place (during settling).
+    bodies_frozen: bool,
     coupling: Box<dyn Coupling>,
+    walls: Vec<WallGeometry>,
     grid: CellGrid,
     fluid_index: CellIndex,
     boundary_index: CellIndex,
@@ -67,13 +77,19 @@ impl Simulation {
         let InitialState {
             fluid,
             boundary,
-            walls: _,
+            walls,
+            bodies,
             removed,
             domain_min,
             domain_max,
             left_wall_x,
         } = case.build(&loaded.source, &loaded.origin, &scheme.eos)?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h);
+        let coupling: Box<dyn Coupling> = if bodies.is_empty() {
+            Box::new(NoBodies)
+        } else {
+            Box::new(RapierCoupling::new(&case, &walls, &bodies, &boundary))
+        };
         let mut sim = Simulation {
             case,
             scheme,
@@ -85,7 +101,11 @@ impl Simulation {
             dt: 0.0,
             domain: (domain_min, domain_max),
             left_wall_x,
-            coupling: Box::new(NoBodies),
+            reactions: Vec::new(),
+            compute_reactions: false,
+            bodies_frozen: false,
+            coupling,
+            walls,
             grid,
             fluid_index: CellIndex::default(),
             boundary_index: CellIndex::default(),
@@ -158,6 +178,18 @@ impl Simulation {
             }
             _ => scheme::force_pass::<K, { visc::NONE }>(k, s, nb, f, sg, b),
         }
+        if self.compute_reactions || self.coupling.needs_reactions() {
+            scheme::boundary_reactions(
+                k.support(),
+                &s.wall,
+                nb,
+                &self.fluid,
+                &self.boundary,
+                &mut self.reactions,
+            );
+            self.coupling
+                .transmit_forces(&self.reactions, &self.boundary);
+        }
     }
 
     fn reinitialise_density(&mut self) {
@@ -209,12 +241,13 @@ impl Simulation {
         let dt = self.dt.min(max_dt);
         let kick_density = self.scheme.density == DensityForm::Continuity;
         kick_drift_predict(&mut self.fluid, dt, kick_density);
+        if !self.bodies_frozen {
+            self.coupling.step(dt);
+        }
         self.time += dt;
         self.step += 1;
         self.evaluate();
         final_kick(&mut self.fluid, dt, kick_density);
-        self.coupling
-            .transmit_forces(&self.fluid, &self.boundary, dt);
         self.reinitialise_density();
         check_state(
             &self.fluid,
@@ -245,6 +278,7 @@ impl Simulation {
             return Ok(());
         };
         let tau = spec.damping_time.unwrap_or(spec.duration / 20.0);
+        self.bodies_frozen = true;
         while self.time < spec.duration {
             let dt = self.dt.min(spec.duration - self.time);
             self.advance(dt)?;
@@ -262,6 +296,8 @@ impl Simulation {
         }
         self.time = 0.0;
         self.step = 0;
+        self.bodies_frozen = false;
+        self.coupling.set_time(0.0);
         self.evaluate();
         self.dt = self.next_dt();
         Ok(())
@@ -283,6 +319,51 @@ impl Simulation {
     /// Pressure from the current (full-step) density, for output.
     pub fn refresh_pressure(&mut self) {
         scheme::update_pressure(&self.scheme.eos, &mut self.fluid, &mut self.sigma);
+    }
+
+    /// The bodies' states (empty without bodies).
+    pub fn bodies(&self) -> Vec<BodyState> {
+        self.coupling.bodies()
+    }
+
+    /// The walls' geometry.
+    pub fn walls(&self) -> &[WallGeometry] {
+        &self.walls
+    }
+
+    /// Fluid particles inside a body or a solid wall, and the first of them.
+    pub fn fluid_inside_solids(&self) -> (usize, Option<Vec2>) {
+        use crate::math::to_parry;
+        use parry2d_f64::math::Pose;
+        let shapes: Vec<(parry2d_f64::shape::SharedShape, Pose)> = self
+            .bodies()
+            .iter()
+            .map(|b| {
+                let shape = self.case.bodies[&b.name]
+                    .shape
+                    .parry()
+                    .expect("validated shape");
+                (shape, Pose::new(to_parry(b.position), b.angle))
+            })
+            .chain(
+                self.walls
+                    .iter()
+                    .filter(|w| w.solid)
+                    .map(|w| (w.shape.clone(), w.pose)),
+            )
+            .collect();
+        let inside: Vec<Vec2> = self
+            .fluid
+            .pos
+            .iter()
+            .copied()
+            .filter(|&p| {
+                shapes
+                    .iter()
+                    .any(|(s, pose)| s.contains_point(pose, to_parry(p)))
+            })
+            .collect();
+        (inside.len(), inside.first().copied())
     }
 
     /// The diagnostics of the current state.

@@ -6,7 +6,7 @@ use super::{BoxSide, Case, InitialDensity, WallSpec};
 use crate::boundary::sampling::{Side, box_corners, sample_polyline};
 use crate::equations::eos::Eos;
 use crate::error::CaseError;
-use crate::math::{Vec2, to_parry};
+use crate::math::{Vec2, from_parry, to_parry};
 use crate::particles::{Boundary, Fluid, Owner, OwnerKind};
 use parry2d_f64::math::Pose;
 use parry2d_f64::shape::{Cuboid, Polyline, SharedShape};
@@ -41,6 +41,43 @@ impl std::fmt::Debug for WallGeometry {
     }
 }
 
+/// A rigid body's shape and initial pose.
+#[derive(Clone)]
+pub struct BodyGeometry {
+    /// The body's name in the case.
+    pub name: String,
+    /// The parry shape in the body frame.
+    pub shape: SharedShape,
+    /// The initial pose.
+    pub pose: Pose,
+}
+
+impl std::fmt::Debug for BodyGeometry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BodyGeometry")
+            .field("name", &self.name)
+            .finish()
+    }
+}
+
+/// Builds the shape and pose of each body (shapes were checked by validation).
+pub fn body_geometry(case: &Case) -> Vec<BodyGeometry> {
+    case.bodies
+        .iter()
+        .map(|(name, b)| BodyGeometry {
+            name: name.clone(),
+            shape: b.shape.parry().expect("validated shape"),
+            pose: Pose::new(to_parry(v(b.position)), b.angle),
+        })
+        .collect()
+}
+
+fn inside_body(b: &BodyGeometry, p: Vec2, spacing: f64) -> bool {
+    let q = to_parry(p);
+    b.shape.contains_point(&b.pose, q)
+        || b.shape.distance_to_point(&b.pose, q, false) < 0.999 * spacing
+}
+
 /// Everything a simulation starts from.
 #[derive(Debug)]
 pub struct InitialState {
@@ -50,6 +87,8 @@ pub struct InitialState {
     pub boundary: Boundary,
     /// The walls' geometry.
     pub walls: Vec<WallGeometry>,
+    /// The bodies' geometry at the start.
+    pub bodies: Vec<BodyGeometry>,
     /// Fluid particles removed because they started inside or too close to a wall.
     pub removed: usize,
     /// Lower-left corner of the domain (m).
@@ -146,10 +185,35 @@ impl Case {
                 settling_only: w.settling_only,
             });
             for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
-                boundary.pos.push(s.pos);
-                boundary.normal.push(s.normal);
-                boundary.vel.push(Vec2::zeros());
-                boundary.owner.push(k as u32);
+                boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal);
+            }
+        }
+        let bodies = body_geometry(self);
+        for b in &bodies {
+            // A body that starts inside a wall would be pushed out violently by contact.
+            for w in &walls {
+                if parry2d_f64::query::intersection_test(&b.pose, &*b.shape, &w.pose, &*w.shape)
+                    .map(|i| i.intersecting)
+                    .unwrap_or(false)
+                {
+                    return Err(invalid(
+                        text,
+                        origin,
+                        &format!("bodies.{}.position", b.name),
+                        format!("the body overlaps the wall `{}`", w.name),
+                    ));
+                }
+            }
+            let k = boundary.owners.len() as u32;
+            boundary.owners.push(Owner {
+                name: b.name.clone(),
+                kind: OwnerKind::Body,
+                settling_only: false,
+            });
+            for s in self.bodies[&b.name].shape.samples(spacing) {
+                let pos = from_parry(b.pose.transform_point(to_parry(s.pos)));
+                let normal = from_parry(b.pose.rotation.transform_vector(to_parry(s.normal)));
+                boundary.push(k, pos, normal, s.pos, s.normal);
             }
         }
 
@@ -184,7 +248,9 @@ impl Case {
             for iy in 0..ny {
                 for ix in 0..nx {
                     let p = lo + Vec2::new((ix as f64 + 0.5) * dx, (iy as f64 + 0.5) * dx);
-                    if walls.iter().any(|w| too_close(w, p, spacing)) {
+                    if walls.iter().any(|w| too_close(w, p, spacing))
+                        || bodies.iter().any(|b| inside_body(b, p, spacing))
+                    {
                         removed += 1;
                         continue;
                     }
@@ -223,6 +289,7 @@ impl Case {
             fluid,
             boundary,
             walls,
+            bodies,
             removed,
             domain_min,
             domain_max,

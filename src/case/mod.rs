@@ -3,12 +3,14 @@
 //!
 //! Units are SI throughout; every key is documented in the README's case-file reference.
 
+mod bodies;
 mod build;
 mod locate;
 mod overrides;
 mod validate;
 
-pub use build::InitialState;
+pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
+pub use build::{BodyGeometry, InitialState, WallGeometry};
 pub use overrides::apply_overrides;
 
 use crate::boundary::sampling::Side;
@@ -38,6 +40,12 @@ pub struct Case {
     /// Fixed walls by name.
     #[serde(default)]
     pub walls: BTreeMap<String, WallSpec>,
+    /// Rigid bodies by name, moved by rapier.
+    #[serde(default)]
+    pub bodies: BTreeMap<String, BodySpec>,
+    /// Joints between bodies (or a body and the world) by name.
+    #[serde(default)]
+    pub joints: BTreeMap<String, JointSpec>,
     /// Spacing, smoothing length, kernel.
     pub discretization: Discretization,
     /// End time, output interval, time-step control.

@@ -207,6 +207,7 @@ impl Case {
                 }
             }
         }
+        super::bodies::validate(&self.bodies, &self.joints, text, o)?;
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;

@@ -1,19 +1,53 @@
 //! Coupling of the fluid with rigid bodies, behind a small interface so that fluid-only
 //! cases never touch rapier.
 //!
-//! Each step the coupling first moves its bodies' boundary particles to the bodies' poses
-//! and velocities (`update_boundaries`), and after the force pass receives the fluid's
-//! forces on them (`transmit_forces`). [`NoBodies`] is the fluid-only version.
+//! Each step the time loop asks the coupling to advance its bodies (`step`), to place the
+//! bodies' boundary particles at their new poses and velocities (`update_boundaries`), and,
+//! after the force pass, hands it the fluid's reaction on every boundary particle
+//! (`transmit_forces`). [`NoBodies`] is the fluid-only version; [`rapier::RapierCoupling`]
+//! the rapier one.
 
-use crate::particles::{Boundary, Fluid};
+pub mod rapier;
+
+use crate::math::Vec2;
+use crate::particles::Boundary;
+
+/// The state of one body, for output.
+#[derive(Debug, Clone)]
+pub struct BodyState {
+    /// Name in the case.
+    pub name: String,
+    /// Position of the body frame (m).
+    pub position: Vec2,
+    /// Angle (rad).
+    pub angle: f64,
+    /// Velocity (m/s).
+    pub velocity: Vec2,
+    /// Angular velocity (rad/s).
+    pub angular_velocity: f64,
+    /// Force of the fluid alone (N/m).
+    pub fluid_force: Vec2,
+    /// Torque of the fluid about the centre of mass (N·m/m).
+    pub fluid_torque: f64,
+    /// Index of the body's boundary particles' owner.
+    pub owner: u32,
+}
 
 /// What the time loop asks of the rigid bodies.
 pub trait Coupling: Send {
     /// Moves body boundary particles to the bodies' current poses and velocities.
     /// Returns true when any boundary particle moved (the boundary grid is then rebuilt).
     fn update_boundaries(&mut self, boundary: &mut Boundary) -> bool;
-    /// Hands the fluid's forces on the bodies to the rigid solver and advances it by `dt`.
-    fn transmit_forces(&mut self, fluid: &Fluid, boundary: &Boundary, dt: f64);
+    /// Whether the fluid's reaction on boundary particles is needed.
+    fn needs_reactions(&self) -> bool;
+    /// Receives the fluid's force on every boundary particle (zero for wall particles).
+    fn transmit_forces(&mut self, reactions: &[Vec2], boundary: &Boundary);
+    /// Advances the bodies by `dt` with the last fluid forces.
+    fn step(&mut self, dt: f64);
+    /// The bodies' states.
+    fn bodies(&self) -> Vec<BodyState>;
+    /// Resets the coupling's clock (after settling).
+    fn set_time(&mut self, t: f64);
 }
 
 /// No rigid bodies: fixed walls only.
@@ -24,5 +58,13 @@ impl Coupling for NoBodies {
     fn update_boundaries(&mut self, _boundary: &mut Boundary) -> bool {
         false
     }
-    fn transmit_forces(&mut self, _fluid: &Fluid, _boundary: &Boundary, _dt: f64) {}
+    fn needs_reactions(&self) -> bool {
+        false
+    }
+    fn transmit_forces(&mut self, _reactions: &[Vec2], _boundary: &Boundary) {}
+    fn step(&mut self, _dt: f64) {}
+    fn bodies(&self) -> Vec<BodyState> {
+        Vec::new()
+    }
+    fn set_time(&mut self, _t: f64) {}
 }

@@ -47,6 +47,22 @@ fn write_points(
     n: usize,
     point_data: Vec<Attribute>,
 ) -> Result<(), RunError> {
+    let cells = Cells {
+        cell_verts: VertexNumbers::XML {
+            connectivity: (0..n as u64).collect(),
+            offsets: (1..=n as u64).collect(),
+        },
+        types: vec![CellType::Vertex; n],
+    };
+    write_grid(path, points, cells, point_data)
+}
+
+fn write_grid(
+    path: &Path,
+    points: Vec<f64>,
+    cells: Cells,
+    point_data: Vec<Attribute>,
+) -> Result<(), RunError> {
     let vtk = Vtk {
         version: Version { major: 1, minor: 0 },
         title: String::new(),
@@ -54,13 +70,7 @@ fn write_points(
         file_path: None,
         data: DataSet::inline(UnstructuredGridPiece {
             points: IOBuffer::F64(points),
-            cells: Cells {
-                cell_verts: VertexNumbers::XML {
-                    connectivity: (0..n as u64).collect(),
-                    offsets: (1..=n as u64).collect(),
-                },
-                types: vec![CellType::Vertex; n],
-            },
+            cells,
             data: Attributes {
                 point: point_data,
                 cell: vec![],
@@ -101,6 +111,45 @@ pub fn write_boundary(path: &Path, b: &Boundary) -> Result<(), RunError> {
         ids("owner", b.owner.iter().map(|&o| o as i32).collect()),
     ];
     write_points(path, xyz(&b.pos), n, data)
+}
+
+/// Writes each body's outline (a closed polyline cell) and its boundary particles (vertex
+/// cells), with the owner on every point.
+pub fn write_bodies(path: &Path, sim: &crate::Simulation) -> Result<(), RunError> {
+    let b = &sim.boundary;
+    let mut pts: Vec<crate::math::Vec2> = Vec::new();
+    let mut owner: Vec<i32> = Vec::new();
+    let mut connectivity: Vec<u64> = Vec::new();
+    let mut offsets: Vec<u64> = Vec::new();
+    let mut types = Vec::new();
+    for body in sim.bodies() {
+        let outline = sim.case.bodies[&body.name].shape.outline(b.spacing);
+        let (s, c) = body.angle.sin_cos();
+        let start = pts.len() as u64;
+        for q in &outline {
+            pts.push(body.position + crate::math::Vec2::new(c * q.x - s * q.y, s * q.x + c * q.y));
+            owner.push(body.owner as i32);
+        }
+        connectivity.extend((0..outline.len() as u64).map(|i| start + i));
+        connectivity.push(start);
+        offsets.push(connectivity.len() as u64);
+        types.push(CellType::PolyLine);
+        for k in (0..b.len()).filter(|&k| b.owner[k] == body.owner) {
+            connectivity.push(pts.len() as u64);
+            offsets.push(connectivity.len() as u64);
+            types.push(CellType::Vertex);
+            pts.push(b.pos[k]);
+            owner.push(body.owner as i32);
+        }
+    }
+    let cells = Cells {
+        cell_verts: VertexNumbers::XML {
+            connectivity,
+            offsets,
+        },
+        types,
+    };
+    write_grid(path, xyz(&pts), cells, vec![ids("owner", owner)])
 }
 
 /// A `.pvd` collection being built frame by frame.

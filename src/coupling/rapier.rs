@@ -1,0 +1,321 @@
+//! Rigid bodies moved by rapier, with the fluid's forces.
+//!
+//! Coupling order within one fluid step `n → n+1` (explicit, staggered):
+//! 1. the fluid drifts to `x_{n+1}`;
+//! 2. rapier advances the bodies by the same `dt` under gravity, contacts, joints and the
+//!    fluid force `F_n` of the previous evaluation (held constant over the step);
+//! 3. the body boundary particles are placed at the new poses with the rigid velocity
+//!    `v + ω × r` (`update_boundaries`), and the fluid rates are evaluated;
+//! 4. each body boundary particle gathers its reaction `-Σ_i m_i B_ik n_k` from its fluid
+//!    neighbours; the reactions are summed per body in storage order (which depends on
+//!    positions only, so the sum is the same for any thread count), with torques about the
+//!    centre of mass (`transmit_forces`).
+//!
+//! The fluid force depends on positions only (the repulsive force), not on accelerations,
+//! so the explicit scheme has no added-mass instability for the body-to-fluid density
+//! ratios of floating and sinking bodies (≳ 0.3); its error is first order in `dt`, which is
+//! the acoustic step and thus far below the bodies' time scales.
+
+use super::{BodyState, Coupling};
+use crate::case::{BodyGeometry, WallGeometry};
+use crate::case::{BodyKind, Case, Dof, JointSpec};
+use crate::math::{Vec2, from_parry, to_parry};
+use crate::particles::{Boundary, OwnerKind};
+use rapier2d_f64::prelude::*;
+
+struct Body {
+    name: String,
+    handle: RigidBodyHandle,
+    owner: u32,
+    kind: BodyKind,
+    motion: Option<crate::case::MotionSpec>,
+    pose0: (Vec2, f64),
+    force: Vec2,
+    torque: f64,
+}
+
+/// The rapier world and the fluid-side bookkeeping of each body.
+pub struct RapierCoupling {
+    world: PhysicsWorld,
+    bodies: Vec<Body>,
+    /// Owner index → index into `bodies`.
+    body_of_owner: Vec<Option<usize>>,
+    /// Per owner: translation, rotation (cos, sin), linear and angular velocity, COM.
+    poses: Vec<(Vec2, (f64, f64), Vec2, f64, Vec2)>,
+    time: f64,
+}
+
+fn v2(v: Vec2) -> Vector {
+    to_parry(v)
+}
+
+impl RapierCoupling {
+    /// Builds the rapier world: the tank walls as fixed colliders, each body with its
+    /// collider, mass, locks and initial velocity, and the joints.
+    pub fn new(
+        case: &Case,
+        walls: &[WallGeometry],
+        geometry: &[BodyGeometry],
+        boundary: &Boundary,
+    ) -> Self {
+        let mut world = PhysicsWorld::default();
+        world.gravity = Vector::new(case.gravity[0], case.gravity[1]);
+        let ground = world.bodies.insert(RigidBodyBuilder::fixed().build());
+        for w in walls.iter().filter(|w| !w.settling_only) {
+            let c = ColliderBuilder::new(w.shape.clone())
+                .position(w.pose)
+                .friction(0.5)
+                .build();
+            world
+                .colliders
+                .insert_with_parent(c, ground, &mut world.bodies);
+        }
+        let mut bodies = Vec::new();
+        let mut body_of_owner = vec![None; boundary.owners.len()];
+        for g in geometry {
+            let spec = &case.bodies[&g.name];
+            let mut rb = match spec.kind {
+                BodyKind::Dynamic => RigidBodyBuilder::dynamic(),
+                BodyKind::Kinematic => RigidBodyBuilder::kinematic_position_based(),
+                BodyKind::Fixed => RigidBodyBuilder::fixed(),
+            }
+            .pose(g.pose)
+            .linvel(Vector::new(spec.velocity[0], spec.velocity[1]))
+            .angvel(spec.angular_velocity)
+            .can_sleep(false);
+            let mut locks = LockedAxes::empty();
+            for d in &spec.locked {
+                locks |= match d {
+                    Dof::X => LockedAxes::TRANSLATION_LOCKED_X,
+                    Dof::Y => LockedAxes::TRANSLATION_LOCKED_Y,
+                    Dof::Rotation => LockedAxes::ROTATION_LOCKED,
+                };
+            }
+            rb = rb.locked_axes(locks);
+            let handle = world.bodies.insert(rb.build());
+            let mut c = ColliderBuilder::new(g.shape.clone())
+                .friction(spec.friction)
+                .restitution(spec.restitution);
+            c = match (spec.density, spec.mass) {
+                (Some(d), _) => c.density(d),
+                (None, Some(m)) => c.mass(m),
+                (None, None) => c.density(1.0),
+            };
+            world
+                .colliders
+                .insert_with_parent(c.build(), handle, &mut world.bodies);
+            let owner = boundary
+                .owners
+                .iter()
+                .position(|o| o.kind == OwnerKind::Body && o.name == g.name)
+                .expect("every body has boundary particles") as u32;
+            body_of_owner[owner as usize] = Some(bodies.len());
+            bodies.push(Body {
+                name: g.name.clone(),
+                handle,
+                owner,
+                kind: spec.kind,
+                motion: spec.motion.clone(),
+                pose0: (from_parry(g.pose.translation), spec.angle),
+                force: Vec2::zeros(),
+                torque: 0.0,
+            });
+        }
+        let handle_of = |name: &Option<String>| {
+            name.as_ref()
+                .map(|n| {
+                    bodies
+                        .iter()
+                        .find(|b| &b.name == n)
+                        .expect("validated joint")
+                        .handle
+                })
+                .unwrap_or(ground)
+        };
+        for j in case.joints.values() {
+            let (body1, body2, anchor) = match j {
+                JointSpec::Revolute {
+                    body1,
+                    body2,
+                    anchor,
+                    ..
+                }
+                | JointSpec::Prismatic {
+                    body1,
+                    body2,
+                    anchor,
+                    ..
+                } => (
+                    Some(body1.clone()),
+                    body2.clone(),
+                    Vec2::new(anchor[0], anchor[1]),
+                ),
+            };
+            let (h1, h2) = (handle_of(&body1), handle_of(&body2));
+            let local = |h: RigidBodyHandle| {
+                world.bodies[h]
+                    .position()
+                    .inverse_transform_point(v2(anchor))
+            };
+            let (a1, a2) = (local(h1), local(h2));
+            let joint: GenericJoint = match j {
+                JointSpec::Revolute { limits, .. } => {
+                    let mut b = RevoluteJointBuilder::new()
+                        .local_anchor1(a1)
+                        .local_anchor2(a2);
+                    if let Some(l) = limits {
+                        b = b.limits(*l);
+                    }
+                    b.build().into()
+                }
+                JointSpec::Prismatic { axis, limits, .. } => {
+                    let axis_world = Vector::new(axis[0], axis[1]).normalize();
+                    let axis1 = world.bodies[h1]
+                        .position()
+                        .rotation
+                        .inverse_transform_vector(axis_world);
+                    let mut b = PrismaticJointBuilder::new(axis1)
+                        .local_anchor1(a1)
+                        .local_anchor2(a2);
+                    if let Some(l) = limits {
+                        b = b.limits(*l);
+                    }
+                    b.build().into()
+                }
+            };
+            world.impulse_joints.insert(h1, h2, joint, true);
+        }
+        let mut c = Self {
+            world,
+            bodies,
+            body_of_owner,
+            poses: vec![
+                (Vec2::zeros(), (1.0, 0.0), Vec2::zeros(), 0.0, Vec2::zeros());
+                boundary.owners.len()
+            ],
+            time: 0.0,
+        };
+        c.refresh_poses();
+        c
+    }
+
+    fn refresh_poses(&mut self) {
+        for b in &self.bodies {
+            let rb = &self.world.bodies[b.handle];
+            let p = rb.position();
+            self.poses[b.owner as usize] = (
+                from_parry(p.translation),
+                (p.rotation.cos(), p.rotation.sin()),
+                from_parry(rb.linvel()),
+                rb.angvel(),
+                from_parry(rb.center_of_mass()),
+            );
+        }
+    }
+}
+
+impl Coupling for RapierCoupling {
+    fn update_boundaries(&mut self, boundary: &mut Boundary) -> bool {
+        use rayon::prelude::*;
+        let poses = &self.poses;
+        let of = &self.body_of_owner;
+        let Boundary {
+            pos,
+            normal,
+            vel,
+            owner,
+            local,
+            local_normal,
+            ..
+        } = boundary;
+        pos.par_iter_mut()
+            .zip(normal.par_iter_mut())
+            .zip(vel.par_iter_mut())
+            .enumerate()
+            .for_each(|(k, ((p, n), v))| {
+                let o = owner[k] as usize;
+                if of[o].is_none() {
+                    return;
+                }
+                let (t, (c, s), lin, ang, com) = poses[o];
+                let rot = |q: Vec2| Vec2::new(c * q.x - s * q.y, s * q.x + c * q.y);
+                *p = t + rot(local[k]);
+                *n = rot(local_normal[k]);
+                let r = *p - com;
+                *v = lin + ang * Vec2::new(-r.y, r.x);
+            });
+        true
+    }
+
+    fn transmit_forces(&mut self, reactions: &[Vec2], boundary: &Boundary) {
+        for b in &mut self.bodies {
+            b.force = Vec2::zeros();
+            b.torque = 0.0;
+        }
+        for (k, r) in reactions.iter().enumerate() {
+            if let Some(bi) = self.body_of_owner[boundary.owner[k] as usize] {
+                let b = &mut self.bodies[bi];
+                let com = self.poses[b.owner as usize].4;
+                let arm = boundary.pos[k] - com;
+                b.force += r;
+                b.torque += arm.x * r.y - arm.y * r.x;
+            }
+        }
+    }
+
+    fn step(&mut self, dt: f64) {
+        self.world.integration_parameters.dt = dt;
+        let t_next = self.time + dt;
+        for b in &self.bodies {
+            let rb = &mut self.world.bodies[b.handle];
+            match b.kind {
+                BodyKind::Dynamic => {
+                    rb.reset_forces(true);
+                    rb.reset_torques(true);
+                    rb.add_force(v2(b.force), true);
+                    rb.add_torque(b.torque, true);
+                }
+                BodyKind::Kinematic => {
+                    if let Some(m) = &b.motion {
+                        let (dx, da, _, _) = m.offset(t_next);
+                        rb.set_next_kinematic_position(Pose::new(
+                            v2(b.pose0.0 + dx),
+                            b.pose0.1 + da,
+                        ));
+                    }
+                }
+                BodyKind::Fixed => {}
+            }
+        }
+        self.world.step();
+        self.time = t_next;
+        self.refresh_poses();
+    }
+
+    fn needs_reactions(&self) -> bool {
+        true
+    }
+
+    fn bodies(&self) -> Vec<BodyState> {
+        self.bodies
+            .iter()
+            .map(|b| {
+                let rb = &self.world.bodies[b.handle];
+                BodyState {
+                    name: b.name.clone(),
+                    position: from_parry(rb.translation()),
+                    angle: rb.rotation().angle(),
+                    velocity: from_parry(rb.linvel()),
+                    angular_velocity: rb.angvel(),
+                    fluid_force: b.force,
+                    fluid_torque: b.torque,
+                    owner: b.owner,
+                }
+            })
+            .collect()
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+}
