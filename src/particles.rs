@@ -126,7 +126,20 @@ pub struct Owner {
 
 impl Boundary {
     /// Appends one particle.
-    pub fn push(&mut self, owner: u32, pos: Vec2, normal: Vec2, local: Vec2, local_normal: Vec2) {
+    pub fn push(
+        &mut self,
+        owner: u32,
+        pos: Vec2,
+        normal: Vec2,
+        local: Vec2,
+        local_normal: Vec2,
+        rho0: f64,
+        mass: f64,
+    ) {
+        self.acc.push(Vec2::zeros());
+        self.pressure.push(0.0);
+        self.rho.push(rho0);
+        self.mass.push(mass);
         self.pos.push(pos);
         self.normal.push(normal);
         self.vel.push(Vec2::zeros());
@@ -136,7 +149,9 @@ impl Boundary {
     }
 }
 
-/// Repulsive boundary particles (Monaghan & Kos 1999) of walls and bodies, spaced `Δp = dx/2`.
+/// Boundary particles of walls and bodies: either one line of repulsive particles spaced
+/// `Δp = dx/2` (Monaghan & Kos 1999, the paper's model) or a few layers of dummy particles
+/// spaced `dx` inside the solid (Adami et al. 2012).
 ///
 /// A boundary particle knows its owner, its outward (fluid-side) unit normal and its velocity,
 /// so the same force loop serves fixed walls and moving bodies.
@@ -154,6 +169,14 @@ pub struct Boundary {
     pub local: Vec<Vec2>,
     /// Normal in the owner's frame.
     pub local_normal: Vec<Vec2>,
+    /// Acceleration of the wall material (m/s²), for the Adami pressure extrapolation.
+    pub acc: Vec<Vec2>,
+    /// Extrapolated pressure (Pa), dummy-particle walls only.
+    pub pressure: Vec<f64>,
+    /// Density from the extrapolated pressure (kg/m³), dummy-particle walls only.
+    pub rho: Vec<f64>,
+    /// Mass (kg/m), dummy-particle walls only (`ρ0 dx²`).
+    pub mass: Vec<f64>,
     /// Walls and bodies, in case-file order.
     pub owners: Vec<Owner>,
     /// Spacing `Δp` between boundary particles (m).
@@ -188,6 +211,11 @@ impl Boundary {
         permute_field(&mut self.vel, perm, &mut v);
         permute_field(&mut self.local, perm, &mut v);
         permute_field(&mut self.local_normal, perm, &mut v);
+        permute_field(&mut self.acc, perm, &mut v);
+        let mut f = Vec::new();
+        permute_field(&mut self.pressure, perm, &mut f);
+        permute_field(&mut self.rho, perm, &mut f);
+        permute_field(&mut self.mass, perm, &mut f);
         let mut o = Vec::new();
         permute_field(&mut self.owner, perm, &mut o);
     }

@@ -7,7 +7,7 @@
 //! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`), so each combination is
 //! compiled once and no option is tested per pair.
 
-use crate::boundary::MonaghanKos1999;
+use crate::boundary::{Adami2012Sums, BoundaryModel, MonaghanKos1999};
 use crate::case::{Case, DensityForm, ViscosityModel};
 use crate::corrections::ReinitMethod;
 use crate::corrections::kernel_gradient::{correction_matrix, moment_term};
@@ -71,6 +71,8 @@ pub struct Scheme {
     pub reinit: Option<(ReinitMethod, u64)>,
     /// Kernel-gradient correction interval.
     pub kgc_every: Option<u64>,
+    /// The wall model.
+    pub wall_model: BoundaryModel,
     /// Repulsive walls.
     pub wall: MonaghanKos1999,
     /// Acoustic time-step constant.
@@ -124,6 +126,7 @@ impl Scheme {
             diffusion,
             reinit: s.density_reinit.as_ref().map(|r| (r.method, r.every)),
             kgc_every: s.kernel_gradient_correction.as_ref().map(|k| k.every),
+            wall_model: case.boundary.model,
             wall: MonaghanKos1999 {
                 beta: case.boundary.beta_factor * c0 * c0,
                 h,
@@ -250,11 +253,12 @@ pub fn reinitialise_density<K: Kernel>(
 
 /// First pass: density rate (Eq. 26 plus density diffusion), velocity gradient and viscous
 /// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`).
-pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool>(
+pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &mut Fluid,
+    boundary: &Boundary,
 ) {
     let s2 = k.support() * k.support();
     let continuity = s.density == DensityForm::Continuity;
@@ -294,6 +298,22 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool>(
                     xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
                 }
             });
+            if WALL == wall::ADAMI {
+                // Dummy particles enter the continuity sum with the wall's velocity.
+                let xi = pos[i];
+                for range in nb.grid.neighbour_ranges(nb.boundary, xi) {
+                    for w in range {
+                        let x_iw = xi - boundary.pos[w];
+                        let r2 = x_iw.norm_squared();
+                        if r2 < s2 && r2 > 0.0 {
+                            let r = r2.sqrt();
+                            let grad = li * (x_iw * (k.dw_dr(r) / r));
+                            let vol = boundary.mass[w] / boundary.rho[w];
+                            div += continuity_term(vol, vi - boundary.vel[w], grad);
+                        }
+                    }
+                }
+            }
             *drho_i = if continuity { rhoi * div + diff } else { 0.0 };
             *tau_i = if STRAIN {
                 viscous_stress(s.mu, &g)
@@ -307,7 +327,7 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool>(
 /// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris
 /// viscosity (when `VISC == MORRIS`), repulsive walls (Eqs. 40–42) and gravity.
 /// `sigma` holds `σ_i/ρ_i²` of every particle (see [`stress_over_rho2`]).
-pub fn force_pass<K: Kernel, const VISC: u8>(
+pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -350,9 +370,13 @@ pub fn force_pass<K: Kernel, const VISC: u8>(
         });
         for range in nb.grid.neighbour_ranges(nb.boundary, xi) {
             for kb in range {
-                a += s
-                    .wall
-                    .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
+                if WALL == wall::ADAMI {
+                    a += dummy_pair_acceleration(k, s, boundary, kb, xi, vi, rhoi, li, si);
+                } else {
+                    a += s
+                        .wall
+                        .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
+                }
             }
         }
         *acc_i = a;
@@ -376,27 +400,122 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid, sigma: &mut Vec<[f64; 3]>) 
 
 /// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
-pub fn boundary_reactions(
-    support: f64,
-    wall: &MonaghanKos1999,
+/// For dummy-particle walls the same pair term as in the force pass is used, so the
+/// reaction is exact whichever wall model is chosen.
+pub fn boundary_reactions<K: Kernel, const WALL: u8>(
+    k: K,
+    s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &Fluid,
+    sigma: &[[f64; 3]],
     boundary: &Boundary,
     out: &mut Vec<Vec2>,
 ) {
-    let s2 = support * support;
+    let s2 = k.support() * k.support();
     out.resize(boundary.len(), Vec2::zeros());
-    out.par_iter_mut().enumerate().for_each(|(k, r)| {
-        let (xk, nk) = (boundary.pos[k], boundary.normal[k]);
+    out.par_iter_mut().enumerate().for_each(|(kb, r)| {
+        let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
         let mut sum = Vec2::zeros();
         for range in nb.grid.neighbour_ranges(nb.fluid, xk) {
             for i in range {
                 let x_ik = fluid.pos[i] - xk;
                 if x_ik.norm_squared() < s2 {
-                    sum -= fluid.mass[i] * wall.acceleration(x_ik, nk);
+                    let a = if WALL == wall::ADAMI {
+                        let (vi, rhoi, li, si) =
+                            (fluid.vel[i], fluid.rho[i], fluid.grad_corr[i], sigma[i]);
+                        dummy_pair_acceleration(k, s, boundary, kb, fluid.pos[i], vi, rhoi, li, si)
+                    } else {
+                        s.wall.acceleration(x_ik, nk)
+                    };
+                    sum -= fluid.mass[i] * a;
                 }
             }
         }
         *r = sum;
     });
+}
+
+/// Acceleration of fluid particle `i` (at `xi`, with `σ_i/ρ_i² = si`) due to dummy particle
+/// `w`: the momentum pair term (Eq. 29 with `σ_w = -p_w 1`) and artificial viscosity.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn dummy_pair_acceleration<K: Kernel>(
+    k: K,
+    s: &Scheme,
+    b: &Boundary,
+    w: usize,
+    xi: Vec2,
+    vi: Vec2,
+    rhoi: f64,
+    li: Mat2,
+    si: [f64; 3],
+) -> Vec2 {
+    let x_iw = xi - b.pos[w];
+    let r2 = x_iw.norm_squared();
+    let support = k.support();
+    if r2 >= support * support || r2 == 0.0 {
+        return Vec2::zeros();
+    }
+    let r = r2.sqrt();
+    let grad = li * (x_iw * (k.dw_dr(r) / r));
+    let (rho_w, m_w) = (b.rho[w], b.mass[w]);
+    let sw = -b.pressure[w] / (rho_w * rho_w);
+    stress_term(m_w, si, [sw, sw, 0.0], grad)
+        + s.artificial.term(
+            k.h(),
+            m_w,
+            s.c0,
+            0.5 * (rhoi + rho_w),
+            vi - b.vel[w],
+            x_iw,
+            r2,
+            grad,
+        )
+}
+
+/// Adami et al. (2012) Eq. 27: the pressure (and, through the EOS, the density) of every
+/// dummy particle, extrapolated from its fluid neighbours.
+pub fn extrapolate_wall_pressure<K: Kernel>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &mut Boundary,
+) {
+    let s2 = k.support() * k.support();
+    let Boundary {
+        pos,
+        acc,
+        pressure,
+        rho,
+        ..
+    } = boundary;
+    let (pos, acc) = (&*pos, &*acc);
+    pressure
+        .par_iter_mut()
+        .zip(rho.par_iter_mut())
+        .enumerate()
+        .for_each(|(w, (p, r))| {
+            let mut sums = Adami2012Sums::default();
+            let xw = pos[w];
+            for range in nb.grid.neighbour_ranges(nb.fluid, xw) {
+                for f in range {
+                    let x_wf = xw - fluid.pos[f];
+                    let d2 = x_wf.norm_squared();
+                    if d2 < s2 {
+                        sums.add(fluid.pressure[f], fluid.rho[f], x_wf, k.w(d2.sqrt()));
+                    }
+                }
+            }
+            *p = sums.pressure(s.gravity, acc[w]);
+            *r = s.eos.density(*p);
+        });
+}
+
+/// `WALL` values of the passes.
+pub mod wall {
+    /// Monaghan & Kos 1999 repulsive particles.
+    pub const MONAGHAN_KOS: u8 = 0;
+    /// Adami et al. 2012 dummy particles.
+    pub const ADAMI: u8 = 1;
 }

@@ -1,5 +1,6 @@
 //! A running simulation: the state, the neighbour search, and one time step.
 
+use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, LoadedCase, ViscosityModel};
@@ -12,7 +13,7 @@ use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::math::Vec2;
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, PermuteScratch};
-use crate::scheme::{self, Neighbours, Scheme, visc};
+use crate::scheme::{self, Neighbours, Scheme, visc, wall};
 
 /// The state of a run and everything needed to advance it.
 pub struct Simulation {
@@ -140,10 +141,28 @@ impl Simulation {
             self.sort_boundary();
         }
         self.sort_fluid();
-        with_kernel!(self.scheme.kernel, K, self.evaluate_with::<K>());
+        match self.scheme.wall_model {
+            BoundaryModel::MonaghanKos => {
+                with_kernel!(
+                    self.scheme.kernel,
+                    K,
+                    self.evaluate_with::<K, { wall::MONAGHAN_KOS }>()
+                )
+            }
+            BoundaryModel::Adami => {
+                with_kernel!(
+                    self.scheme.kernel,
+                    K,
+                    self.evaluate_with::<K, { wall::ADAMI }>()
+                )
+            }
+        }
     }
 
-    fn evaluate_with<K: Kernel>(&mut self) {
+    /// One evaluation of every rate, for kernel `K` and wall model `WALL`: the options
+    /// that change the pair loops are matched here, once, and the loops are compiled for
+    /// each combination.
+    fn evaluate_with<K: Kernel, const WALL: u8>(&mut self) {
         let k = K::new(self.scheme.h);
         let nb = Neighbours {
             grid: &self.grid,
@@ -161,29 +180,34 @@ impl Simulation {
         }
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
+        let (f, b) = (&mut self.fluid, &self.boundary);
         match (strain, xsph) {
-            (true, true) => scheme::rate_pass::<K, true, true>(k, s, nb, &mut self.fluid),
-            (true, false) => scheme::rate_pass::<K, true, false>(k, s, nb, &mut self.fluid),
-            (false, true) => scheme::rate_pass::<K, false, true>(k, s, nb, &mut self.fluid),
-            (false, false) => scheme::rate_pass::<K, false, false>(k, s, nb, &mut self.fluid),
+            (true, true) => scheme::rate_pass::<K, true, true, WALL>(k, s, nb, f, b),
+            (true, false) => scheme::rate_pass::<K, true, false, WALL>(k, s, nb, f, b),
+            (false, true) => scheme::rate_pass::<K, false, true, WALL>(k, s, nb, f, b),
+            (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, b),
         }
         scheme::update_pressure(&s.eos, &mut self.fluid, &mut self.sigma);
+        if WALL == wall::ADAMI {
+            scheme::extrapolate_wall_pressure(k, s, nb, &self.fluid, &mut self.boundary);
+        }
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
         match s.viscosity {
             ViscosityModel::Morris if s.mu > 0.0 => {
-                scheme::force_pass::<K, { visc::MORRIS }>(k, s, nb, f, sg, b)
+                scheme::force_pass::<K, { visc::MORRIS }, WALL>(k, s, nb, f, sg, b)
             }
             ViscosityModel::StressTensor => {
-                scheme::force_pass::<K, { visc::STRESS }>(k, s, nb, f, sg, b)
+                scheme::force_pass::<K, { visc::STRESS }, WALL>(k, s, nb, f, sg, b)
             }
-            _ => scheme::force_pass::<K, { visc::NONE }>(k, s, nb, f, sg, b),
+            _ => scheme::force_pass::<K, { visc::NONE }, WALL>(k, s, nb, f, sg, b),
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
-            scheme::boundary_reactions(
-                k.support(),
-                &s.wall,
+            scheme::boundary_reactions::<K, WALL>(
+                k,
+                s,
                 nb,
                 &self.fluid,
+                &self.sigma,
                 &self.boundary,
                 &mut self.reactions,
             );

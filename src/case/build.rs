@@ -3,7 +3,9 @@
 
 use super::validate::invalid;
 use super::{BoxSide, Case, InitialDensity, WallSpec};
-use crate::boundary::sampling::{Side, box_corners, sample_polyline};
+use crate::boundary::BoundaryModel;
+use crate::boundary::dummy::sample_wall_layers;
+use crate::boundary::sampling::{Sample, Side, box_corners, sample_polyline};
 use crate::equations::eos::Eos;
 use crate::error::CaseError;
 use crate::math::{Vec2, from_parry, to_parry};
@@ -70,6 +72,42 @@ pub fn body_geometry(case: &Case) -> Vec<BodyGeometry> {
             pose: Pose::new(to_parry(v(b.position)), b.angle),
         })
         .collect()
+}
+
+/// Dummy particles of a body: the lattice `(i + ½) dx` of the body frame inside the shape,
+/// within `thickness` of its surface, with the outward normal of the closest surface point.
+fn body_layers(shape: &SharedShape, dx: f64, thickness: f64) -> Vec<Sample> {
+    let aabb = shape.compute_local_aabb();
+    let (lo, hi) = (from_parry(aabb.mins), from_parry(aabb.maxs));
+    let (i0, i1) = (
+        (lo.x / dx).floor() as i64 - 1,
+        (hi.x / dx).ceil() as i64 + 1,
+    );
+    let (j0, j1) = (
+        (lo.y / dx).floor() as i64 - 1,
+        (hi.y / dx).ceil() as i64 + 1,
+    );
+    let id = Pose::identity();
+    let mut out = Vec::new();
+    for j in j0..=j1 {
+        for i in i0..=i1 {
+            let p = Vec2::new((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+            let q = to_parry(p);
+            if !shape.contains_point(&id, q) {
+                continue;
+            }
+            let proj = shape.project_point(&id, q, false);
+            let to_surface = from_parry(proj.point) - p;
+            let dist = to_surface.norm();
+            if dist <= thickness && dist > 0.0 {
+                out.push(Sample {
+                    pos: p,
+                    normal: to_surface / dist,
+                });
+            }
+        }
+    }
+    out
 }
 
 fn inside_body(b: &BodyGeometry, p: Vec2, spacing: f64) -> bool {
@@ -178,14 +216,39 @@ impl Case {
             spacing,
             ..Default::default()
         };
+        let adami = self.boundary.model == BoundaryModel::Adami;
+        let rho0 = self.fluid.density;
+        let dummy_mass = rho0 * dx * dx;
+        let layers = self
+            .boundary
+            .layers
+            .unwrap_or((2.0 * self.h() / dx).ceil() as u32);
+        let thickness = layers as f64 * dx;
+        if adami {
+            boundary.spacing = dx;
+        }
         for (k, w) in walls.iter().enumerate() {
             boundary.owners.push(Owner {
                 name: w.name.clone(),
                 kind: OwnerKind::Wall,
                 settling_only: w.settling_only,
             });
-            for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
-                boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal);
+            if adami {
+                if w.side == Side::Both {
+                    return Err(invalid(
+                        text,
+                        origin,
+                        &format!("walls.{}.fluid_side", w.name),
+                        "a dummy-particle (adami) wall needs a solid side: use fluid_side = \"left\" or \"right\", or a box",
+                    ));
+                }
+                for (p, n) in sample_wall_layers(&w.outline, w.closed, w.side, dx, thickness) {
+                    boundary.push(k as u32, p, n, p, n, rho0, dummy_mass);
+                }
+            } else {
+                for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
+                    boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal, rho0, 0.0);
+                }
             }
         }
         let bodies = body_geometry(self);
@@ -210,10 +273,16 @@ impl Case {
                 kind: OwnerKind::Body,
                 settling_only: false,
             });
-            for s in self.bodies[&b.name].shape.samples(spacing) {
+            let samples = if adami {
+                body_layers(&b.shape, dx, thickness)
+            } else {
+                self.bodies[&b.name].shape.samples(spacing)
+            };
+            let mass = if adami { dummy_mass } else { 0.0 };
+            for s in samples {
                 let pos = from_parry(b.pose.transform_point(to_parry(s.pos)));
                 let normal = from_parry(b.pose.rotation.transform_vector(to_parry(s.normal)));
-                boundary.push(k, pos, normal, s.pos, s.normal);
+                boundary.push(k, pos, normal, s.pos, s.normal, rho0, mass);
             }
         }
 

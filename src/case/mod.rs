@@ -387,6 +387,12 @@ fn default_delta() -> f64 {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoundarySpec {
+    /// `monaghan_kos` (the paper's repulsive particles) or `adami` (dummy particles).
+    #[serde(default)]
+    pub model: crate::boundary::BoundaryModel,
+    /// Dummy-particle layers (Adami); default: enough to cover the kernel support.
+    #[serde(default)]
+    pub layers: Option<u32>,
     /// Repulsive strength `β = beta_factor · c²` (Monaghan & Kos 1999: 0.02).
     #[serde(default = "default_beta_factor")]
     pub beta_factor: f64,
@@ -395,6 +401,8 @@ pub struct BoundarySpec {
 impl Default for BoundarySpec {
     fn default() -> Self {
         Self {
+            model: Default::default(),
+            layers: None,
             beta_factor: default_beta_factor(),
         }
     }

@@ -42,6 +42,8 @@ pub struct RapierCoupling {
     body_of_owner: Vec<Option<usize>>,
     /// Per owner: translation, rotation (cos, sin), linear and angular velocity, COM.
     poses: Vec<(Vec2, (f64, f64), Vec2, f64, Vec2)>,
+    /// Per owner: linear and angular acceleration over the last step.
+    accelerations: Vec<(Vec2, f64)>,
     time: f64,
 }
 
@@ -193,6 +195,7 @@ impl RapierCoupling {
                 (Vec2::zeros(), (1.0, 0.0), Vec2::zeros(), 0.0, Vec2::zeros());
                 boundary.owners.len()
             ],
+            accelerations: vec![(Vec2::zeros(), 0.0); boundary.owners.len()],
             time: 0.0,
         };
         c.refresh_poses();
@@ -219,10 +222,12 @@ impl Coupling for RapierCoupling {
         use rayon::prelude::*;
         let poses = &self.poses;
         let of = &self.body_of_owner;
+        let accelerations = &self.accelerations;
         let Boundary {
             pos,
             normal,
             vel,
+            acc,
             owner,
             local,
             local_normal,
@@ -231,8 +236,9 @@ impl Coupling for RapierCoupling {
         pos.par_iter_mut()
             .zip(normal.par_iter_mut())
             .zip(vel.par_iter_mut())
+            .zip(acc.par_iter_mut())
             .enumerate()
-            .for_each(|(k, ((p, n), v))| {
+            .for_each(|(k, (((p, n), v), a))| {
                 let o = owner[k] as usize;
                 if of[o].is_none() {
                     return;
@@ -243,6 +249,8 @@ impl Coupling for RapierCoupling {
                 *n = rot(local_normal[k]);
                 let r = *p - com;
                 *v = lin + ang * Vec2::new(-r.y, r.x);
+                let (lin_acc, ang_acc) = accelerations[o];
+                *a = lin_acc + ang_acc * Vec2::new(-r.y, r.x) - ang * ang * r;
             });
         true
     }
@@ -287,9 +295,23 @@ impl Coupling for RapierCoupling {
                 BodyKind::Fixed => {}
             }
         }
+        let before: Vec<(Vec2, f64)> = self
+            .bodies
+            .iter()
+            .map(|b| {
+                (
+                    self.poses[b.owner as usize].2,
+                    self.poses[b.owner as usize].3,
+                )
+            })
+            .collect();
         self.world.step();
         self.time = t_next;
         self.refresh_poses();
+        for (b, (v0, w0)) in self.bodies.iter().zip(before) {
+            let (_, _, v1, w1, _) = self.poses[b.owner as usize];
+            self.accelerations[b.owner as usize] = ((v1 - v0) / dt, (w1 - w0) / dt);
+        }
     }
 
     fn needs_reactions(&self) -> bool {

@@ -52,6 +52,18 @@ impl Eos {
         }
     }
 
+    /// Density (kg/m³) at pressure `p`, the inverse of [`Eos::pressure`].
+    #[inline]
+    pub fn density(&self, p: f64) -> f64 {
+        match *self {
+            Eos::Morris1997 { c } => p / (c * c),
+            Eos::Tait { rho0, c0, gamma } => {
+                let b = c0 * c0 * rho0 / gamma;
+                rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma)
+            }
+        }
+    }
+
     /// Reference sound speed (m/s).
     pub fn c0(&self) -> f64 {
         match *self {
