@@ -411,24 +411,23 @@ pub fn boundary_reactions<K: Kernel, const WALL: u8>(
     boundary: &Boundary,
     out: &mut Vec<Vec2>,
 ) {
-    let s2 = k.support() * k.support();
     out.resize(boundary.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(kb, r)| {
         let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
         let mut sum = Vec2::zeros();
         for range in nb.grid.neighbour_ranges(nb.fluid, xk) {
             for i in range {
+                // Both pair functions apply their own cut-offs, exactly as in the force
+                // pass, so every pair seen there is seen here.
                 let x_ik = fluid.pos[i] - xk;
-                if x_ik.norm_squared() < s2 {
-                    let a = if WALL == wall::ADAMI {
-                        let (vi, rhoi, li, si) =
-                            (fluid.vel[i], fluid.rho[i], fluid.grad_corr[i], sigma[i]);
-                        dummy_pair_acceleration(k, s, boundary, kb, fluid.pos[i], vi, rhoi, li, si)
-                    } else {
-                        s.wall.acceleration(x_ik, nk)
-                    };
-                    sum -= fluid.mass[i] * a;
-                }
+                let a = if WALL == wall::ADAMI {
+                    let (vi, rhoi, li, si) =
+                        (fluid.vel[i], fluid.rho[i], fluid.grad_corr[i], sigma[i]);
+                    dummy_pair_acceleration(k, s, boundary, kb, fluid.pos[i], vi, rhoi, li, si)
+                } else {
+                    s.wall.acceleration(x_ik, nk)
+                };
+                sum -= fluid.mass[i] * a;
             }
         }
         *r = sum;
@@ -460,17 +459,21 @@ fn dummy_pair_acceleration<K: Kernel>(
     let grad = li * (x_iw * (k.dw_dr(r) / r));
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
     let sw = -b.pressure[w] / (rho_w * rho_w);
-    stress_term(m_w, si, [sw, sw, 0.0], grad)
-        + s.artificial.term(
-            k.h(),
-            m_w,
-            s.c0,
-            0.5 * (rhoi + rho_w),
-            vi - b.vel[w],
-            x_iw,
-            r2,
-            grad,
-        )
+    let v_iw = vi - b.vel[w];
+    let rho_mean = 0.5 * (rhoi + rho_w);
+    let mut a = stress_term(m_w, si, [sw, sw, 0.0], grad)
+        + s.artificial
+            .term(k.h(), m_w, s.c0, rho_mean, v_iw, x_iw, r2, grad);
+    // Backstop (Monaghan 1994's Lennard-Jones form): a fluid particle closer than dx/2 to a
+    // dummy particle has crossed the wall surface, which extrapolated pressure alone does
+    // not prevent where a gap closes (a body landing on a floor). Zero in normal contact,
+    // where the closest dummy particle is dx away.
+    let r0 = 0.5 * s.dx;
+    if r < r0 {
+        let q = r0 / r;
+        a += (0.01 * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw;
+    }
+    a
 }
 
 /// Adami et al. (2012) Eq. 27: the pressure (and, through the EOS, the density) of every

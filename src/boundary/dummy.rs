@@ -42,16 +42,10 @@ impl Adami2012Sums {
     }
 }
 
-/// Distance from `p` to the segment `a–b`, and the parameter of the closest point.
-fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> (f64, f64) {
-    let d = b - a;
-    let t = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-    ((p - (a + t * d)).norm(), t)
-}
-
 /// Whether `p` lies on the solid side of the polyline within `thickness`, and the fluid-side
-/// normal of the closest segment. At a vertex the two segments' normals are averaged, which
-/// classifies the corner regions of tanks and obstacles correctly.
+/// normal there. The closest point of the polyline decides: `p` is solid when it lies behind
+/// that point's normal; where the closest point is a vertex shared by two segments the two
+/// normals are averaged, which classifies the corner regions of tanks and obstacles.
 pub fn solid_side(
     p: Vec2,
     points: &[Vec2],
@@ -64,49 +58,36 @@ pub fn solid_side(
         Side::Right => -1.0,
         Side::Both => return None,
     };
-    let nseg = if closed {
-        points.len()
-    } else {
-        points.len() - 1
+    let n_pts = points.len();
+    let nseg = if closed { n_pts } else { n_pts - 1 };
+    let normal = |s: usize| {
+        let t = (points[(s + 1) % n_pts] - points[s]).normalize();
+        sign * Vec2::new(-t.y, t.x)
     };
-    let mut best = (f64::INFINITY, Vec2::zeros());
+    // Closest segment and the parameter of the closest point on it.
+    let (mut best, mut best_s, mut best_u) = (f64::INFINITY, 0, 0.0);
     for s in 0..nseg {
-        let (a, b) = (points[s], points[(s + 1) % points.len()]);
-        let t = (b - a).normalize();
-        let n = sign * Vec2::new(-t.y, t.x);
-        let (dist, u) = segment_distance(p, a, b);
-        if dist < best.0 - 1e-12 {
-            best = (dist, n);
-        } else if (dist - best.0).abs() <= 1e-12 && (u == 0.0 || u == 1.0) {
-            // Same closest vertex for two segments: average the normals.
-            best.1 = (best.1 + n).normalize();
-        }
-    }
-    let (dist, n) = best;
-    // On the solid side: behind the closest segment (or vertex) with respect to its normal.
-    let nearest_dir = closest_point_direction(p, points, closed);
-    (dist < thickness && dist > 0.0 && nearest_dir.dot(&n) < 0.0).then_some(n)
-}
-
-/// Unit vector from the closest point of the polyline to `p`.
-fn closest_point_direction(p: Vec2, points: &[Vec2], closed: bool) -> Vec2 {
-    let nseg = if closed {
-        points.len()
-    } else {
-        points.len() - 1
-    };
-    let mut best = (f64::INFINITY, Vec2::zeros());
-    for s in 0..nseg {
-        let (a, b) = (points[s], points[(s + 1) % points.len()]);
+        let (a, b) = (points[s], points[(s + 1) % n_pts]);
         let d = b - a;
-        let t = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-        let q = a + t * d;
-        let dist = (p - q).norm();
-        if dist < best.0 {
-            best = (dist, (p - q) / dist.max(1e-300));
+        let u = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+        let dist = (p - (a + u * d)).norm();
+        if dist < best {
+            (best, best_s, best_u) = (dist, s, u);
         }
     }
-    best.1
+    if !(best > 0.0 && best < thickness) {
+        return None;
+    }
+    let (a, b) = (points[best_s], points[(best_s + 1) % n_pts]);
+    let q = a + best_u * (b - a);
+    let mut n = normal(best_s);
+    // At a shared vertex, average with the neighbouring segment's normal.
+    if best_u == 1.0 && (closed || best_s + 1 < nseg) {
+        n = (n + normal((best_s + 1) % nseg)).normalize();
+    } else if best_u == 0.0 && (closed || best_s > 0) {
+        n = (n + normal((best_s + nseg - 1) % nseg)).normalize();
+    }
+    ((p - q).dot(&n) < 0.0).then_some(n)
 }
 
 /// Points of the lattice `(i + ½) dx` (anchored at the origin, like the fluid blocks that

@@ -219,12 +219,18 @@ impl BodyShape {
                 if points.len() < 3 {
                     return Err("a convex polygon needs at least three points".into());
                 }
-                let p = pts(&ccw(points));
-                // parry drops collinear points and refuses non-convex input: compare counts.
-                match SharedShape::convex_polyline(p.clone()) {
-                    Some(s) if s.as_convex_polygon().is_some_and(|c| c.points().len() == p.len()) => Ok(s),
-                    _ => Err("the points do not form a convex polygon (use type = \"polygon\" for a non-convex one)".into()),
+                let ordered = ccw(points);
+                let n = ordered.len();
+                // Convex and counter-clockwise: every turn is to the left.
+                let convex = (0..n).all(|i| {
+                    let (a, b, c) = (ordered[i], ordered[(i + 1) % n], ordered[(i + 2) % n]);
+                    (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0.0
+                });
+                let not_convex = "the points do not form a convex polygon (use type = \"polygon\" for a non-convex one)";
+                if !convex {
+                    return Err(not_convex.into());
                 }
+                SharedShape::convex_polyline(pts(&ordered)).ok_or_else(|| not_convex.into())
             }
             BodyShape::Polygon { points } => {
                 if points.len() < 3 {

@@ -153,7 +153,8 @@ impl RapierCoupling {
                     Vec2::new(anchor[0], anchor[1]),
                 ),
             };
-            let (h1, h2) = (handle_of(&body1), handle_of(&body2));
+            // body2 (or the world) is the reference: the joint angle is body1's rotation relative to it.
+            let (h1, h2) = (handle_of(&body2), handle_of(&body1));
             let local = |h: RigidBodyHandle| {
                 world.bodies[h]
                     .position()

@@ -1,0 +1,71 @@
+//! Newton's third law: in a tank with a floating body, the fluid's momentum changes only
+//! by gravity and the forces from walls and bodies, which are exactly minus the reactions
+//! the walls and the body receive — for both wall models.
+//!
+//! Tolerance: every pair force appears once with each sign, so `Σ m_i a_i` and
+//! `M g - Σ_k R_k` differ only by rounding in sums of ~10⁵ terms of size ≲ M g: far below
+//! 1e-9 M g. The momentum update of the leapfrog, `P_{n+1} - P_n = dt/2 (F_n + F_{n+1})`,
+//! holds to the same rounding.
+
+mod common;
+
+use sphfsi::math::Vec2;
+
+fn check(model: &str) {
+    let mut sim = common::settled(
+        "floating_box_still_water",
+        &[&format!("boundary.model={model}"), "discretization.dx=0.04"],
+    );
+    sim.compute_reactions = true;
+    let gravity = sim.scheme.gravity;
+    let total = |s: &sphfsi::Simulation| {
+        let mut m = 0.0;
+        let mut p = Vec2::zeros();
+        let mut f = Vec2::zeros();
+        for i in 0..s.fluid.len() {
+            m += s.fluid.mass[i];
+            p += s.fluid.mass[i] * s.fluid.vel[i];
+            f += s.fluid.mass[i] * s.fluid.acc[i];
+        }
+        (m, p, f)
+    };
+    // One step so that the reactions belong to the current rates.
+    sim.advance(f64::INFINITY).unwrap();
+    let (mass, mut p_prev, mut f_prev) = total(&sim);
+    let weight = mass * gravity.norm();
+    let mut worst_force = 0.0f64;
+    let mut worst_momentum = 0.0f64;
+    for _ in 0..300 {
+        let dt = sim.dt;
+        sim.advance(f64::INFINITY).unwrap();
+        let (_, p, f) = total(&sim);
+        let reactions: Vec2 = sim.reactions.iter().sum();
+        let external = mass * gravity - reactions;
+        worst_force = worst_force.max((f - external).norm() / weight);
+        worst_momentum =
+            worst_momentum.max(((p - p_prev) - 0.5 * dt * (f_prev + f)).norm() / (weight * dt));
+        p_prev = p;
+        f_prev = f;
+    }
+    println!(
+        "{model}: |Σ m a - (M g - Σ R)| ≤ {worst_force:.2e} M g; momentum update error ≤ {worst_momentum:.2e} M g dt"
+    );
+    assert!(
+        worst_force < 1e-9,
+        "{model}: third-law imbalance {worst_force:e} M g"
+    );
+    assert!(
+        worst_momentum < 1e-9,
+        "{model}: momentum imbalance {worst_momentum:e} M g dt"
+    );
+}
+
+#[test]
+fn fluid_momentum_balances_wall_and_body_reactions_adami() {
+    check("adami");
+}
+
+#[test]
+fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
+    check("monaghan_kos");
+}
