@@ -126,6 +126,7 @@ pub struct Owner {
 
 impl Boundary {
     /// Appends one particle.
+    #[allow(clippy::too_many_arguments)]
     pub fn push(
         &mut self,
         owner: u32,

@@ -69,11 +69,9 @@ impl Writer {
                 .push(0.0, "boundary/boundary_000000.vtu".into())?;
         }
         let has_bodies = !sim.case.bodies.is_empty();
-        for f in ["bodies"] {
-            let d = dir.join(f);
-            if d.exists() {
-                std::fs::remove_dir_all(&d).map_err(|e| RunError::output(&d, e))?;
-            }
+        let d = dir.join("bodies");
+        if d.exists() {
+            std::fs::remove_dir_all(&d).map_err(|e| RunError::output(&d, e))?;
         }
         if has_bodies && vtk {
             create_dir(&dir.join("bodies"))?;

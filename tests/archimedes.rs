@@ -150,7 +150,7 @@ fn floating_disc_takes_the_archimedes_draft() {
 /// 2 % when dx is halved, and never a fluid particle inside the body. Not met yet (see the
 /// README): `cargo test --release --test archimedes -- --ignored --nocapture`.
 #[test]
-#[ignore = "not met: at 10 particles across, draft errors are 4.1 % (box) and 3.2 % (disc); a few fluid particles enter the box's corners"]
+#[ignore = "not met for the box: its draft changes by 3.0 % of its height when dx is halved, and 2 fluid particles enter its corners (the disc meets every target)"]
 fn archimedes_draft_is_resolution_independent() {
     for disc in [false, true] {
         let (coarse, fine, draft_ref) = runs(disc);

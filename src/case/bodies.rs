@@ -324,6 +324,65 @@ impl BodyShape {
         }
     }
 
+    /// Dummy-particle layers that follow a curved surface (discs and capsules): layer `k` on
+    /// the outline shrunk by `(k + ½) dx`, sampled every `dx`, so the outermost layer lies
+    /// dx/2 under the surface everywhere. `None` for straight-sided shapes, whose body-frame
+    /// lattice already does.
+    pub fn dummy_layers(&self, dx: f64, layers: u32) -> Option<Vec<Sample>> {
+        let shrunk = |k: u32| ((k as f64) + 0.5) * dx;
+        let inward = |s: Vec<Sample>| {
+            s.into_iter().map(|s| Sample {
+                pos: s.pos,
+                normal: s.normal,
+            })
+        };
+        match self {
+            BodyShape::Ball { radius } => {
+                let mut out = Vec::new();
+                for k in 0..layers {
+                    let r = radius - shrunk(k);
+                    if r <= 0.25 * dx {
+                        out.push(Sample {
+                            pos: Vec2::zeros(),
+                            normal: Vec2::new(0.0, 1.0),
+                        });
+                        break;
+                    }
+                    out.extend(inward(arc(
+                        Vec2::zeros(),
+                        r,
+                        0.0,
+                        2.0 * std::f64::consts::PI,
+                        dx,
+                        false,
+                    )));
+                }
+                Some(out)
+            }
+            BodyShape::Capsule {
+                half_height,
+                radius,
+            } => {
+                let mut out = Vec::new();
+                for k in 0..layers {
+                    let r = radius - shrunk(k);
+                    if r <= 0.25 * dx {
+                        break;
+                    }
+                    out.extend(inward(
+                        (BodyShape::Capsule {
+                            half_height: *half_height,
+                            radius: r,
+                        })
+                        .samples(dx),
+                    ));
+                }
+                Some(out)
+            }
+            _ => None,
+        }
+    }
+
     /// The outline (body frame) for drawing.
     pub fn outline(&self, spacing: f64) -> Vec<Vec2> {
         match self {
@@ -348,7 +407,7 @@ impl BodyShape {
             BodyShape::Capsule {
                 half_height,
                 radius,
-            } if bad(*radius) || !(*half_height >= 0.0) => {
+            } if bad(*radius) || half_height.is_nan() || *half_height < 0.0 => {
                 Err("radius must be positive and half_height zero or positive".into())
             }
             _ => self.parry().map(|_| ()),

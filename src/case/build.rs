@@ -110,10 +110,15 @@ fn body_layers(shape: &SharedShape, dx: f64, thickness: f64) -> Vec<Sample> {
     out
 }
 
-fn inside_body(b: &BodyGeometry, p: Vec2, spacing: f64) -> bool {
+/// Whether a fluid lattice point must go for a body. A particle stands for the square of
+/// side dx around it: with dummy-particle walls it goes when its centre is inside the body,
+/// which keeps fluid plus body volume right on average (the fluid then settles at dx/2 from
+/// the surface); repulsive walls also need it clear of their singular force, at least dx/2
+/// from the surface (`margin`).
+fn inside_body(b: &BodyGeometry, p: Vec2, margin: f64) -> bool {
     let q = to_parry(p);
     b.shape.contains_point(&b.pose, q)
-        || b.shape.distance_to_point(&b.pose, q, false) < 0.999 * spacing
+        || (margin > 0.0 && b.shape.distance_to_point(&b.pose, q, false) < 0.999 * margin)
 }
 
 /// Everything a simulation starts from.
@@ -274,7 +279,10 @@ impl Case {
                 settling_only: false,
             });
             let samples = if adami {
-                body_layers(&b.shape, dx, thickness)
+                self.bodies[&b.name]
+                    .shape
+                    .dummy_layers(dx, layers)
+                    .unwrap_or_else(|| body_layers(&b.shape, dx, thickness))
             } else {
                 self.bodies[&b.name].shape.samples(spacing)
             };
@@ -318,7 +326,9 @@ impl Case {
                 for ix in 0..nx {
                     let p = lo + Vec2::new((ix as f64 + 0.5) * dx, (iy as f64 + 0.5) * dx);
                     if walls.iter().any(|w| too_close(w, p, spacing))
-                        || bodies.iter().any(|b| inside_body(b, p, spacing))
+                        || bodies
+                            .iter()
+                            .any(|b| inside_body(b, p, if adami { 0.0 } else { spacing }))
                     {
                         removed += 1;
                         continue;

@@ -23,6 +23,9 @@ use crate::math::{Vec2, from_parry, to_parry};
 use crate::particles::{Boundary, OwnerKind};
 use rapier2d_f64::prelude::*;
 
+/// Translation, rotation (cos, sin), linear and angular velocity, centre of mass.
+type PoseState = (Vec2, (f64, f64), Vec2, f64, Vec2);
+
 struct Body {
     name: String,
     handle: RigidBodyHandle,
@@ -41,7 +44,7 @@ pub struct RapierCoupling {
     /// Owner index → index into `bodies`.
     body_of_owner: Vec<Option<usize>>,
     /// Per owner: translation, rotation (cos, sin), linear and angular velocity, COM.
-    poses: Vec<(Vec2, (f64, f64), Vec2, f64, Vec2)>,
+    poses: Vec<PoseState>,
     /// Per owner: linear and angular acceleration over the last step.
     accelerations: Vec<(Vec2, f64)>,
     time: f64,
@@ -60,8 +63,10 @@ impl RapierCoupling {
         geometry: &[BodyGeometry],
         boundary: &Boundary,
     ) -> Self {
-        let mut world = PhysicsWorld::default();
-        world.gravity = Vector::new(case.gravity[0], case.gravity[1]);
+        let mut world = PhysicsWorld {
+            gravity: Vector::new(case.gravity[0], case.gravity[1]),
+            ..Default::default()
+        };
         let ground = world.bodies.insert(RigidBodyBuilder::fixed().build());
         for w in walls.iter().filter(|w| !w.settling_only) {
             let c = ColliderBuilder::new(w.shape.clone())
