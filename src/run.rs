@@ -188,6 +188,7 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
         fluid_particles: sim.fluid.len(),
         boundary_particles: sim.boundary.len(),
         removed_particles: sim.removed,
+        lost_particles: sim.lost,
         h: sim.scheme.h,
         dx: sim.scheme.dx,
         sound_speed: sim.scheme.c0,

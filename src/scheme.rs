@@ -465,9 +465,10 @@ fn dummy_pair_acceleration<K: Kernel>(
         + s.artificial
             .term(k.h(), m_w, s.c0, rho_mean, v_iw, x_iw, r2, grad);
     // Backstop (Monaghan 1994's Lennard-Jones form): a fluid particle closer than dx/2 to a
-    // dummy particle has crossed the wall surface, which extrapolated pressure alone does
-    // not prevent where a gap closes (a body landing on a floor). Zero in normal contact,
-    // where the closest dummy particle is dx away.
+    // dummy particle, or to one of the massless particles on the surface itself, is
+    // crossing the wall surface, which extrapolated pressure alone does not prevent where a
+    // gap closes (a body landing on a floor) or the dummy lattice is coarse (corners). Zero
+    // in normal contact, where the fluid stands dx/2 off the surface.
     let r0 = 0.5 * s.dx;
     if r < r0 {
         let q = r0 / r;

@@ -27,6 +27,8 @@ pub struct Simulation {
     pub boundary: Boundary,
     /// Fluid particles removed at start-up (inside or too close to a wall).
     pub removed: usize,
+    /// Fluid particles removed during the run because they left the domain.
+    pub lost: usize,
     /// Simulated time (s).
     pub time: f64,
     /// Steps taken.
@@ -102,6 +104,7 @@ impl Simulation {
             dt: 0.0,
             domain: (domain_min, domain_max),
             left_wall_x,
+            lost: 0,
             reactions: Vec::new(),
             compute_reactions: false,
             bodies_frozen: false,
@@ -273,6 +276,7 @@ impl Simulation {
         self.evaluate();
         final_kick(&mut self.fluid, dt, kick_density);
         self.reinitialise_density();
+        self.remove_escaped()?;
         check_state(
             &self.fluid,
             self.domain.0,
@@ -337,6 +341,52 @@ impl Simulation {
             self.advance(t_end - self.time)?;
             each_step(self);
         }
+        Ok(())
+    }
+
+    /// Removes fluid particles that left the domain (a splash over the rim of an open tank)
+    /// and counts them in `lost`; losing more than 1 % of the initial fluid is a blow-up.
+    fn remove_escaped(&mut self) -> Result<(), RunError> {
+        let (min, max) = self.domain;
+        // Non-finite positions are left for `check_state`, which reports them as divergence.
+        let escaped = |p: &Vec2| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && (p.x < min.x || p.y < min.y || p.x > max.x || p.y > max.y)
+        };
+        let Some(first) = self.fluid.pos.iter().position(escaped) else {
+            return Ok(());
+        };
+        let keep: Vec<u32> = (0..self.fluid.len() as u32)
+            .filter(|&i| !escaped(&self.fluid.pos[i as usize]))
+            .collect();
+        let initial = self.fluid.len() + self.lost;
+        self.lost += self.fluid.len() - keep.len();
+        let (id, p, v) = (
+            self.fluid.id[first],
+            self.fluid.pos[first],
+            self.fluid.vel[first],
+        );
+        if self.lost as f64 > 0.01 * initial as f64 {
+            return Err(RunError::Diverged {
+                time: self.time,
+                step: self.step,
+                particle: id,
+                reason: format!(
+                    "left the domain [{:.3}, {:.3}] × [{:.3}, {:.3}] with speed {:.3} m/s; {} particles ({:.1} % of the fluid) have left it",
+                    min.x,
+                    max.x,
+                    min.y,
+                    max.y,
+                    v.norm(),
+                    self.lost,
+                    100.0 * self.lost as f64 / initial as f64
+                ),
+                x: p.x,
+                y: p.y,
+            });
+        }
+        self.fluid.permute(&keep, &mut self.scratch);
         Ok(())
     }
 

@@ -147,10 +147,10 @@ fn floating_disc_takes_the_archimedes_draft() {
 }
 
 /// The full target: within 2 % at 10 particles across the body too, the same within
-/// 2 % when dx is halved, and never a fluid particle inside the body. Not met yet (see the
-/// README): `cargo test --release --test archimedes -- --ignored --nocapture`.
+/// 2 % when dx is halved, and never a fluid particle inside the body. Not met yet for the box
+/// (see the README): `cargo test --release --test archimedes -- --ignored --nocapture`.
 #[test]
-#[ignore = "not met for the box: its draft changes by 3.0 % of its height when dx is halved, and 2 fluid particles enter its corners (the disc meets every target)"]
+#[ignore = "not met for the box: its draft changes by 2.9 % of its height when dx is halved (the disc meets every target)"]
 fn archimedes_draft_is_resolution_independent() {
     for disc in [false, true] {
         let (coarse, fine, draft_ref) = runs(disc);

@@ -28,8 +28,11 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
         lowest >= r - 2e-3,
         "the disc passed into the floor: y = {lowest}"
     );
+    // At rest on the floor: the last film between disc and floor is one particle layer,
+    // which cannot drain at particle resolution, so "on the floor" is within one dx.
+    let dx = sim.scheme.dx;
     assert!(
-        (b.position.y - r).abs() < 0.01,
+        b.position.y - r < dx,
         "the disc is not on the floor: y = {}",
         b.position.y
     );
@@ -38,21 +41,6 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
         "the disc is still moving at {} m/s",
         b.velocity.norm()
     );
-    INSIDE_DISC.store(inside, std::sync::atomic::Ordering::Relaxed);
-}
-
-static INSIDE_DISC: std::sync::atomic::AtomicUsize =
-    std::sync::atomic::AtomicUsize::new(usize::MAX);
-
-/// The issue asks that no fluid particle ever be inside a body. Not met yet where the disc
-/// lands: a particle or two of the film squeezed out from under it end up a fraction of dx
-/// inside its surface (the dummy lattice of a curved body is up to dx deep below it). Run
-/// with `cargo test --release --test bodies -- --include-ignored`.
-#[test]
-#[ignore = "not met: 2 fluid particles end up inside the landing disc"]
-fn no_fluid_ever_enters_the_sinking_disc() {
-    sinking_cylinder_comes_to_rest_on_the_floor();
-    let inside = INSIDE_DISC.load(std::sync::atomic::Ordering::Relaxed);
     assert_eq!(inside, 0, "fluid entered the disc");
 }
 

@@ -250,6 +250,12 @@ impl Case {
                 for (p, n) in sample_wall_layers(&w.outline, w.closed, w.side, dx, thickness) {
                     boundary.push(k as u32, p, n, p, n, rho0, dummy_mass);
                 }
+                // Massless particles on the surface itself carry only the backstop, so a
+                // fluid particle cannot slip inside where the dummy lattice is coarse
+                // (corners, curved faces).
+                for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
+                    boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal, rho0, 0.0);
+                }
             } else {
                 for s in sample_polyline(&w.outline, w.closed, w.side, spacing) {
                     boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal, rho0, 0.0);
@@ -287,10 +293,17 @@ impl Case {
                 self.bodies[&b.name].shape.samples(spacing)
             };
             let mass = if adami { dummy_mass } else { 0.0 };
-            for s in samples {
+            // With dummy particles, the massless surface samples carry only the backstop.
+            let surface = if adami {
+                self.bodies[&b.name].shape.samples(spacing)
+            } else {
+                Vec::new()
+            };
+            let weighted = samples.into_iter().map(|s| (s, mass));
+            for (s, m) in weighted.chain(surface.into_iter().map(|s| (s, 0.0))) {
                 let pos = from_parry(b.pose.transform_point(to_parry(s.pos)));
                 let normal = from_parry(b.pose.rotation.transform_vector(to_parry(s.normal)));
-                boundary.push(k, pos, normal, s.pos, s.normal, rho0, mass);
+                boundary.push(k, pos, normal, s.pos, s.normal, rho0, m);
             }
         }
 

@@ -25,6 +25,8 @@ pub struct Summary {
     pub dx: f64,
     /// Sound speed (m/s).
     pub sound_speed: f64,
+    /// Fluid particles removed because they left the domain (splashes).
+    pub lost_particles: usize,
     /// Simulated time reached (s).
     pub end_time: f64,
     /// Steps taken.
