@@ -469,7 +469,8 @@ fn dummy_pair_acceleration<K: Kernel>(
     // crossing the wall surface, which extrapolated pressure alone does not prevent where a
     // gap closes (a body landing on a floor) or the dummy lattice is coarse (corners). Zero
     // in normal contact, where the fluid stands dx/2 off the surface.
-    let r0 = 0.5 * s.dx;
+    // The surface particles (massless) act from dx/4, the dummy layers from dx/2.
+    let r0 = if m_w > 0.0 { 0.5 } else { 0.25 } * s.dx;
     if r < r0 {
         let q = r0 / r;
         a += (0.01 * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw;

@@ -111,9 +111,9 @@ fn body_layers(shape: &SharedShape, dx: f64, thickness: f64) -> Vec<Sample> {
 }
 
 /// Whether a fluid lattice point must go for a body. A particle stands for the square of
-/// side dx around it: with dummy-particle walls it goes when its centre is inside the body,
-/// which keeps fluid plus body volume right on average (the fluid then settles at dx/2 from
-/// the surface); repulsive walls also need it clear of their singular force, at least dx/2
+/// side dx around it: with dummy-particle walls it goes when its centre is inside the body
+/// or within the surface backstop's reach (dx/4), which keeps fluid plus body volume nearly
+/// right on average; repulsive walls need it clear of their singular force, at least dx/2
 /// from the surface (`margin`).
 fn inside_body(b: &BodyGeometry, p: Vec2, margin: f64) -> bool {
     let q = to_parry(p);
@@ -341,7 +341,7 @@ impl Case {
                     if walls.iter().any(|w| too_close(w, p, spacing))
                         || bodies
                             .iter()
-                            .any(|b| inside_body(b, p, if adami { 0.0 } else { spacing }))
+                            .any(|b| inside_body(b, p, if adami { 0.5 * spacing } else { spacing }))
                     {
                         removed += 1;
                         continue;
