@@ -150,7 +150,7 @@ fn floating_disc_takes_the_archimedes_draft() {
 /// 2 % when dx is halved, and never a fluid particle inside the body. Not met yet for the box
 /// (see the README): `cargo test --release --test archimedes -- --ignored --nocapture`.
 #[test]
-#[ignore = "not met for the box: its draft changes by 2.9 % of its height when dx is halved (the disc meets every target)"]
+#[ignore = "not met for the box: +2.13 % at 10 particles across, 3.3 % change when dx is halved, 2 fluid particles at its corners at 10 across (the disc meets every target)"]
 fn archimedes_draft_is_resolution_independent() {
     for disc in [false, true] {
         let (coarse, fine, draft_ref) = runs(disc);
