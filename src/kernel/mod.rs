@@ -32,10 +32,3 @@ pub enum KernelKind {
     /// Wendland C2, support `2h`.
     WendlandC2,
 }
-
-impl KernelKind {
-    /// Support radius as a multiple of `h`.
-    pub fn support_factor(self) -> f64 {
-        2.0
-    }
-}
