@@ -40,14 +40,29 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
             *v = *vh + half * a;
         });
     if kick_density {
-        rho.par_iter_mut()
-            .zip(rho_half.par_iter_mut())
-            .zip(drho.par_iter())
-            .for_each(|((r, rh), d)| {
-                *rh = *r + half * d;
-                *r = *rh + half * d;
-            });
+        first_kick_scalar(rho, rho_half, drho, half);
     }
+    // Temperature (empty without the energy equation) is kicked like density.
+    first_kick_scalar(&mut fluid.temp, &mut fluid.temp_half, &fluid.dtemp, half);
+}
+
+/// `q½ = q + half·dq`, then the prediction `q = q½ + half·dq`.
+fn first_kick_scalar(q: &mut [f64], q_half: &mut [f64], dq: &[f64], half: f64) {
+    q.par_iter_mut()
+        .zip(q_half.par_iter_mut())
+        .zip(dq.par_iter())
+        .for_each(|((r, rh), d)| {
+            *rh = *r + half * d;
+            *r = *rh + half * d;
+        });
+}
+
+/// `q = q½ + half·dq`.
+fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
+    q.par_iter_mut()
+        .zip(q_half.par_iter())
+        .zip(dq.par_iter())
+        .for_each(|((r, rh), d)| *r = *rh + half * d);
 }
 
 /// Step 4: second kick with the new rates.
@@ -67,9 +82,7 @@ pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         .zip(acc.par_iter())
         .for_each(|((v, vh), a)| *v = *vh + half * a);
     if kick_density {
-        rho.par_iter_mut()
-            .zip(rho_half.par_iter())
-            .zip(drho.par_iter())
-            .for_each(|((r, rh), d)| *r = *rh + half * d);
+        final_kick_scalar(rho, rho_half, drho, half);
     }
+    final_kick_scalar(&mut fluid.temp, &fluid.temp_half, &fluid.dtemp, half);
 }

@@ -23,6 +23,7 @@ pub mod particles;
 pub mod run;
 pub mod scheme;
 pub mod simulation;
+pub mod validation;
 
 pub use case::{Case, LoadedCase};
 pub use error::{CaseError, RunError};

@@ -1,68 +1,198 @@
-//! Cell-linked-list neighbour search on a uniform grid of cell size = kernel support.
+//! Cell-linked-list neighbour search on a uniform grid of cell size ≥ kernel support.
 //!
 //! Particles are sorted by cell (row-major, counting sort, stable), so the 3 × 3 block of
 //! cells around a particle is three contiguous index ranges: cells `(cx-1..=cx+1, cy+d)` are
-//! adjacent in row-major order. The grid has one empty ring of cells around the domain so
-//! the ranges never wrap.
+//! adjacent in row-major order. On a bounded axis the grid has one empty ring of padding
+//! cells, so the ranges never wrap. On a periodic axis the cells tile the period exactly
+//! and wrap: a row that crosses the seam is split in two ranges, and the far piece comes
+//! with the shift (±period) that maps its particles to their image nearest the centre, so
+//! the pair loops never test for periodicity. At most 6 ranges (3 rows × 2 pieces).
 
 use crate::math::Vec2;
 use std::ops::Range;
 
+/// One axis of the grid.
+#[derive(Debug, Clone, Copy)]
+struct Axis {
+    origin: f64,
+    inv_cell: f64,
+    /// Cells, padding included on a bounded axis.
+    n: usize,
+    /// The period (m) on a periodic axis.
+    period: Option<f64>,
+}
+
+impl Axis {
+    fn bounded(min: f64, max: f64, cell: f64) -> Self {
+        let n = ((max - min) / cell).ceil().max(1.0) as usize + 2;
+        Self {
+            origin: min - cell,
+            inv_cell: 1.0 / cell,
+            n,
+            period: None,
+        }
+    }
+
+    /// A periodic axis over `[min, max)`: `floor(period / cell)` cells (at least 3, which
+    /// the case validation guarantees), each at least `cell` wide.
+    fn periodic(min: f64, max: f64, cell: f64) -> Self {
+        let period = max - min;
+        let n = ((period / cell).floor() as usize).max(3);
+        Self {
+            origin: min,
+            inv_cell: n as f64 / period,
+            n,
+            period: Some(period),
+        }
+    }
+
+    #[inline(always)]
+    fn coord(&self, x: f64) -> usize {
+        let f = ((x - self.origin) * self.inv_cell).floor();
+        match self.period {
+            None => (f.max(1.0) as usize).min(self.n - 2),
+            Some(_) => (f.max(0.0) as usize).min(self.n - 1),
+        }
+    }
+}
+
 /// The uniform cell grid over the simulation domain.
 #[derive(Debug, Clone)]
 pub struct CellGrid {
-    origin: Vec2,
-    inv_cell: f64,
-    nx: usize,
-    ny: usize,
+    x: Axis,
+    y: Axis,
+}
+
+/// The index ranges (and their periodic shifts) of a 3 × 3 cell block.
+#[derive(Debug, Clone, Copy)]
+pub struct NeighbourRanges {
+    ranges: [(u32, u32, Vec2); 6],
+    len: usize,
+}
+
+impl NeighbourRanges {
+    #[inline(always)]
+    fn push(&mut self, start: u32, end: u32, shift: Vec2) {
+        if end > start {
+            self.ranges[self.len] = (start, end, shift);
+            self.len += 1;
+        }
+    }
+}
+
+impl IntoIterator for NeighbourRanges {
+    type Item = (Range<usize>, Vec2);
+    type IntoIter = std::iter::Map<
+        std::iter::Take<std::array::IntoIter<(u32, u32, Vec2), 6>>,
+        fn((u32, u32, Vec2)) -> (Range<usize>, Vec2),
+    >;
+    /// `(range, shift)`: the particles `j` in `range` are neighbours of a point `p` through
+    /// `x_pj = (p + shift) - x_j` (the shift is zero except across a periodic seam).
+    #[inline(always)]
+    fn into_iter(self) -> Self::IntoIter {
+        self.ranges
+            .into_iter()
+            .take(self.len)
+            .map(|(a, b, s)| (a as usize..b as usize, s))
+    }
 }
 
 impl CellGrid {
-    /// A grid covering `[min, max]` with cells of size `cell` plus one ring of padding cells.
-    pub fn new(min: Vec2, max: Vec2, cell: f64) -> Self {
-        let nx = ((max.x - min.x) / cell).ceil().max(1.0) as usize + 2;
-        let ny = ((max.y - min.y) / cell).ceil().max(1.0) as usize + 2;
+    /// A grid covering `[min, max]` with cells of size `cell` plus one ring of padding
+    /// cells; `periodic[axis] = Some((lo, hi))` makes that axis periodic over `[lo, hi)`.
+    pub fn new(min: Vec2, max: Vec2, cell: f64, periodic: [Option<(f64, f64)>; 2]) -> Self {
+        let axis = |a: usize| match periodic[a] {
+            Some((lo, hi)) => Axis::periodic(lo, hi, cell),
+            None => Axis::bounded(min[a], max[a], cell),
+        };
         Self {
-            origin: min - Vec2::new(cell, cell),
-            inv_cell: 1.0 / cell,
-            nx,
-            ny,
+            x: axis(0),
+            y: axis(1),
         }
     }
 
     /// Number of cells, padding included.
     pub fn cell_count(&self) -> usize {
-        self.nx * self.ny
+        self.x.n * self.y.n
     }
 
     /// Cell coordinates of a point, clamped into the interior cells (callers reject points
-    /// outside the domain before relying on neighbour completeness).
+    /// outside the domain, and wrap periodic coordinates, before relying on neighbour
+    /// completeness).
     #[inline(always)]
     pub fn coords(&self, p: Vec2) -> (usize, usize) {
-        let fx = ((p.x - self.origin.x) * self.inv_cell).floor();
-        let fy = ((p.y - self.origin.y) * self.inv_cell).floor();
-        let cx = (fx.max(1.0) as usize).min(self.nx - 2);
-        let cy = (fy.max(1.0) as usize).min(self.ny - 2);
-        (cx, cy)
+        (self.x.coord(p.x), self.y.coord(p.y))
     }
 
     /// Row-major cell index of a point.
     #[inline(always)]
     pub fn cell(&self, p: Vec2) -> usize {
         let (cx, cy) = self.coords(p);
-        cy * self.nx + cx
+        cy * self.x.n + cx
     }
 
-    /// The three contiguous index ranges (rows below, at and above) holding every particle
-    /// of the 3 × 3 cell block around `p`, given a [`CellIndex`] built on this grid.
+    /// The index ranges holding every particle of the 3 × 3 cell block around `p`, given a
+    /// [`CellIndex`] built on this grid, each with the shift to add to `p`.
     #[inline(always)]
-    pub fn neighbour_ranges(&self, index: &CellIndex, p: Vec2) -> [Range<usize>; 3] {
+    pub fn neighbour_ranges(&self, index: &CellIndex, p: Vec2) -> NeighbourRanges {
         let (cx, cy) = self.coords(p);
-        let row = |cy: usize| {
-            let c = cy * self.nx + cx;
-            index.starts[c - 1] as usize..index.starts[c + 2] as usize
+        let nx = self.x.n;
+        let mut out = NeighbourRanges {
+            ranges: [(0, 0, Vec2::zeros()); 6],
+            len: 0,
         };
-        [row(cy - 1), row(cy), row(cy + 1)]
+        let st = &index.starts;
+        for dy in [-1i64, 0, 1] {
+            // The row and its shift in y.
+            let (row, sy) = match self.y.period {
+                None => ((cy as i64 + dy) as usize, 0.0),
+                Some(period) => {
+                    let r = cy as i64 + dy;
+                    if r < 0 {
+                        (self.y.n - 1, period)
+                    } else if r >= self.y.n as i64 {
+                        (0, -period)
+                    } else {
+                        (r as usize, 0.0)
+                    }
+                }
+            };
+            let base = row * nx;
+            match self.x.period {
+                None => out.push(st[base + cx - 1], st[base + cx + 2], Vec2::new(0.0, sy)),
+                Some(period) => {
+                    let lo = cx.saturating_sub(1);
+                    let hi = (cx + 1).min(nx - 1);
+                    out.push(st[base + lo], st[base + hi + 1], Vec2::new(0.0, sy));
+                    if cx == 0 {
+                        out.push(st[base + nx - 1], st[base + nx], Vec2::new(period, sy));
+                    } else if cx == nx - 1 {
+                        out.push(st[base], st[base + 1], Vec2::new(-period, sy));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Wraps `p` into the period on each periodic axis.
+    #[inline(always)]
+    pub fn wrap(&self, p: &mut Vec2) {
+        for (a, axis) in [(0, &self.x), (1, &self.y)] {
+            if let Some(period) = axis.period {
+                let lo = axis.origin;
+                if p[a] < lo {
+                    p[a] += period;
+                } else if p[a] >= lo + period {
+                    p[a] -= period;
+                }
+            }
+        }
+    }
+
+    /// Whether any axis is periodic.
+    pub fn is_periodic(&self) -> bool {
+        self.x.period.is_some() || self.y.period.is_some()
     }
 }
 

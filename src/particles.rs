@@ -35,6 +35,14 @@ pub struct Fluid {
     pub tau: Vec<[f64; 3]>,
     /// Randles–Libersky kernel-gradient correction matrix `L_i` (identity when off).
     pub grad_corr: Vec<Mat2>,
+    /// Temperature (°C or K, as the case gives it); empty without the energy equation.
+    pub temp: Vec<f64>,
+    /// Temperature after the first half kick (scratch of the integrator); empty without
+    /// the energy equation.
+    pub temp_half: Vec<f64>,
+    /// Temperature rate `dT/dt = (dE/dt)/C_v` (Eqs. 31, 33); empty without the energy
+    /// equation.
+    pub dtemp: Vec<f64>,
 }
 
 impl Fluid {
@@ -81,6 +89,17 @@ impl Fluid {
         permute_field(&mut self.drho, perm, &mut scratch.scalars);
         permute_field(&mut self.tau, perm, &mut scratch.tensors);
         permute_field(&mut self.grad_corr, perm, &mut scratch.mats);
+        permute_field(&mut self.temp, perm, &mut scratch.scalars);
+        permute_field(&mut self.temp_half, perm, &mut scratch.scalars);
+        permute_field(&mut self.dtemp, perm, &mut scratch.scalars);
+    }
+
+    /// Switches the energy equation on, with the initial temperature of every particle.
+    pub fn set_temperature(&mut self, temp: Vec<f64>) {
+        assert_eq!(temp.len(), self.len());
+        self.temp_half = temp.clone();
+        self.dtemp = vec![0.0; temp.len()];
+        self.temp = temp;
     }
 
     /// Approximate bytes of memory held per fluid particle (fields above plus grid and
@@ -98,7 +117,11 @@ pub struct PermuteScratch {
     mats: Vec<Mat2>,
 }
 
+/// Reorders one field; an empty field (an equation that is off) stays empty.
 fn permute_field<T: Copy>(field: &mut Vec<T>, perm: &[u32], scratch: &mut Vec<T>) {
+    if field.is_empty() {
+        return;
+    }
     scratch.clear();
     scratch.extend(perm.iter().map(|&p| field[p as usize]));
     std::mem::swap(field, scratch);
@@ -138,6 +161,10 @@ impl Boundary {
         mass: f64,
     ) {
         self.acc.push(Vec2::zeros());
+        self.vel_ghost.push(Vec2::zeros());
+        self.no_slip.push(0.0);
+        self.temp.push(0.0);
+        self.thermal.push(0.0);
         self.pressure.push(0.0);
         self.rho.push(rho0);
         self.mass.push(mass);
@@ -178,6 +205,17 @@ pub struct Boundary {
     pub rho: Vec<f64>,
     /// Mass (kg/m), dummy-particle walls only (`ρ0 dx²`).
     pub mass: Vec<f64>,
+    /// The velocity a no-slip dummy particle shows the viscous terms, `2 v_w - ṽ_w`, with
+    /// `ṽ_w` the fluid velocity interpolated at it (Adami et al. 2012 Eqs. 22–23).
+    pub vel_ghost: Vec<Vec2>,
+    /// 1 on a no-slip wall, 0 on a free-slip one: the weight of the particle in the
+    /// viscous sums (data, so the pair loops do not branch on the wall condition).
+    pub no_slip: Vec<f64>,
+    /// Wall temperature, where the wall's temperature is prescribed.
+    pub temp: Vec<f64>,
+    /// 1 where the wall's temperature is prescribed, 0 on an adiabatic wall: the weight of
+    /// the particle in the conduction sum.
+    pub thermal: Vec<f64>,
     /// Walls and bodies, in case-file order.
     pub owners: Vec<Owner>,
     /// Spacing `Δp` between boundary particles (m).
@@ -213,7 +251,11 @@ impl Boundary {
         permute_field(&mut self.local, perm, &mut v);
         permute_field(&mut self.local_normal, perm, &mut v);
         permute_field(&mut self.acc, perm, &mut v);
+        permute_field(&mut self.vel_ghost, perm, &mut v);
         let mut f = Vec::new();
+        permute_field(&mut self.no_slip, perm, &mut f);
+        permute_field(&mut self.temp, perm, &mut f);
+        permute_field(&mut self.thermal, perm, &mut f);
         permute_field(&mut self.pressure, perm, &mut f);
         permute_field(&mut self.rho, perm, &mut f);
         permute_field(&mut self.mass, perm, &mut f);

@@ -17,7 +17,9 @@ use crate::corrections::xsph::xsph_term;
 use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
 use crate::equations::continuity::continuity_term;
 use crate::equations::density_diffusion::DensityDiffusion;
+use crate::equations::energy::work_term;
 use crate::equations::eos::Eos;
+use crate::equations::heat_conduction::{conduction_term, harmonic_conductivity};
 use crate::equations::momentum::{stress_over_rho2, stress_term};
 use crate::equations::morris_viscosity::morris_term;
 use crate::equations::strain_rate::{velocity_gradient_term, viscous_stress};
@@ -81,6 +83,23 @@ pub struct Scheme {
     pub force_factor: f64,
     /// Viscous time-step constant.
     pub viscous_factor: f64,
+    /// The energy equation, when on.
+    pub energy: Option<EnergyParams>,
+}
+
+/// The energy equation's constants (Eqs. 31–33).
+#[derive(Debug, Clone, Copy)]
+pub struct EnergyParams {
+    /// Specific heat `C_v` (J/(kg·K)).
+    pub cv: f64,
+    /// `K_i K_j/(K_i + K_j)` for the uniform conductivity (W/(m·K)).
+    pub k_pair: f64,
+    /// `η² = 0.01 h²` (m²).
+    pub eta2: f64,
+    /// 1 with the mechanical work, 0 for conduction alone.
+    pub work: f64,
+    /// Thermal diffusivity `K/(ρ0 C_v)` (m²/s), for the time step.
+    pub diffusivity: f64,
 }
 
 impl Scheme {
@@ -89,7 +108,11 @@ impl Scheme {
         let h = case.h();
         let c0 = case.sound_speed();
         let rho0 = case.fluid.density;
-        let gravity = Vec2::new(case.gravity[0], case.gravity[1]);
+        // The fluid feels gravity and the case's body force alike.
+        let gravity = Vec2::new(
+            case.gravity[0] + case.fluid.body_force[0],
+            case.gravity[1] + case.fluid.body_force[1],
+        );
         let eos = Eos::new(case.fluid.eos, rho0, c0, case.fluid.gamma);
         let s = &case.scheme;
         let artificial = s
@@ -135,6 +158,13 @@ impl Scheme {
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
+            energy: case.energy.as_ref().map(|e| EnergyParams {
+                cv: e.heat_capacity,
+                k_pair: harmonic_conductivity(e.conductivity, e.conductivity),
+                eta2: 0.01 * h * h,
+                work: if e.mechanical_work { 1.0 } else { 0.0 },
+                diffusivity: e.conductivity / (rho0 * e.heat_capacity),
+            }),
         }
     }
 
@@ -152,7 +182,12 @@ impl Scheme {
         } else {
             f64::INFINITY
         };
-        acoustic.min(force).min(viscous)
+        // Conduction is a diffusion like viscosity: the same constant on the diffusivity.
+        let thermal = match self.energy {
+            Some(e) if e.diffusivity > 0.0 => self.viscous_factor * self.h * self.h / e.diffusivity,
+            _ => f64::INFINITY,
+        };
+        acoustic.min(force).min(viscous).min(thermal)
     }
 }
 
@@ -178,8 +213,8 @@ fn for_each_fluid_neighbour(
     support2: f64,
     mut f: impl FnMut(usize, Vec2, f64, f64),
 ) {
-    let xi = pos[i];
-    for range in nb.grid.neighbour_ranges(nb.fluid, xi) {
+    for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, pos[i]) {
+        let xi = pos[i] + shift;
         for j in range {
             let x_ij = xi - pos[j];
             let r2 = x_ij.norm_squared();
@@ -300,8 +335,8 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
             });
             if WALL == wall::ADAMI {
                 // Dummy particles enter the continuity sum with the wall's velocity.
-                let xi = pos[i];
-                for range in nb.grid.neighbour_ranges(nb.boundary, xi) {
+                for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
+                    let xi = pos[i] + shift;
                     for w in range {
                         let x_iw = xi - boundary.pos[w];
                         let r2 = x_iw.norm_squared();
@@ -310,6 +345,11 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
                             let grad = li * (x_iw * (k.dw_dr(r) / r));
                             let vol = boundary.mass[w] / boundary.rho[w];
                             div += continuity_term(vol, vi - boundary.vel[w], grad);
+                            if STRAIN {
+                                // A no-slip wall shears the fluid near it (free-slip: weight 0).
+                                let v_wi = boundary.vel_ghost[w] - vi;
+                                g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
+                            }
                         }
                     }
                 }
@@ -344,11 +384,20 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
         mass,
         grad_corr,
         acc,
+        tau,
         ..
     } = fluid;
-    let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
+    let (pos, vel, rho, mass, grad_corr, tau) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*tau);
     acc.par_iter_mut().enumerate().for_each(|(i, acc_i)| {
         let (xi, vi, rhoi, li, si) = (pos[i], vel[i], rho[i], grad_corr[i], sigma[i]);
+        let fi = FluidPoint {
+            x: xi,
+            v: vi,
+            rho: rhoi,
+            l: li,
+            sigma: si,
+            tau: tau[i],
+        };
         let mut a = s.gravity;
         for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
             let grad = li * (x_ij * (k.dw_dr(r) / r));
@@ -368,10 +417,12 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
                 a += morris_term(s.mu, h, mass[j], rhoi, rho[j], v_ij, x_ij, r2, grad);
             }
         });
-        for range in nb.grid.neighbour_ranges(nb.boundary, xi) {
+        for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, xi) {
+            let xi = xi + shift;
+            let fi = FluidPoint { x: xi, ..fi };
             for kb in range {
                 if WALL == wall::ADAMI {
-                    a += dummy_pair_acceleration(k, s, boundary, kb, xi, vi, rhoi, li, si);
+                    a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
                 } else {
                     a += s
                         .wall
@@ -383,26 +434,90 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     });
 }
 
-/// `σ_i/ρ_i²` and the pressure of every particle, from the equation of state.
-pub fn update_pressure(eos: &Eos, fluid: &mut Fluid, sigma: &mut Vec<[f64; 3]>) {
-    sigma.resize(fluid.len(), [0.0; 3]);
-    let (rho, tau) = (&fluid.rho, &fluid.tau);
+/// Third pass (with `[energy]`): the temperature rate `dT_i/dt = (dE_i/dt)/C_v` from the
+/// mechanical work (Eq. 31) and Cleary–Monaghan conduction (Eq. 33). Dummy particles of a
+/// wall with a prescribed temperature conduct heat at that temperature (adiabatic walls:
+/// weight 0); they do work at the wall's velocity.
+pub fn energy_pass<K: Kernel, const WALL: u8>(
+    k: K,
+    e: &EnergyParams,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+    sigma: &[[f64; 3]],
+    boundary: &Boundary,
+) {
+    let s2 = k.support() * k.support();
+    let Fluid {
+        pos,
+        vel,
+        rho,
+        mass,
+        grad_corr,
+        temp,
+        dtemp,
+        ..
+    } = fluid;
+    let (pos, vel, rho, mass, grad_corr, temp) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp);
+    dtemp.par_iter_mut().enumerate().for_each(|(i, dt_i)| {
+        let (vi, rhoi, li, si, ti) = (vel[i], rho[i], grad_corr[i], sigma[i], temp[i]);
+        let (mut work, mut q) = (0.0, 0.0);
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
+            let grad0 = x_ij * (k.dw_dr(r) / r);
+            work += work_term(mass[j], si, sigma[j], vel[j] - vi, li * grad0);
+            q += conduction_term(
+                mass[j], rhoi, rho[j], e.k_pair, ti, temp[j], x_ij, r2, grad0, e.eta2,
+            );
+        });
+        if WALL == wall::ADAMI {
+            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
+                let xi = pos[i] + shift;
+                for w in range {
+                    let x_iw = xi - boundary.pos[w];
+                    let r2 = x_iw.norm_squared();
+                    if r2 < s2 && r2 > 0.0 {
+                        let r = r2.sqrt();
+                        let grad0 = x_iw * (k.dw_dr(r) / r);
+                        let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
+                        let sw = -boundary.pressure[w] / (rho_w * rho_w);
+                        work += work_term(m_w, si, [sw, sw, 0.0], boundary.vel[w] - vi, li * grad0);
+                        let m_t = m_w * boundary.thermal[w];
+                        let t_w = boundary.temp[w];
+                        q += conduction_term(
+                            m_t, rhoi, rho_w, e.k_pair, ti, t_w, x_iw, r2, grad0, e.eta2,
+                        );
+                    }
+                }
+            }
+        }
+        *dt_i = (e.work * work + q) / e.cv;
+    });
+}
+
+/// The pressure of every particle, from the equation of state.
+pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
+    let rho = &fluid.rho;
     fluid
         .pressure
         .par_iter_mut()
-        .zip(sigma.par_iter_mut())
+        .zip(rho.par_iter())
+        .for_each(|(p, &r)| *p = eos.pressure(r));
+}
+
+/// `σ_i/ρ_i²` of every particle, from its pressure and viscous stress (Eq. 35).
+pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
+    sigma.resize(fluid.len(), [0.0; 3]);
+    let (p, rho, tau) = (&fluid.pressure, &fluid.rho, &fluid.tau);
+    sigma
+        .par_iter_mut()
         .enumerate()
-        .for_each(|(i, (p, sg))| {
-            *p = eos.pressure(rho[i]);
-            *sg = stress_over_rho2(*p, tau[i], rho[i]);
-        });
+        .for_each(|(i, sg)| *sg = stress_over_rho2(p[i], tau[i], rho[i]));
 }
 
 /// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
 /// reaction is exact whichever wall model is chosen.
-pub fn boundary_reactions<K: Kernel, const WALL: u8>(
+pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -415,15 +530,23 @@ pub fn boundary_reactions<K: Kernel, const WALL: u8>(
     out.par_iter_mut().enumerate().for_each(|(kb, r)| {
         let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
         let mut sum = Vec2::zeros();
-        for range in nb.grid.neighbour_ranges(nb.fluid, xk) {
+        for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, xk) {
             for i in range {
                 // Both pair functions apply their own cut-offs, exactly as in the force
-                // pass, so every pair seen there is seen here.
-                let x_ik = fluid.pos[i] - xk;
+                // pass, so every pair seen there is seen here. `xi` is the image of the
+                // fluid particle nearest `k` (the force pass sees the same pair).
+                let xi = fluid.pos[i] - shift;
+                let x_ik = xi - xk;
                 let a = if WALL == wall::ADAMI {
-                    let (vi, rhoi, li, si) =
-                        (fluid.vel[i], fluid.rho[i], fluid.grad_corr[i], sigma[i]);
-                    dummy_pair_acceleration(k, s, boundary, kb, fluid.pos[i], vi, rhoi, li, si)
+                    let fi = FluidPoint {
+                        x: xi,
+                        v: fluid.vel[i],
+                        rho: fluid.rho[i],
+                        l: fluid.grad_corr[i],
+                        sigma: sigma[i],
+                        tau: fluid.tau[i],
+                    };
+                    dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi)
                 } else {
                     s.wall.acceleration(x_ik, nk)
                 };
@@ -434,21 +557,34 @@ pub fn boundary_reactions<K: Kernel, const WALL: u8>(
     });
 }
 
-/// Acceleration of fluid particle `i` (at `xi`, with `σ_i/ρ_i² = si`) due to dummy particle
-/// `w`: the momentum pair term (Eq. 29 with `σ_w = -p_w 1`) and artificial viscosity.
+/// What a wall pair term reads of the fluid particle.
+#[derive(Clone, Copy)]
+struct FluidPoint {
+    /// Position (its image nearest the wall particle, across a periodic seam).
+    x: Vec2,
+    v: Vec2,
+    rho: f64,
+    /// Kernel-gradient correction.
+    l: Mat2,
+    /// `σ/ρ²`.
+    sigma: [f64; 3],
+    /// Viscous stress.
+    tau: [f64; 3],
+}
+
+/// Acceleration of fluid particle `i` due to dummy particle `w`: the momentum pair term
+/// (Eq. 29 with `σ_w = -p_w 1`, plus on a no-slip wall the fluid's own viscous stress
+/// (`VISC == STRESS`) or the Morris term with the wall's no-slip velocity
+/// (`VISC == MORRIS`)), artificial viscosity and the backstop.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn dummy_pair_acceleration<K: Kernel>(
+fn dummy_pair_acceleration<K: Kernel, const VISC: u8>(
     k: K,
     s: &Scheme,
     b: &Boundary,
     w: usize,
-    xi: Vec2,
-    vi: Vec2,
-    rhoi: f64,
-    li: Mat2,
-    si: [f64; 3],
+    fi: &FluidPoint,
 ) -> Vec2 {
+    let (xi, vi, rhoi, li, si) = (fi.x, fi.v, fi.rho, fi.l, fi.sigma);
     let x_iw = xi - b.pos[w];
     let r2 = x_iw.norm_squared();
     let support = k.support();
@@ -458,12 +594,34 @@ fn dummy_pair_acceleration<K: Kernel>(
     let r = r2.sqrt();
     let grad = li * (x_iw * (k.dw_dr(r) / r));
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
-    let sw = -b.pressure[w] / (rho_w * rho_w);
+    let inv2 = 1.0 / (rho_w * rho_w);
+    let sw = -b.pressure[w] * inv2;
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);
-    let mut a = stress_term(m_w, si, [sw, sw, 0.0], grad)
+    let s_w = if VISC == visc::STRESS {
+        // The wall takes the stress of the fluid beside it (continuous shear stress).
+        let f = b.no_slip[w] * inv2;
+        [sw + f * fi.tau[0], sw + f * fi.tau[1], f * fi.tau[2]]
+    } else {
+        [sw, sw, 0.0]
+    };
+    let mut a = stress_term(m_w, si, s_w, grad)
         + s.artificial
             .term(k.h(), m_w, s.c0, rho_mean, v_iw, x_iw, r2, grad);
+    if VISC == visc::MORRIS {
+        let v_ghost = vi - b.vel_ghost[w];
+        a += morris_term(
+            s.mu,
+            k.h(),
+            m_w * b.no_slip[w],
+            rhoi,
+            rho_w,
+            v_ghost,
+            x_iw,
+            r2,
+            grad,
+        );
+    }
     // Backstop (Monaghan 1994's Lennard-Jones form): a fluid particle closer than dx/2 to a
     // dummy particle, or to one of the massless particles on the surface itself, is
     // crossing the wall surface, which extrapolated pressure alone does not prevent where a
@@ -479,8 +637,9 @@ fn dummy_pair_acceleration<K: Kernel>(
 }
 
 /// Adami et al. (2012) Eq. 27: the pressure (and, through the EOS, the density) of every
-/// dummy particle, extrapolated from its fluid neighbours.
-pub fn extrapolate_wall_pressure<K: Kernel>(
+/// dummy particle, extrapolated from its fluid neighbours, and its no-slip velocity
+/// (Eqs. 22–23).
+pub fn extrapolate_wall_state<K: Kernel>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -490,30 +649,35 @@ pub fn extrapolate_wall_pressure<K: Kernel>(
     let s2 = k.support() * k.support();
     let Boundary {
         pos,
+        vel,
         acc,
         pressure,
         rho,
+        vel_ghost,
         ..
     } = boundary;
-    let (pos, acc) = (&*pos, &*acc);
+    let (pos, vel, acc) = (&*pos, &*vel, &*acc);
     pressure
         .par_iter_mut()
         .zip(rho.par_iter_mut())
+        .zip(vel_ghost.par_iter_mut())
         .enumerate()
-        .for_each(|(w, (p, r))| {
+        .for_each(|(w, ((p, r), vg))| {
             let mut sums = Adami2012Sums::default();
-            let xw = pos[w];
-            for range in nb.grid.neighbour_ranges(nb.fluid, xw) {
+            for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, pos[w]) {
+                let xw = pos[w] + shift;
                 for f in range {
                     let x_wf = xw - fluid.pos[f];
                     let d2 = x_wf.norm_squared();
                     if d2 < s2 {
-                        sums.add(fluid.pressure[f], fluid.rho[f], x_wf, k.w(d2.sqrt()));
+                        let wk = k.w(d2.sqrt());
+                        sums.add(fluid.pressure[f], fluid.rho[f], fluid.vel[f], x_wf, wk);
                     }
                 }
             }
             *p = sums.pressure(s.gravity, acc[w]);
             *r = s.eos.density(*p);
+            *vg = sums.no_slip_velocity(vel[w]);
         });
 }
 

@@ -3,7 +3,7 @@
 use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, LoadedCase, ViscosityModel};
+use crate::case::{Case, DensityForm, Field, LoadedCase, ViscosityModel};
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{Diagnostics, check_state};
@@ -48,6 +48,8 @@ pub struct Simulation {
     bodies_frozen: bool,
     coupling: Box<dyn Coupling>,
     walls: Vec<WallGeometry>,
+    /// Walls whose temperature changes in time: owner index and the field.
+    wall_temperatures: Vec<(u32, Field)>,
     grid: CellGrid,
     fluid_index: CellIndex,
     boundary_index: CellIndex,
@@ -87,12 +89,26 @@ impl Simulation {
             domain_max,
             left_wall_x,
         } = case.build(&loaded.source, &loaded.origin, &scheme.eos)?;
-        let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h);
+        let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)
         } else {
             Box::new(RapierCoupling::new(&case, &walls, &bodies, &boundary))
         };
+        let wall_temperatures = case
+            .walls
+            .values()
+            .enumerate()
+            .filter_map(|(owner, w)| {
+                let t = w.conditions().temperature.as_ref()?;
+                t.depends_on_time().then(|| {
+                    (
+                        owner as u32,
+                        t.compile(&["x", "y", "t"]).expect("validated"),
+                    )
+                })
+            })
+            .collect();
         let mut sim = Simulation {
             case,
             scheme,
@@ -110,6 +126,7 @@ impl Simulation {
             bodies_frozen: false,
             coupling,
             walls,
+            wall_temperatures,
             grid,
             fluid_index: CellIndex::default(),
             boundary_index: CellIndex::default(),
@@ -181,6 +198,12 @@ impl Simulation {
         if s.density == DensityForm::Summation {
             scheme::summation_density(k, nb, &mut self.fluid);
         }
+        // Pressure first: the dummy particles' pressure, density and no-slip velocity are
+        // extrapolated from the current fluid state before any pass reads them.
+        scheme::update_pressure(&s.eos, &mut self.fluid);
+        if WALL == wall::ADAMI {
+            scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
+        }
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
         let (f, b) = (&mut self.fluid, &self.boundary);
@@ -190,22 +213,30 @@ impl Simulation {
             (false, true) => scheme::rate_pass::<K, false, true, WALL>(k, s, nb, f, b),
             (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, b),
         }
-        scheme::update_pressure(&s.eos, &mut self.fluid, &mut self.sigma);
-        if WALL == wall::ADAMI {
-            scheme::extrapolate_wall_pressure(k, s, nb, &self.fluid, &mut self.boundary);
-        }
-        let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
+        scheme::update_stress(&self.fluid, &mut self.sigma);
         match s.viscosity {
-            ViscosityModel::Morris if s.mu > 0.0 => {
-                scheme::force_pass::<K, { visc::MORRIS }, WALL>(k, s, nb, f, sg, b)
-            }
-            ViscosityModel::StressTensor => {
-                scheme::force_pass::<K, { visc::STRESS }, WALL>(k, s, nb, f, sg, b)
-            }
-            _ => scheme::force_pass::<K, { visc::NONE }, WALL>(k, s, nb, f, sg, b),
+            ViscosityModel::Morris if s.mu > 0.0 => self.forces::<K, { visc::MORRIS }, WALL>(k),
+            ViscosityModel::StressTensor => self.forces::<K, { visc::STRESS }, WALL>(k),
+            _ => self.forces::<K, { visc::NONE }, WALL>(k),
+        }
+    }
+
+    /// The force pass, the energy pass and the reactions on the boundary particles, for
+    /// viscosity form `VISC` (the reactions use the very pair terms of the force pass).
+    fn forces<K: Kernel, const VISC: u8, const WALL: u8>(&mut self, k: K) {
+        let nb = Neighbours {
+            grid: &self.grid,
+            fluid: &self.fluid_index,
+            boundary: &self.boundary_index,
+        };
+        let s = &self.scheme;
+        let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
+        scheme::force_pass::<K, VISC, WALL>(k, s, nb, f, sg, b);
+        if let Some(e) = &s.energy {
+            scheme::energy_pass::<K, WALL>(k, e, nb, f, sg, b);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
-            scheme::boundary_reactions::<K, WALL>(
+            scheme::boundary_reactions::<K, VISC, WALL>(
                 k,
                 s,
                 nb,
@@ -263,16 +294,33 @@ impl Simulation {
         self.scheme.time_step(vmax, amax)
     }
 
+    /// Sets the temperature of walls whose temperature depends on time to its value now.
+    fn update_wall_temperatures(&mut self) {
+        let b = &mut self.boundary;
+        for (owner, field) in &self.wall_temperatures {
+            for k in 0..b.len() {
+                if b.owner[k] == *owner {
+                    b.temp[k] = field.eval(b.pos[k].x, b.pos[k].y, self.time);
+                }
+            }
+        }
+    }
+
     /// Advances by one step of at most `max_dt` (to land on output times exactly).
     pub fn advance(&mut self, max_dt: f64) -> Result<(), RunError> {
         let dt = self.dt.min(max_dt);
         let kick_density = self.scheme.density == DensityForm::Continuity;
         kick_drift_predict(&mut self.fluid, dt, kick_density);
+        if self.grid.is_periodic() {
+            let grid = &self.grid;
+            self.fluid.pos.iter_mut().for_each(|p| grid.wrap(p));
+        }
         if !self.bodies_frozen {
             self.coupling.step(dt);
         }
         self.time += dt;
         self.step += 1;
+        self.update_wall_temperatures();
         self.evaluate();
         final_kick(&mut self.fluid, dt, kick_density);
         self.reinitialise_density();
@@ -392,7 +440,7 @@ impl Simulation {
 
     /// Pressure from the current (full-step) density, for output.
     pub fn refresh_pressure(&mut self) {
-        scheme::update_pressure(&self.scheme.eos, &mut self.fluid, &mut self.sigma);
+        scheme::update_pressure(&self.scheme.eos, &mut self.fluid);
     }
 
     /// The bodies' states (empty without bodies).

@@ -4,7 +4,9 @@
 //!
 //! `p_w = [Σ_f p_f W_wf + (g - a_w)·Σ_f ρ_f (x_w - x_f) W_wf] / Σ_f W_wf` (Adami Eq. 27),
 //!
-//! and which then enter the continuity and momentum sums like fluid particles. The fluid
+//! and which then enter the continuity and momentum sums like fluid particles. On a no-slip
+//! wall they also carry an extrapolated velocity into the viscous sums (Eqs. 22–23), and on a
+//! heated wall the wall temperature into the conduction sum. The fluid
 //! rests against the wall at dx/2, as on its own lattice, so there is no pressure-dependent
 //! gap: buoyancy and water levels do not depend on the resolution, and the pressure pair
 //! force is antisymmetric, so the force on a body is exactly the reaction of the force on
@@ -19,15 +21,28 @@ pub struct Adami2012Sums {
     w: f64,
     pw: f64,
     rho_r: Vec2,
+    vw: Vec2,
 }
 
 impl Adami2012Sums {
     /// Adds fluid neighbour `f` at `x_wf = x_w - x_f`.
     #[inline(always)]
-    pub fn add(&mut self, p_f: f64, rho_f: f64, x_wf: Vec2, w: f64) {
+    pub fn add(&mut self, p_f: f64, rho_f: f64, v_f: Vec2, x_wf: Vec2, w: f64) {
         self.w += w;
         self.pw += p_f * w;
         self.rho_r += (rho_f * w) * x_wf;
+        self.vw += w * v_f;
+    }
+
+    /// The velocity a no-slip wall shows the viscous terms (Adami Eqs. 22–23),
+    /// `2 v_wall - ṽ` with `ṽ = Σ_f v_f W_wf / Σ_f W_wf`, so that the velocity interpolated
+    /// across the surface equals the wall's; `v_wall` without fluid neighbours.
+    #[inline(always)]
+    pub fn no_slip_velocity(&self, v_wall: Vec2) -> Vec2 {
+        if self.w <= 0.0 {
+            return v_wall;
+        }
+        2.0 * v_wall - self.vw / self.w
     }
 
     /// The extrapolated pressure for body force `g` and wall acceleration `a_w`; zero

@@ -2,7 +2,7 @@
 //! their boundary particles.
 
 use super::validate::invalid;
-use super::{BoxSide, Case, InitialDensity, WallSpec};
+use super::{BoxSide, Case, FieldSpec, InitialDensity, WallConditions, WallSpec};
 use crate::boundary::BoundaryModel;
 use crate::boundary::dummy::sample_wall_layers;
 use crate::boundary::sampling::{Sample, Side, box_corners, sample_polyline};
@@ -232,7 +232,8 @@ impl Case {
         if adami {
             boundary.spacing = dx;
         }
-        for (k, w) in walls.iter().enumerate() {
+        for (k, (w, spec)) in walls.iter().zip(self.walls.values()).enumerate() {
+            let first = boundary.len();
             boundary.owners.push(Owner {
                 name: w.name.clone(),
                 kind: OwnerKind::Wall,
@@ -261,6 +262,19 @@ impl Case {
                     boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal, rho0, 0.0);
                 }
             }
+            apply_wall_conditions(&mut boundary, first, spec.conditions(), 0.0);
+        }
+        // On a periodic axis the walls are sampled over one period `[lo, hi)` only: the
+        // neighbour search supplies their images across the seam.
+        let periodic = self.periodic.axes();
+        if periodic.iter().any(Option::is_some) {
+            let in_period = |p: Vec2| {
+                (0..2).all(|a| periodic[a].is_none_or(|(lo, hi)| p[a] >= lo && p[a] < hi))
+            };
+            let keep: Vec<u32> = (0..boundary.len() as u32)
+                .filter(|&k| in_period(boundary.pos[k as usize]))
+                .collect();
+            boundary.permute(&keep);
         }
         let bodies = body_geometry(self);
         for b in &bodies {
@@ -318,6 +332,7 @@ impl Case {
         let rho0 = self.fluid.density;
         let mut fluid = Fluid::default();
         let mut removed = 0;
+        let mut temp = Vec::new();
         for (bi, b) in self.fluid.blocks.iter().enumerate() {
             let (lo, hi) = (v(b.min), v(b.max));
             if !walls.is_empty()
@@ -335,6 +350,22 @@ impl Case {
             }
             let nx = ((hi.x - lo.x) / dx + 1e-9).floor() as usize;
             let ny = ((hi.y - lo.y) / dx + 1e-9).floor() as usize;
+            let key = format!("fluid.blocks.{bi}");
+            let compile = |f: &FieldSpec, k: &str| {
+                f.compile(&["x", "y"])
+                    .map_err(|m| invalid(text, origin, &format!("{key}.{k}"), m))
+            };
+            let velocity = [
+                compile(&b.velocity[0], "velocity")?,
+                compile(&b.velocity[1], "velocity")?,
+            ];
+            let temperature = match &self.energy {
+                Some(e) => Some(compile(
+                    b.temperature.as_ref().unwrap_or(&e.initial_temperature),
+                    "temperature",
+                )?),
+                None => None,
+            };
             for iy in 0..ny {
                 for ix in 0..nx {
                     let p = lo + Vec2::new((ix as f64 + 0.5) * dx, (iy as f64 + 0.5) * dx);
@@ -351,7 +382,14 @@ impl Case {
                         InitialDensity::Uniform => rho0,
                     };
                     // Mass from the initial density, so every particle starts with volume dx².
-                    fluid.push(p, v(b.velocity), rho, rho * dx * dx);
+                    let vel = Vec2::new(
+                        velocity[0].eval(p.x, p.y, 0.0),
+                        velocity[1].eval(p.x, p.y, 0.0),
+                    );
+                    fluid.push(p, vel, rho, rho * dx * dx);
+                    if let Some(t) = &temperature {
+                        temp.push(t.eval(p.x, p.y, 0.0));
+                    }
                 }
             }
         }
@@ -364,18 +402,26 @@ impl Case {
             ));
         }
 
+        if self.energy.is_some() {
+            fluid.set_temperature(temp);
+        }
         let (mut dmin, mut dmax) = (wmin, wmax);
         for p in &fluid.pos {
             dmin = dmin.inf(p);
             dmax = dmax.sup(p);
         }
-        let (domain_min, domain_max) = match &self.domain {
+        let (mut domain_min, mut domain_max) = match &self.domain {
             Some(d) => (v(d.min), v(d.max)),
             None => {
                 let pad = 0.25 * (dmax - dmin).max() + 4.0 * self.h();
                 (dmin - Vec2::repeat(pad), dmax + Vec2::repeat(pad))
             }
         };
+        for (a, period) in periodic.iter().enumerate() {
+            if let Some((lo, hi)) = *period {
+                (domain_min[a], domain_max[a]) = (lo, hi);
+            }
+        }
         let left_wall_x = if walls.is_empty() { dmin.x } else { wmin.x };
         Ok(InitialState {
             fluid,
@@ -387,6 +433,26 @@ impl Case {
             domain_max,
             left_wall_x,
         })
+    }
+}
+
+/// Sets the velocity, slip weight and temperature of the wall particles from `first` on
+/// (one wall's) from its conditions, the temperature at time `t`.
+pub fn apply_wall_conditions(b: &mut Boundary, first: usize, c: &WallConditions, t: f64) {
+    let field = c
+        .temperature
+        .as_ref()
+        .map(|f| f.compile(&["x", "y", "t"]).expect("validated field"));
+    for k in first..b.len() {
+        let n = b.normal[k];
+        // Tangent with the fluid on its left: counter-clockwise around a tank's fluid.
+        let tangent = Vec2::new(n.y, -n.x);
+        b.vel[k] = v(c.velocity) + c.tangential_speed * tangent;
+        b.no_slip[k] = if c.no_slip { 1.0 } else { 0.0 };
+        if let Some(f) = &field {
+            b.thermal[k] = 1.0;
+            b.temp[k] = f.eval(b.pos[k].x, b.pos[k].y, t);
+        }
     }
 }
 

@@ -5,12 +5,14 @@
 
 mod bodies;
 mod build;
+mod field;
 mod locate;
 mod overrides;
 mod validate;
 
 pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
 pub use build::{BodyGeometry, InitialState, WallGeometry};
+pub use field::{Field, FieldSpec};
 pub use overrides::apply_overrides;
 
 use crate::boundary::sampling::Side;
@@ -63,9 +65,33 @@ pub struct Case {
     /// The region outside of which a particle counts as lost (the run stops).
     #[serde(default)]
     pub domain: Option<DomainSpec>,
+    /// Periodic axes: a particle leaving one end re-enters at the other.
+    #[serde(default)]
+    pub periodic: PeriodicSpec,
+    /// The energy equation with heat conduction (off without this table).
+    #[serde(default)]
+    pub energy: Option<EnergySpec>,
     /// What to write.
     #[serde(default)]
     pub output: OutputSpec,
+}
+
+/// The energy equation (Eq. 31) with Cleary–Monaghan conduction (Eq. 33).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnergySpec {
+    /// Specific heat `C_v` (J/(kg·K)).
+    pub heat_capacity: f64,
+    /// Thermal conductivity `K` (W/(m·K)).
+    pub conductivity: f64,
+    /// Initial temperature of the fluid (number or expression of `x`, `y`), unless a block
+    /// gives its own.
+    #[serde(default)]
+    pub initial_temperature: FieldSpec,
+    /// Include the mechanical work (pressure work and viscous dissipation) beside
+    /// conduction.
+    #[serde(default = "yes")]
+    pub mechanical_work: bool,
 }
 
 fn default_gravity() -> [f64; 2] {
@@ -95,6 +121,10 @@ pub struct FluidSpec {
     /// Tait exponent γ.
     #[serde(default = "default_gamma")]
     pub gamma: f64,
+    /// A body force per unit mass on the fluid only (m/s²), beside gravity: the driving
+    /// pressure gradient of a periodic channel (Poiseuille flow).
+    #[serde(default)]
+    pub body_force: [f64; 2],
     /// Initial density field.
     #[serde(default)]
     pub initial: InitialDensity,
@@ -138,9 +168,13 @@ pub struct BlockSpec {
     pub min: [f64; 2],
     /// Upper-right corner (m).
     pub max: [f64; 2],
-    /// Initial velocity (m/s).
+    /// Initial velocity (m/s): numbers or expressions of `x`, `y` (the Taylor–Green field).
     #[serde(default)]
-    pub velocity: [f64; 2],
+    pub velocity: [FieldSpec; 2],
+    /// Initial temperature (number or expression of `x`, `y`); default
+    /// `energy.initial_temperature`.
+    #[serde(default)]
+    pub temperature: Option<FieldSpec>,
 }
 
 /// A fixed wall: a parry shape sampled into repulsive boundary particles.
@@ -160,6 +194,9 @@ pub enum WallSpec {
         /// Present only while the fluid settles before t = 0 (a gate that is lifted).
         #[serde(default)]
         settling_only: bool,
+        /// Slip, wall velocity and temperature.
+        #[serde(default)]
+        conditions: WallConditions,
     },
     /// A rectangle, solid with the fluid `outside` (an obstacle) or hollow with it `inside`
     /// (a closed tank).
@@ -177,6 +214,9 @@ pub enum WallSpec {
         /// Present only while the fluid settles before t = 0.
         #[serde(default)]
         settling_only: bool,
+        /// Slip, wall velocity and temperature.
+        #[serde(default)]
+        conditions: WallConditions,
     },
     /// A straight segment from `a` to `b`.
     Segment {
@@ -190,7 +230,33 @@ pub enum WallSpec {
         /// Present only while the fluid settles before t = 0 (a gate that is lifted).
         #[serde(default)]
         settling_only: bool,
+        /// Slip, wall velocity and temperature.
+        #[serde(default)]
+        conditions: WallConditions,
     },
+}
+
+/// What a wall does to the fluid beyond keeping it out: friction, motion of its surface
+/// and temperature. The default is a free-slip, fixed, adiabatic wall.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WallConditions {
+    /// No-slip: the wall's velocity enters the viscous stress of the fluid near it
+    /// (dummy-particle walls, `boundary.model = "adami"`). Otherwise free-slip.
+    #[serde(default)]
+    pub no_slip: bool,
+    /// Velocity of the wall surface (m/s), tangential to every segment of the wall (a lid);
+    /// the wall itself stays in place.
+    #[serde(default)]
+    pub velocity: [f64; 2],
+    /// Speed of the wall surface along the wall (m/s): positive turns the fluid of a tank
+    /// counter-clockwise (the vortex spin-down's four walls). Adds to `velocity`.
+    #[serde(default)]
+    pub tangential_speed: f64,
+    /// Prescribed wall temperature: a number or an expression of `x`, `y`, `t`; absent
+    /// means adiabatic. Needs `[energy]`.
+    #[serde(default)]
+    pub temperature: Option<FieldSpec>,
 }
 
 fn default_segment_side() -> Side {
@@ -424,6 +490,15 @@ pub struct SettlingSpec {
 }
 
 impl WallSpec {
+    /// The wall's slip, velocity and temperature conditions.
+    pub fn conditions(&self) -> &WallConditions {
+        match self {
+            WallSpec::Polyline { conditions, .. }
+            | WallSpec::Box { conditions, .. }
+            | WallSpec::Segment { conditions, .. } => conditions,
+        }
+    }
+
     /// Whether the wall is removed when the settling phase ends.
     pub fn settling_only(&self) -> bool {
         match self {
@@ -431,6 +506,25 @@ impl WallSpec {
             | WallSpec::Box { settling_only, .. }
             | WallSpec::Segment { settling_only, .. } => *settling_only,
         }
+    }
+}
+
+/// Periodic axes, each given as its period `[lo, hi)` (m).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PeriodicSpec {
+    /// x is periodic over `[x[0], x[1])`.
+    #[serde(default)]
+    pub x: Option<[f64; 2]>,
+    /// y is periodic over `[y[0], y[1])`.
+    #[serde(default)]
+    pub y: Option<[f64; 2]>,
+}
+
+impl PeriodicSpec {
+    /// The period of each axis, `None` where bounded.
+    pub fn axes(&self) -> [Option<(f64, f64)>; 2] {
+        [self.x.map(|a| (a[0], a[1])), self.y.map(|a| (a[0], a[1]))]
     }
 }
 

@@ -68,6 +68,152 @@ pub fn machine_memory() -> u64 {
 }
 
 impl Case {
+    /// A periodic axis needs at least three neighbour cells across its period, fluid inside
+    /// the period, no wall across it (only walls that run along the axis may reach the
+    /// seam) and no rigid bodies (rapier does not know the seam).
+    fn validate_periodic(&self, text: &str, o: &str) -> Result<(), CaseError> {
+        let support = 2.0 * self.h();
+        for (a, axis) in ["x", "y"].iter().enumerate() {
+            let Some((lo, hi)) = self.periodic.axes()[a] else {
+                continue;
+            };
+            let key = format!("periodic.{axis}");
+            if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+                return Err(invalid(
+                    text,
+                    o,
+                    &key,
+                    format!("must be [lo, hi] with hi > lo, got [{lo}, {hi}]"),
+                ));
+            }
+            if hi - lo < 3.0 * support {
+                return Err(invalid(
+                    text,
+                    o,
+                    &key,
+                    format!(
+                        "the period {} m is shorter than three kernel supports (3 × 2h = {} m)",
+                        hi - lo,
+                        3.0 * support
+                    ),
+                ));
+            }
+            if let Some(name) = self.bodies.keys().next() {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("bodies.{name}"),
+                    format!("rigid bodies are not supported with a periodic axis ({key})"),
+                ));
+            }
+            let eps = 1e-9 * (hi - lo);
+            for (i, b) in self.fluid.blocks.iter().enumerate() {
+                if b.min[a] < lo - eps || b.max[a] > hi + eps {
+                    return Err(invalid(
+                        text,
+                        o,
+                        &format!("fluid.blocks.{i}"),
+                        format!(
+                            "the block spans {axis} = [{}, {}], outside the period [{lo}, {hi}] of {key}",
+                            b.min[a], b.max[a]
+                        ),
+                    ));
+                }
+            }
+            for w in super::build::wall_geometry(self) {
+                let pts = &w.outline;
+                let nseg = if w.closed { pts.len() } else { pts.len() - 1 };
+                for s in 0..nseg {
+                    let (p, q) = (pts[s], pts[(s + 1) % pts.len()]);
+                    let along = (p[1 - a] - q[1 - a]).abs() <= eps;
+                    let reaches = p[a].min(q[a]) <= lo + eps || p[a].max(q[a]) >= hi - eps;
+                    if !along && reaches {
+                        return Err(invalid(
+                            text,
+                            o,
+                            &format!("walls.{}", w.name),
+                            format!(
+                                "the wall crosses the periodic boundary of {key}: on a periodic axis a wall must run along the axis or lie inside the period [{lo}, {hi}]"
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Wall conditions must be possible: no-slip and heated walls need dummy particles (a
+    /// single line of repulsive particles does not fill the kernel support, so it cannot
+    /// carry a viscous or heat flux), a wall velocity needs no-slip and must be tangential,
+    /// a wall temperature needs the energy equation.
+    fn validate_wall_conditions(&self, text: &str, o: &str) -> Result<(), CaseError> {
+        use crate::boundary::BoundaryModel;
+        let adami = self.boundary.model == BoundaryModel::Adami;
+        let geometry = super::build::wall_geometry(self);
+        for (w, g) in self.walls.values().zip(&geometry) {
+            let c = w.conditions();
+            let key = format!("walls.{}.conditions", g.name);
+            if c.no_slip && !adami {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("{key}.no_slip"),
+                    "a no-slip wall needs dummy-particle walls: set boundary.model = \"adami\"",
+                ));
+            }
+            let moving = c.velocity != [0.0, 0.0] || c.tangential_speed != 0.0;
+            if c.velocity.iter().any(|v| !v.is_finite()) || !c.tangential_speed.is_finite() {
+                return Err(invalid(text, o, &key, "the wall velocity must be finite"));
+            }
+            if moving && !c.no_slip {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("{key}.velocity"),
+                    "a wall velocity acts through the viscous stress only: set no_slip = true",
+                ));
+            }
+            let vel = crate::math::Vec2::new(c.velocity[0], c.velocity[1]);
+            if vel.norm() > 0.0 {
+                let pts = &g.outline;
+                let nseg = if g.closed { pts.len() } else { pts.len() - 1 };
+                for s in 0..nseg {
+                    let t = (pts[(s + 1) % pts.len()] - pts[s]).normalize();
+                    if (vel.x * t.y - vel.y * t.x).abs() > 1e-9 * vel.norm() {
+                        return Err(invalid(
+                            text,
+                            o,
+                            &format!("{key}.velocity"),
+                            "the velocity is not along the wall (it would pump fluid through it); for a tank use tangential_speed",
+                        ));
+                    }
+                }
+            }
+            if let Some(t) = &c.temperature {
+                t.compile(&["x", "y", "t"])
+                    .map_err(|m| invalid(text, o, &format!("{key}.temperature"), m))?;
+                if self.energy.is_none() {
+                    return Err(invalid(
+                        text,
+                        o,
+                        &format!("{key}.temperature"),
+                        "a wall temperature needs the energy equation: add an [energy] table",
+                    ));
+                }
+                if !adami {
+                    return Err(invalid(
+                        text,
+                        o,
+                        &format!("{key}.temperature"),
+                        "a heated wall needs dummy-particle walls: set boundary.model = \"adami\"",
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Number of lattice points the fluid blocks will hold at spacing `dx` (before removal
     /// of particles too close to walls).
     pub fn lattice_count(&self) -> u64 {
@@ -130,13 +276,24 @@ impl Case {
         }
         for (i, b) in f.blocks.iter().enumerate() {
             let key = format!("fluid.blocks.{i}");
-            if b.min
-                .iter()
-                .chain(&b.max)
-                .chain(&b.velocity)
-                .any(|v| !v.is_finite())
-            {
+            if b.min.iter().chain(&b.max).any(|v| !v.is_finite()) {
                 return Err(invalid(text, o, &key, "has a non-finite number"));
+            }
+            for c in &b.velocity {
+                c.compile(&["x", "y"])
+                    .map_err(|m| invalid(text, o, &format!("{key}.velocity"), m))?;
+            }
+            if let Some(t) = &b.temperature {
+                t.compile(&["x", "y"])
+                    .map_err(|m| invalid(text, o, &format!("{key}.temperature"), m))?;
+                if self.energy.is_none() {
+                    return Err(invalid(
+                        text,
+                        o,
+                        &format!("{key}.temperature"),
+                        "a fluid temperature needs the energy equation: add an [energy] table",
+                    ));
+                }
             }
             if b.max[0] - b.min[0] < d.dx || b.max[1] - b.min[1] < d.dx {
                 return Err(invalid(
@@ -276,6 +433,18 @@ impl Case {
                 "domain.max",
                 "must exceed domain.min in x and y",
             ));
+        }
+        self.validate_periodic(text, o)?;
+        self.validate_wall_conditions(text, o)?;
+        if let Some(e) = &self.energy {
+            positive(text, o, "energy.heat_capacity", e.heat_capacity)?;
+            positive(text, o, "energy.conductivity", e.conductivity)?;
+            e.initial_temperature
+                .compile(&["x", "y"])
+                .map_err(|m| invalid(text, o, "energy.initial_temperature", m))?;
+        }
+        if self.fluid.body_force.iter().any(|v| !v.is_finite()) {
+            return Err(invalid(text, o, "fluid.body_force", "must be finite"));
         }
         // Refuse a spacing the machine cannot hold before allocating anything.
         let n = self.lattice_count();

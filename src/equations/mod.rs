@@ -7,7 +7,9 @@
 pub mod artificial_viscosity;
 pub mod continuity;
 pub mod density_diffusion;
+pub mod energy;
 pub mod eos;
+pub mod heat_conduction;
 pub mod momentum;
 pub mod morris_viscosity;
 pub mod strain_rate;

@@ -83,7 +83,7 @@ fn write_grid(
 /// Writes the fluid particles with every per-particle field.
 pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
     let n = f.len();
-    let data = vec![
+    let mut data = vec![
         vectors("velocity", xyz(&f.vel)),
         scalars("pressure", f.pressure.clone()),
         scalars("density", f.rho.clone()),
@@ -99,6 +99,10 @@ pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
         scalars("speed", f.vel.iter().map(|v| v.norm()).collect()),
         ids("id", f.id.iter().map(|&i| i as i32).collect()),
     ];
+    if !f.temp.is_empty() {
+        data.push(scalars("temperature", f.temp.clone()));
+        data.push(scalars("temperature_rate", f.dtemp.clone()));
+    }
     write_points(path, xyz(&f.pos), n, data)
 }
 
@@ -108,6 +112,9 @@ pub fn write_boundary(path: &Path, b: &Boundary) -> Result<(), RunError> {
     let data = vec![
         vectors("normal", xyz(&b.normal)),
         vectors("velocity", xyz(&b.vel)),
+        vectors("no_slip_velocity", xyz(&b.vel_ghost)),
+        scalars("pressure", b.pressure.clone()),
+        scalars("temperature", b.temp.clone()),
         ids("owner", b.owner.iter().map(|&o| o as i32).collect()),
     ];
     write_points(path, xyz(&b.pos), n, data)

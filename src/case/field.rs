@@ -1,0 +1,133 @@
+//! Scalar fields in case files: a number, or an expression of `x`, `y` (m) and `t` (s),
+//! e.g. `"60 + 10*sin(PI*x/1e-3)"` (exmex syntax: `+ - * / ^`, `sin cos tan exp ln sqrt abs
+//! …`, constants `PI` and `E`). Used for initial velocity and temperature fields and for wall
+//! temperatures that vary along the wall and in time.
+
+use exmex::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// A number or an expression, as written in the case file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum FieldSpec {
+    /// A constant.
+    Constant(f64),
+    /// An expression of `x`, `y`, `t`.
+    Expression(String),
+}
+
+impl Default for FieldSpec {
+    fn default() -> Self {
+        FieldSpec::Constant(0.0)
+    }
+}
+
+impl From<f64> for FieldSpec {
+    fn from(v: f64) -> Self {
+        FieldSpec::Constant(v)
+    }
+}
+
+/// A compiled field, ready to evaluate.
+#[derive(Debug, Clone)]
+pub enum Field {
+    /// A constant.
+    Constant(f64),
+    /// A compiled expression and, for each of its variables (sorted by name, as exmex
+    /// orders them), which of `x`, `y`, `t` it is.
+    Expression(Box<FlatEx<f64>>, Vec<usize>),
+}
+
+impl FieldSpec {
+    /// Compiles the field; `vars` are the variables it may use (a subset of `x`, `y`, `t`).
+    /// The error says what is wrong, for the caller to attach the key.
+    pub fn compile(&self, vars: &[&str]) -> Result<Field, String> {
+        match self {
+            FieldSpec::Constant(v) if v.is_finite() => Ok(Field::Constant(*v)),
+            FieldSpec::Constant(v) => Err(format!("must be finite, got {v}")),
+            FieldSpec::Expression(text) => {
+                let expr = exmex::parse::<f64>(text)
+                    .map_err(|e| format!("cannot parse the expression \"{text}\": {e}"))?;
+                let mut slots = Vec::new();
+                for name in expr.var_names() {
+                    match ["x", "y", "t"].iter().position(|v| v == name) {
+                        Some(slot) if vars.contains(&name.as_str()) => slots.push(slot),
+                        _ => {
+                            return Err(format!(
+                                "the expression \"{text}\" uses `{name}`; it may use only {}",
+                                vars.join(", ")
+                            ));
+                        }
+                    }
+                }
+                Ok(Field::Expression(Box::new(expr), slots))
+            }
+        }
+    }
+
+    /// Whether the field depends on time.
+    pub fn depends_on_time(&self) -> bool {
+        match self {
+            FieldSpec::Constant(_) => false,
+            FieldSpec::Expression(_) => self
+                .compile(&["x", "y", "t"])
+                .map(|f| matches!(&f, Field::Expression(_, s) if s.contains(&2)))
+                .unwrap_or(false),
+        }
+    }
+}
+
+impl Field {
+    /// The value at `(x, y)` and time `t`; a non-finite result (a division by zero in the
+    /// expression) is returned as is, for the caller to report.
+    pub fn eval(&self, x: f64, y: f64, t: f64) -> f64 {
+        match self {
+            Field::Constant(v) => *v,
+            Field::Expression(expr, slots) => {
+                let all = [x, y, t];
+                let mut vals = [0.0; 3];
+                for (k, &s) in slots.iter().enumerate() {
+                    vals[k] = all[s];
+                }
+                expr.eval(&vals[..slots.len()]).unwrap_or(f64::NAN)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constant_and_expression() {
+        assert_eq!(
+            FieldSpec::Constant(3.0)
+                .compile(&[])
+                .unwrap()
+                .eval(1.0, 2.0, 0.0),
+            3.0
+        );
+        let f = FieldSpec::Expression("y + 10*x + 100*t".into())
+            .compile(&["x", "y", "t"])
+            .unwrap();
+        assert_eq!(f.eval(1.0, 2.0, 3.0), 312.0);
+        let g = FieldSpec::Expression("sin(PI*x)".into())
+            .compile(&["x"])
+            .unwrap();
+        assert!((g.eval(0.5, 0.0, 0.0) - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn unknown_variable_is_refused() {
+        let e = FieldSpec::Expression("x + t".into())
+            .compile(&["x", "y"])
+            .unwrap_err();
+        assert!(e.contains("`t`"), "{e}");
+        assert!(
+            FieldSpec::Expression("x +* 2".into())
+                .compile(&["x"])
+                .is_err()
+        );
+    }
+}
