@@ -238,3 +238,69 @@ impl CellIndex {
         &self.perm
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every pair within the support is found exactly once, with the minimum-image
+    /// separation, on grids periodic in x, y, both or neither.
+    #[test]
+    fn ranges_find_every_pair_once_with_minimum_image() {
+        let (lo, hi, support) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.7), 0.11);
+        // A scrambled cloud (deterministic LCG), positions in [lo, hi).
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let pos: Vec<Vec2> = (0..600)
+            .map(|_| Vec2::new(rnd() * 1.0, rnd() * 0.7))
+            .collect();
+        for periodic in [[false, false], [true, false], [false, true], [true, true]] {
+            let axes = [
+                periodic[0].then_some((0.0, 1.0)),
+                periodic[1].then_some((0.0, 0.7)),
+            ];
+            let grid = CellGrid::new(lo, hi, support, axes);
+            let mut index = CellIndex::default();
+            let perm = index.sort(&grid, &pos).to_vec();
+            let sorted: Vec<Vec2> = perm.iter().map(|&k| pos[k as usize]).collect();
+            let image = |mut d: Vec2| {
+                for (a, p) in [(0, 1.0), (1, 0.7)] {
+                    if periodic[a] {
+                        d[a] -= p * (d[a] / p).round();
+                    }
+                }
+                d
+            };
+            for (i, &xi) in sorted.iter().enumerate() {
+                let mut found: Vec<(usize, Vec2)> = Vec::new();
+                for (range, shift) in grid.neighbour_ranges(&index, xi) {
+                    for j in range {
+                        let d = xi + shift - sorted[j];
+                        if d.norm() < support {
+                            found.push((j, d));
+                        }
+                    }
+                }
+                found.sort_by_key(|p| p.0);
+                let brute: Vec<(usize, Vec2)> = (0..sorted.len())
+                    .map(|j| (j, image(xi - sorted[j])))
+                    .filter(|p| p.1.norm() < support)
+                    .collect();
+                assert_eq!(
+                    found.len(),
+                    brute.len(),
+                    "particle {i}, periodic {periodic:?}"
+                );
+                for (f, b) in found.iter().zip(&brute) {
+                    assert_eq!(f.0, b.0);
+                    assert!((f.1 - b.1).norm() < 1e-12);
+                }
+            }
+        }
+    }
+}

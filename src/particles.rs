@@ -164,6 +164,8 @@ impl Boundary {
         self.vel_ghost.push(Vec2::zeros());
         self.no_slip.push(0.0);
         self.temp.push(0.0);
+        self.surface.push(pos);
+        self.temp_ghost.push(0.0);
         self.thermal.push(0.0);
         self.pressure.push(0.0);
         self.rho.push(rho0);
@@ -211,8 +213,16 @@ pub struct Boundary {
     /// 1 on a no-slip wall, 0 on a free-slip one: the weight of the particle in the
     /// viscous sums (data, so the pair loops do not branch on the wall condition).
     pub no_slip: Vec<f64>,
-    /// Wall temperature, where the wall's temperature is prescribed.
+    /// Wall temperature, where the wall's temperature is prescribed: the wall's field at
+    /// the particle's `surface` point.
     pub temp: Vec<f64>,
+    /// The point of the wall surface nearest the particle (fixed walls; the particle's own
+    /// position for bodies), where a wall temperature field is evaluated.
+    pub surface: Vec<Vec2>,
+    /// The temperature a heated dummy particle shows the conduction sum, `2 T_w - T̃_w`,
+    /// with `T̃_w` the fluid temperature interpolated at it: the mirror of the fluid across
+    /// the surface, so that the wall temperature holds at the surface itself.
+    pub temp_ghost: Vec<f64>,
     /// 1 where the wall's temperature is prescribed, 0 on an adiabatic wall: the weight of
     /// the particle in the conduction sum.
     pub thermal: Vec<f64>,
@@ -252,9 +262,11 @@ impl Boundary {
         permute_field(&mut self.local_normal, perm, &mut v);
         permute_field(&mut self.acc, perm, &mut v);
         permute_field(&mut self.vel_ghost, perm, &mut v);
+        permute_field(&mut self.surface, perm, &mut v);
         let mut f = Vec::new();
         permute_field(&mut self.no_slip, perm, &mut f);
         permute_field(&mut self.temp, perm, &mut f);
+        permute_field(&mut self.temp_ghost, perm, &mut f);
         permute_field(&mut self.thermal, perm, &mut f);
         permute_field(&mut self.pressure, perm, &mut f);
         permute_field(&mut self.rho, perm, &mut f);

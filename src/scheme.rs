@@ -13,6 +13,7 @@ use crate::corrections::ReinitMethod;
 use crate::corrections::kernel_gradient::{correction_matrix, moment_term};
 use crate::corrections::mls::MlsSums;
 use crate::corrections::shepard::ShepardSums;
+use crate::corrections::shifting::{concentration_terms, shift as shifting_shift};
 use crate::corrections::xsph::xsph_term;
 use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
 use crate::equations::continuity::continuity_term;
@@ -85,6 +86,8 @@ pub struct Scheme {
     pub viscous_factor: f64,
     /// The energy equation, when on.
     pub energy: Option<EnergyParams>,
+    /// Particle shifting coefficient `A`, when on.
+    pub shifting: Option<f64>,
 }
 
 /// The energy equation's constants (Eqs. 31–33).
@@ -158,6 +161,7 @@ impl Scheme {
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
+            shifting: s.shifting.as_ref().map(|sh| sh.coefficient),
             energy: case.energy.as_ref().map(|e| EnergyParams {
                 cv: e.heat_capacity,
                 k_pair: harmonic_conductivity(e.conductivity, e.conductivity),
@@ -481,7 +485,7 @@ pub fn energy_pass<K: Kernel, const WALL: u8>(
                         let sw = -boundary.pressure[w] / (rho_w * rho_w);
                         work += work_term(m_w, si, [sw, sw, 0.0], boundary.vel[w] - vi, li * grad0);
                         let m_t = m_w * boundary.thermal[w];
-                        let t_w = boundary.temp[w];
+                        let t_w = boundary.temp_ghost[w];
                         q += conduction_term(
                             m_t, rhoi, rho_w, e.k_pair, ti, t_w, x_iw, r2, grad0, e.eta2,
                         );
@@ -490,6 +494,60 @@ pub fn energy_pass<K: Kernel, const WALL: u8>(
             }
         }
         *dt_i = (e.work * work + q) / e.cv;
+    });
+}
+
+/// Particle shifting (see [`crate::corrections::shifting`]): the shift of every particle
+/// for a step `dt`, into `out`. Dummy particles count in the concentration, so a wall does
+/// not draw the fluid towards it.
+pub fn shifting_pass<K: Kernel, const WALL: u8>(
+    k: K,
+    coefficient: f64,
+    dt: f64,
+    dx: f64,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &Boundary,
+    out: &mut Vec<Vec2>,
+) {
+    let s2 = k.support() * k.support();
+    let (pos, vel, rho, mass) = (&fluid.pos, &fluid.vel, &fluid.rho, &fluid.mass);
+    let inv_w_dx = 1.0 / k.w(dx);
+    out.resize(fluid.len(), Vec2::zeros());
+    out.par_iter_mut().enumerate().for_each(|(i, d)| {
+        let (mut grad_c, mut div_r) = (Vec2::zeros(), 0.0);
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
+            let (g, dv) = concentration_terms(
+                mass[j] / rho[j],
+                x_ij,
+                x_ij * (k.dw_dr(r) / r),
+                k.w(r) * inv_w_dx,
+            );
+            grad_c += g;
+            div_r += dv;
+        });
+        if WALL == wall::ADAMI {
+            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
+                let xi = pos[i] + shift;
+                for w in range {
+                    let x_iw = xi - boundary.pos[w];
+                    let r2 = x_iw.norm_squared();
+                    if r2 < s2 && r2 > 0.0 {
+                        let r = r2.sqrt();
+                        let vol = boundary.mass[w] / boundary.rho[w];
+                        let (g, dv) = concentration_terms(
+                            vol,
+                            x_iw,
+                            x_iw * (k.dw_dr(r) / r),
+                            k.w(r) * inv_w_dx,
+                        );
+                        grad_c += g;
+                        div_r += dv;
+                    }
+                }
+            }
+        }
+        *d = shifting_shift(coefficient, k.h(), vel[i].norm(), dt, grad_c, div_r);
     });
 }
 
@@ -654,15 +712,19 @@ pub fn extrapolate_wall_state<K: Kernel>(
         pressure,
         rho,
         vel_ghost,
+        temp,
+        temp_ghost,
         ..
     } = boundary;
-    let (pos, vel, acc) = (&*pos, &*vel, &*acc);
+    let (pos, vel, acc, temp) = (&*pos, &*vel, &*acc, &*temp);
+    let energy = !fluid.temp.is_empty();
     pressure
         .par_iter_mut()
         .zip(rho.par_iter_mut())
         .zip(vel_ghost.par_iter_mut())
+        .zip(temp_ghost.par_iter_mut())
         .enumerate()
-        .for_each(|(w, ((p, r), vg))| {
+        .for_each(|(w, (((p, r), vg), tg))| {
             let mut sums = Adami2012Sums::default();
             for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, pos[w]) {
                 let xw = pos[w] + shift;
@@ -672,12 +734,16 @@ pub fn extrapolate_wall_state<K: Kernel>(
                     if d2 < s2 {
                         let wk = k.w(d2.sqrt());
                         sums.add(fluid.pressure[f], fluid.rho[f], fluid.vel[f], x_wf, wk);
+                        if energy {
+                            sums.add_temperature(fluid.temp[f], wk);
+                        }
                     }
                 }
             }
             *p = sums.pressure(s.gravity, acc[w]);
             *r = s.eos.density(*p);
             *vg = sums.no_slip_velocity(vel[w]);
+            *tg = sums.mirror_temperature(temp[w]);
         });
 }
 

@@ -56,6 +56,7 @@ pub struct Simulation {
     scratch: PermuteScratch,
     sigma: Vec<[f64; 3]>,
     reinit_buffer: Vec<f64>,
+    shift_buffer: Vec<Vec2>,
 }
 
 /// Calls `$body` with `K` bound to the case's kernel type.
@@ -133,6 +134,7 @@ impl Simulation {
             scratch: PermuteScratch::default(),
             sigma: Vec::new(),
             reinit_buffer: Vec::new(),
+            shift_buffer: Vec::new(),
         };
         sim.sort_boundary();
         sim.evaluate();
@@ -274,6 +276,50 @@ impl Simulation {
         std::mem::swap(&mut self.fluid.rho, &mut self.reinit_buffer);
     }
 
+    /// Particle shifting, when on: moves every particle by its shift (and wraps it).
+    fn shift_particles(&mut self, dt: f64) {
+        let Some(a) = self.scheme.shifting else {
+            return;
+        };
+        let nb = Neighbours {
+            grid: &self.grid,
+            fluid: &self.fluid_index,
+            boundary: &self.boundary_index,
+        };
+        let (f, b, out) = (&self.fluid, &self.boundary, &mut self.shift_buffer);
+        match self.scheme.wall_model {
+            BoundaryModel::MonaghanKos => with_kernel!(self.scheme.kernel, K, {
+                scheme::shifting_pass::<K, { wall::MONAGHAN_KOS }>(
+                    K::new(self.scheme.h),
+                    a,
+                    dt,
+                    self.scheme.dx,
+                    nb,
+                    f,
+                    b,
+                    out,
+                )
+            }),
+            BoundaryModel::Adami => with_kernel!(self.scheme.kernel, K, {
+                scheme::shifting_pass::<K, { wall::ADAMI }>(
+                    K::new(self.scheme.h),
+                    a,
+                    dt,
+                    self.scheme.dx,
+                    nb,
+                    f,
+                    b,
+                    out,
+                )
+            }),
+        }
+        let grid = &self.grid;
+        for (p, d) in self.fluid.pos.iter_mut().zip(&self.shift_buffer) {
+            *p += d;
+            grid.wrap(p);
+        }
+    }
+
     /// The time step the current rates allow.
     fn next_dt(&self) -> f64 {
         use rayon::prelude::*;
@@ -300,7 +346,7 @@ impl Simulation {
         for (owner, field) in &self.wall_temperatures {
             for k in 0..b.len() {
                 if b.owner[k] == *owner {
-                    b.temp[k] = field.eval(b.pos[k].x, b.pos[k].y, self.time);
+                    b.temp[k] = field.eval(b.surface[k].x, b.surface[k].y, self.time);
                 }
             }
         }
@@ -324,6 +370,7 @@ impl Simulation {
         self.evaluate();
         final_kick(&mut self.fluid, dt, kick_density);
         self.reinitialise_density();
+        self.shift_particles(dt);
         self.remove_escaped()?;
         check_state(
             &self.fluid,

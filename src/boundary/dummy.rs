@@ -22,6 +22,7 @@ pub struct Adami2012Sums {
     pw: f64,
     rho_r: Vec2,
     vw: Vec2,
+    tw: f64,
 }
 
 impl Adami2012Sums {
@@ -32,6 +33,23 @@ impl Adami2012Sums {
         self.pw += p_f * w;
         self.rho_r += (rho_f * w) * x_wf;
         self.vw += w * v_f;
+    }
+
+    /// Adds fluid neighbour `f`'s temperature (energy equation on).
+    #[inline(always)]
+    pub fn add_temperature(&mut self, t_f: f64, w: f64) {
+        self.tw += w * t_f;
+    }
+
+    /// The temperature a heated wall shows the conduction sum, `2 T_wall - T̃` (the
+    /// thermal counterpart of [`Self::no_slip_velocity`]); `T_wall` without fluid
+    /// neighbours.
+    #[inline(always)]
+    pub fn mirror_temperature(&self, t_wall: f64) -> f64 {
+        if self.w <= 0.0 {
+            return t_wall;
+        }
+        2.0 * t_wall - self.tw / self.w
     }
 
     /// The velocity a no-slip wall shows the viscous terms (Adami Eqs. 22–23),

@@ -262,6 +262,10 @@ impl Case {
                     boundary.push(k as u32, s.pos, s.normal, s.pos, s.normal, rho0, 0.0);
                 }
             }
+            for k in first..boundary.len() {
+                let q = to_parry(boundary.pos[k]);
+                boundary.surface[k] = from_parry(w.shape.project_point(&w.pose, q, false).point);
+            }
             apply_wall_conditions(&mut boundary, first, spec.conditions(), 0.0);
         }
         // On a periodic axis the walls are sampled over one period `[lo, hi)` only: the
@@ -359,6 +363,13 @@ impl Case {
                 compile(&b.velocity[0], "velocity")?,
                 compile(&b.velocity[1], "velocity")?,
             ];
+            let pressure = match &self.fluid.initial_pressure {
+                Some(p) => Some(
+                    p.compile(&["x", "y"])
+                        .map_err(|m| invalid(text, origin, "fluid.initial_pressure", m))?,
+                ),
+                None => None,
+            };
             let temperature = match &self.energy {
                 Some(e) => Some(compile(
                     b.temperature.as_ref().unwrap_or(&e.initial_temperature),
@@ -377,9 +388,12 @@ impl Case {
                         removed += 1;
                         continue;
                     }
-                    let rho = match self.fluid.initial {
-                        InitialDensity::Hydrostatic => eos.hydrostatic_density(rho0, g, hi.y - p.y),
-                        InitialDensity::Uniform => rho0,
+                    let rho = match (&pressure, self.fluid.initial) {
+                        (Some(f), _) => eos.density(eos.pressure(rho0) + f.eval(p.x, p.y, 0.0)),
+                        (None, InitialDensity::Hydrostatic) => {
+                            eos.hydrostatic_density(rho0, g, hi.y - p.y)
+                        }
+                        (None, InitialDensity::Uniform) => rho0,
                     };
                     // Mass from the initial density, so every particle starts with volume dx².
                     let vel = Vec2::new(
@@ -451,7 +465,7 @@ pub fn apply_wall_conditions(b: &mut Boundary, first: usize, c: &WallConditions,
         b.no_slip[k] = if c.no_slip { 1.0 } else { 0.0 };
         if let Some(f) = &field {
             b.thermal[k] = 1.0;
-            b.temp[k] = f.eval(b.pos[k].x, b.pos[k].y, t);
+            b.temp[k] = f.eval(b.surface[k].x, b.surface[k].y, t);
         }
     }
 }
@@ -463,5 +477,6 @@ fn too_close(w: &WallGeometry, p: Vec2, spacing: f64) -> bool {
     if w.solid && w.shape.contains_point(&w.pose, q) {
         return true;
     }
-    w.shape.distance_to_point(&w.pose, q, false) < 0.999 * spacing
+    // parry signs the distance: negative inside the shape (a tank of fluid_side = inside).
+    w.shape.distance_to_point(&w.pose, q, false).abs() < 0.999 * spacing
 }

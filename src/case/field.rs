@@ -46,7 +46,7 @@ impl FieldSpec {
             FieldSpec::Constant(v) if v.is_finite() => Ok(Field::Constant(*v)),
             FieldSpec::Constant(v) => Err(format!("must be finite, got {v}")),
             FieldSpec::Expression(text) => {
-                let expr = exmex::parse::<f64>(text)
+                let expr = exmex::parse::<f64>(&expand_exponents(text))
                     .map_err(|e| format!("cannot parse the expression \"{text}\": {e}"))?;
                 let mut slots = Vec::new();
                 for name in expr.var_names() {
@@ -75,6 +75,48 @@ impl FieldSpec {
                 .unwrap_or(false),
         }
     }
+}
+
+/// Rewrites number literals with an exponent (`1e-3`, `2.5E4`), which exmex does not
+/// read, as plain decimals (`0.001`, `25000`).
+fn expand_exponents(text: &str) -> String {
+    let b = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < b.len() {
+        let starts_number = (b[i].is_ascii_digit() || b[i] == b'.')
+            && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_'));
+        if !starts_number {
+            out.push(b[i] as char);
+            i += 1;
+            continue;
+        }
+        let mut j = i;
+        while j < b.len() && (b[j].is_ascii_digit() || b[j] == b'.') {
+            j += 1;
+        }
+        let mut k = j;
+        if k < b.len() && (b[k] == b'e' || b[k] == b'E') {
+            k += 1;
+            if k < b.len() && (b[k] == b'+' || b[k] == b'-') {
+                k += 1;
+            }
+            let digits = k;
+            while k < b.len() && b[k].is_ascii_digit() {
+                k += 1;
+            }
+            if k > digits
+                && let Ok(v) = text[i..k].parse::<f64>()
+            {
+                out.push_str(&format!("{v}"));
+                i = k;
+                continue;
+            }
+        }
+        out.push_str(&text[i..j]);
+        i = j;
+    }
+    out
 }
 
 impl Field {
@@ -116,6 +158,18 @@ mod tests {
             .compile(&["x"])
             .unwrap();
         assert!((g.eval(0.5, 0.0, 0.0) - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn exponent_literals() {
+        assert_eq!(
+            expand_exponents("x/1e-3 + 2.5E2*y - 3"),
+            "x/0.001 + 250*y - 3"
+        );
+        let f = FieldSpec::Expression("(x/1e-3)^2".into())
+            .compile(&["x"])
+            .unwrap();
+        assert!((f.eval(0.5e-3, 0.0, 0.0) - 0.25).abs() < 1e-12);
     }
 
     #[test]

@@ -128,6 +128,11 @@ pub struct FluidSpec {
     /// Initial density field.
     #[serde(default)]
     pub initial: InitialDensity,
+    /// Initial pressure field (Pa, relative to the pressure at ρ0; a number or an expression
+    /// of `x`, `y`): sets the initial density through the equation of state, in place of
+    /// `initial` (the Taylor–Green vortex starts in balance with its pressure field).
+    #[serde(default)]
+    pub initial_pressure: Option<FieldSpec>,
     /// Rectangular blocks of fluid, filled on a square lattice of spacing `dx`.
     #[serde(default)]
     pub blocks: Vec<BlockSpec>,
@@ -376,6 +381,25 @@ pub struct SchemeSpec {
     /// δ-SPH density diffusion.
     #[serde(default)]
     pub density_diffusion: Option<DensityDiffusionSpec>,
+    /// Particle shifting (Lind et al. 2012), for confined flows that stretch the particle
+    /// distribution.
+    #[serde(default)]
+    pub shifting: Option<ShiftingSpec>,
+}
+
+/// Particle shifting.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShiftingSpec {
+    /// `A` of `δr = -A h |v| dt ∇C̃`. Skillen et al. (2013) use 2 without the anti-clumping
+    /// term; on the Taylor–Green vortex the particles still clump below about 10, and the
+    /// error is flat above it (README), hence 16.
+    #[serde(default = "default_shifting")]
+    pub coefficient: f64,
+}
+
+fn default_shifting() -> f64 {
+    16.0
 }
 
 /// Artificial viscosity coefficients.

@@ -414,6 +414,16 @@ impl Case {
                 "must be at least 1",
             ));
         }
+        if let Some(sh) = &s.shifting {
+            in_range(
+                text,
+                o,
+                "scheme.shifting.coefficient",
+                sh.coefficient,
+                0.0,
+                100.0,
+            )?;
+        }
         if let Some(dd) = &s.density_diffusion {
             in_range(
                 text,
@@ -436,6 +446,10 @@ impl Case {
         }
         self.validate_periodic(text, o)?;
         self.validate_wall_conditions(text, o)?;
+        if let Some(p) = &self.fluid.initial_pressure {
+            p.compile(&["x", "y"])
+                .map_err(|m| invalid(text, o, "fluid.initial_pressure", m))?;
+        }
         if let Some(e) = &self.energy {
             positive(text, o, "energy.heat_capacity", e.heat_capacity)?;
             positive(text, o, "energy.conductivity", e.conductivity)?;

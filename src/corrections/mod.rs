@@ -1,9 +1,10 @@
 //! Corrections of Section 2.7: XSPH, Shepard and MLS density re-initialisation, and the
-//! Randles–Libersky kernel-gradient correction.
+//! Randles–Libersky kernel-gradient correction; and particle shifting (not in the paper).
 
 pub mod kernel_gradient;
 pub mod mls;
 pub mod shepard;
+pub mod shifting;
 pub mod xsph;
 
 use serde::{Deserialize, Serialize};

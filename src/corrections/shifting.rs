@@ -1,0 +1,43 @@
+//! Particle shifting (Lind, Xu, Stansby & Rogers 2012; Skillen et al. 2013 for the
+//! coefficient): after each step a particle moves down the gradient of the particle
+//! concentration `C_i = Σ_j V_j W_ij`,
+//!
+//! `δr_i = -A h |v_i| dt ∇C_i`, `∇C_i = Σ_j V_j ∇_i W_ij`,
+//!
+//! which keeps the distribution regular where the flow stretches it (the stagnation points
+//! of the Taylor–Green vortex, the corners of a cavity) without changing the flow: the shift
+//! is of order `h |v| dt`, below the truncation error of the step. Not part of the seed
+//! paper; off unless `[scheme.shifting]` is given. Particles with `∇·r < 1.5` (the bulk
+//! has 2 in 2D) are at a free surface and are not shifted, because there `∇C` points out of
+//! the fluid and shifting would pull the surface apart. Each shift is capped at `0.2 h`.
+
+use crate::math::Vec2;
+
+/// The bulk-versus-surface threshold on `∇·r = -Σ_j V_j x_ij·∇_iW_ij`.
+pub const SURFACE_DIVERGENCE: f64 = 1.5;
+
+/// One neighbour's contribution `(V_j [1 + R (W_ij/W(Δx))⁴] ∇_iW_ij, -V_j x_ij·∇_iW_ij)` to
+/// `∇C_i` and `∇·r`. The bracket (Monaghan 2000's anti-clumping term, as in δ⁺-SPH, Sun et
+/// al. 2017, `R = 0.2`) pushes apart particles closer than the lattice spacing even where the
+/// concentration is uniform: a lattice squeezed in one direction and stretched in the other
+/// (a stagnation point) has no concentration gradient, only close pairs.
+#[inline(always)]
+pub fn concentration_terms(volume_j: f64, x_ij: Vec2, grad_w: Vec2, w_ratio: f64) -> (Vec2, f64) {
+    let q2 = w_ratio * w_ratio;
+    (
+        (volume_j * (1.0 + 0.2 * q2 * q2)) * grad_w,
+        -volume_j * x_ij.dot(&grad_w),
+    )
+}
+
+/// The shift of one particle from its sums.
+#[inline(always)]
+pub fn shift(coefficient: f64, h: f64, speed: f64, dt: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
+    if div_r < SURFACE_DIVERGENCE {
+        return Vec2::zeros();
+    }
+    let d = -coefficient * h * speed * dt * grad_c;
+    let cap = 0.2 * h;
+    let n = d.norm();
+    if n > cap { d * (cap / n) } else { d }
+}
