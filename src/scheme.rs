@@ -502,9 +502,8 @@ pub fn energy_pass<K: Kernel, const WALL: u8>(
 /// not draw the fluid towards it.
 pub fn shifting_pass<K: Kernel, const WALL: u8>(
     k: K,
-    coefficient: f64,
+    s: &Scheme,
     dt: f64,
-    dx: f64,
     nb: Neighbours<'_>,
     fluid: &Fluid,
     boundary: &Boundary,
@@ -512,7 +511,8 @@ pub fn shifting_pass<K: Kernel, const WALL: u8>(
 ) {
     let s2 = k.support() * k.support();
     let (pos, vel, rho, mass) = (&fluid.pos, &fluid.vel, &fluid.rho, &fluid.mass);
-    let inv_w_dx = 1.0 / k.w(dx);
+    let inv_w_dx = 1.0 / k.w(s.dx);
+    let coefficient = s.shifting.unwrap_or(0.0);
     out.resize(fluid.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(i, d)| {
         let (mut grad_c, mut div_r) = (Vec2::zeros(), 0.0);

@@ -278,9 +278,9 @@ impl Simulation {
 
     /// Particle shifting, when on: moves every particle by its shift (and wraps it).
     fn shift_particles(&mut self, dt: f64) {
-        let Some(a) = self.scheme.shifting else {
+        if self.scheme.shifting.is_none() {
             return;
-        };
+        }
         let nb = Neighbours {
             grid: &self.grid,
             fluid: &self.fluid_index,
