@@ -291,9 +291,8 @@ impl Simulation {
             BoundaryModel::MonaghanKos => with_kernel!(self.scheme.kernel, K, {
                 scheme::shifting_pass::<K, { wall::MONAGHAN_KOS }>(
                     K::new(self.scheme.h),
-                    a,
+                    &self.scheme,
                     dt,
-                    self.scheme.dx,
                     nb,
                     f,
                     b,
@@ -303,9 +302,8 @@ impl Simulation {
             BoundaryModel::Adami => with_kernel!(self.scheme.kernel, K, {
                 scheme::shifting_pass::<K, { wall::ADAMI }>(
                     K::new(self.scheme.h),
-                    a,
+                    &self.scheme,
                     dt,
-                    self.scheme.dx,
                     nb,
                     f,
                     b,
