@@ -5,6 +5,7 @@ use crate::case::LoadedCase;
 use crate::diagnostics::Diagnostics;
 use crate::error::{CaseError, RunError};
 use crate::output::csv::CsvWriter;
+use crate::output::probes::Probe;
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
 use crate::output::vtk::{PvdSeries, write_bodies, write_boundary, write_fluid};
@@ -46,6 +47,7 @@ struct Writer {
     bodies_pvd: Option<PvdSeries>,
     bodies_csv: Option<CsvWriter>,
     timeseries: CsvWriter,
+    probes: Vec<Probe>,
     vtk: bool,
     frames: usize,
 }
@@ -76,7 +78,15 @@ impl Writer {
         if has_bodies && vtk {
             create_dir(&dir.join("bodies"))?;
         }
+        let mut probes = Vec::new();
+        if !sim.case.probes.is_empty() {
+            let d = create_dir(&dir.join("probes"))?;
+            for (name, spec) in &sim.case.probes {
+                probes.push(Probe::create(&d, name, spec, sim.case.energy.is_some())?);
+            }
+        }
         Ok(Self {
+            probes,
             dir: dir.to_path_buf(),
             fluid_pvd: PvdSeries::new(dir.join("fluid.pvd")),
             bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
@@ -121,6 +131,9 @@ impl Writer {
             let name = format!("bodies/bodies_{:06}.vtu", self.frames);
             write_bodies(&self.dir.join(&name), sim)?;
             pvd.push(sim.time, name)?;
+        }
+        for p in &mut self.probes {
+            p.write(sim)?;
         }
         self.frames += 1;
         Ok(())

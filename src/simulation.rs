@@ -15,6 +15,19 @@ use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, PermuteScratch};
 use crate::scheme::{self, Neighbours, Scheme, visc, wall};
 
+/// Fields interpolated at a point (see [`Simulation::interpolate`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Sample {
+    /// Velocity (m/s).
+    pub velocity: Vec2,
+    /// Pressure (Pa).
+    pub pressure: f64,
+    /// Density (kg/m³).
+    pub density: f64,
+    /// Temperature (0 without the energy equation).
+    pub temperature: f64,
+}
+
 /// The state of a run and everything needed to advance it.
 pub struct Simulation {
     /// The resolved case.
@@ -316,6 +329,9 @@ impl Simulation {
             *p += d;
             grid.wrap(p);
         }
+        // Keep the cell index true to the positions for whoever searches before the next
+        // evaluation (probes).
+        self.sort_fluid();
     }
 
     /// The time step the current rates allow.
@@ -480,7 +496,77 @@ impl Simulation {
             });
         }
         self.fluid.permute(&keep, &mut self.scratch);
+        // The cell index must not name removed particles.
+        self.sort_fluid();
         Ok(())
+    }
+
+    /// The fluid's fields at `points` by SPH interpolation (Eq. 11), made first-order
+    /// consistent by a moving-least-squares fit `f(x_j) ≈ a + b·(x_j - x)` with the kernel
+    /// weights `V_j W` (`a` is the value), so a point near a wall, whose support holds fluid
+    /// on one side only, is not biased towards the interior as a Shepard average would be.
+    /// Where the fit is singular (one or two neighbours) the Shepard average is used.
+    /// `None` where no fluid particle is within the kernel support.
+    pub fn interpolate(&self, points: &[Vec2]) -> Vec<Option<Sample>> {
+        with_kernel!(
+            self.scheme.kernel,
+            K,
+            self.interpolate_with(K::new(self.scheme.h), points)
+        )
+    }
+
+    fn interpolate_with<K: Kernel>(&self, k: K, points: &[Vec2]) -> Vec<Option<Sample>> {
+        use rayon::prelude::*;
+        let s2 = k.support() * k.support();
+        let f = &self.fluid;
+        let (grid, index) = (&self.grid, &self.fluid_index);
+        let energy = !f.temp.is_empty();
+        points
+            .par_iter()
+            .map(|&p| {
+                use nalgebra::{Matrix3, Vector3};
+                // Moment matrix and the weighted sums of each field times [1, dx, dy].
+                let mut m = Matrix3::<f64>::zeros();
+                let mut sums = [Vector3::<f64>::zeros(); 5];
+                for (range, shift) in grid.neighbour_ranges(index, p) {
+                    let xp = p + shift;
+                    for j in range {
+                        let d = f.pos[j] - xp;
+                        let r2 = d.norm_squared();
+                        if r2 < s2 {
+                            let w = f.mass[j] / f.rho[j] * k.w(r2.sqrt());
+                            let basis = Vector3::new(1.0, d.x, d.y);
+                            m += w * basis * basis.transpose();
+                            let t = if energy { f.temp[j] } else { 0.0 };
+                            let values = [f.vel[j].x, f.vel[j].y, f.pressure[j], f.rho[j], t];
+                            for (s, v) in sums.iter_mut().zip(values) {
+                                *s += (w * v) * basis;
+                            }
+                        }
+                    }
+                }
+                if m[(0, 0)] <= 0.0 {
+                    return None;
+                }
+                // The value is the first component of M⁻¹ sums: the first row of M⁻¹
+                // (from M⁻¹ᵀ e₀, M symmetric) dotted with each field's sums.
+                let row = m
+                    .try_inverse()
+                    .filter(|inv| {
+                        inv.iter().all(|x| x.is_finite())
+                            && m.determinant().abs() > 1e-12 * m[(0, 0)].powi(3) * k.h().powi(4)
+                    })
+                    .map(|inv| inv.row(0).transpose())
+                    .unwrap_or_else(|| Vector3::new(1.0 / m[(0, 0)], 0.0, 0.0));
+                let v = sums.map(|s| row.dot(&s));
+                Some(Sample {
+                    velocity: Vec2::new(v[0], v[1]),
+                    pressure: v[2],
+                    density: v[3],
+                    temperature: v[4],
+                })
+            })
+            .collect()
     }
 
     /// Pressure from the current (full-step) density, for output.

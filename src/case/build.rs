@@ -269,15 +269,34 @@ impl Case {
             apply_wall_conditions(&mut boundary, first, spec.conditions(), 0.0);
         }
         // On a periodic axis the walls are sampled over one period `[lo, hi)` only: the
-        // neighbour search supplies their images across the seam.
+        // neighbour search supplies their images across the seam. Where two walls meet (a
+        // lid on a tank) both sample the same lattice points of the corner: the first wall
+        // (in name order, permanent walls before settling-only gates, which must not take
+        // a tank's floor with them when they go) keeps them, so no point carries mass twice. Massless surface
+        // particles are duplicates only with the same normal too: a repulsive wall's corner
+        // particle deliberately appears once per face.
         let periodic = self.periodic.axes();
-        if periodic.iter().any(Option::is_some) {
-            let in_period = |p: Vec2| {
-                (0..2).all(|a| periodic[a].is_none_or(|(lo, hi)| p[a] >= lo && p[a] < hi))
-            };
-            let keep: Vec<u32> = (0..boundary.len() as u32)
-                .filter(|&k| in_period(boundary.pos[k as usize]))
-                .collect();
+        let in_period =
+            |p: Vec2| (0..2).all(|a| periodic[a].is_none_or(|(lo, hi)| p[a] >= lo && p[a] < hi));
+        let mut seen = std::collections::HashSet::new();
+        let mut order: Vec<u32> = (0..boundary.len() as u32).collect();
+        order.sort_by_key(|&k| boundary.owners[boundary.owner[k as usize] as usize].settling_only);
+        let mut keep: Vec<u32> = order
+            .into_iter()
+            .filter(|&k| {
+                let k = k as usize;
+                let p = boundary.pos[k];
+                let n = if boundary.mass[k] > 0.0 {
+                    Vec2::repeat(f64::NAN)
+                } else {
+                    boundary.normal[k]
+                };
+                let key = (p.x.to_bits(), p.y.to_bits(), n.x.to_bits(), n.y.to_bits());
+                in_period(p) && seen.insert(key)
+            })
+            .collect();
+        keep.sort_unstable();
+        if keep.len() < boundary.len() {
             boundary.permute(&keep);
         }
         let bodies = body_geometry(self);
@@ -434,6 +453,25 @@ impl Case {
         for (a, period) in periodic.iter().enumerate() {
             if let Some((lo, hi)) = *period {
                 (domain_min[a], domain_max[a]) = (lo, hi);
+            }
+        }
+        for (name, p) in &self.probes {
+            for (end, q) in [("from", p.from), ("to", p.to)] {
+                if q[0] < domain_min.x
+                    || q[0] > domain_max.x
+                    || q[1] < domain_min.y
+                    || q[1] > domain_max.y
+                {
+                    return Err(invalid(
+                        text,
+                        origin,
+                        &format!("probes.{name}.{end}"),
+                        format!(
+                            "the point ({}, {}) lies outside the domain [{}, {}] × [{}, {}]",
+                            q[0], q[1], domain_min.x, domain_max.x, domain_min.y, domain_max.y
+                        ),
+                    ));
+                }
             }
         }
         let left_wall_x = if walls.is_empty() { dmin.x } else { wmin.x };

@@ -74,6 +74,26 @@ pub struct Case {
     /// What to write.
     #[serde(default)]
     pub output: OutputSpec,
+    /// Line probes by name, sampled at every output time into `probes/<name>.csv`.
+    #[serde(default)]
+    pub probes: BTreeMap<String, ProbeSpec>,
+}
+
+/// A line probe: fields interpolated at `points` evenly spaced points from `from` to `to`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeSpec {
+    /// Start of the line (m).
+    pub from: [f64; 2],
+    /// End of the line (m).
+    pub to: [f64; 2],
+    /// Number of sample points (at least 2).
+    #[serde(default = "default_probe_points")]
+    pub points: usize,
+}
+
+fn default_probe_points() -> usize {
+    101
 }
 
 /// The energy equation (Eq. 31) with Cleary–Monaghan conduction (Eq. 33).

@@ -445,6 +445,24 @@ impl Case {
             ));
         }
         self.validate_periodic(text, o)?;
+        for (name, p) in &self.probes {
+            if p.from.iter().chain(&p.to).any(|v| !v.is_finite()) {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("probes.{name}.from"),
+                    "must be finite",
+                ));
+            }
+            if p.points < 2 {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("probes.{name}.points"),
+                    format!("a probe line needs at least 2 points, got {}", p.points),
+                ));
+            }
+        }
         self.validate_wall_conditions(text, o)?;
         if let Some(p) = &self.fluid.initial_pressure {
             p.compile(&["x", "y"])

@@ -1,11 +1,12 @@
 //! Everything a run writes under its output folder:
 //! `case.toml`, `fluid.pvd` + `fluid/*.vtu`, `boundary.pvd` + `boundary/*.vtu`,
-//! `timeseries.csv`, `summary.json`.
+//! `timeseries.csv`, `probes/<name>.csv`, `summary.json`.
 //!
 //! Each file is complete after every output time (rows flushed, the PVD rewritten by
 //! rename), so a run that diverges or is interrupted keeps everything written so far.
 
 pub mod csv;
+pub mod probes;
 pub mod progress;
 pub mod summary;
 pub mod vtk;
