@@ -51,6 +51,28 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Run the validation cases and compare them with their references: prints the table
+    /// (case, quantity, error measure, error, target, pass/fail), writes it as
+    /// validation.csv and one PNG plot per comparison into the output folder.
+    #[command(after_help = VALIDATE_EXIT_CODES)]
+    Validate {
+        /// Validation cases to run [default: all]: couette, poiseuille, taylor_green,
+        /// heat_fixed_walls, heat_varying_walls, shear_cavity, cavity_re100, cavity_re1000,
+        /// vortex_spin_down.
+        names: Vec<String>,
+        /// Reduced resolutions (minutes instead of the full table's hour).
+        #[arg(long)]
+        quick: bool,
+        /// Folder of the case files.
+        #[arg(long, default_value = "cases")]
+        cases: PathBuf,
+        /// Output folder.
+        #[arg(long, default_value = "out/validation")]
+        out: PathBuf,
+        /// Worker threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// List the cases in a folder.
     List {
         /// The folder.
@@ -71,7 +93,121 @@ fn main() -> ExitCode {
         } => cmd_run(&case, out, &set, quiet, threads),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
+        Command::Validate {
+            names,
+            quick,
+            cases,
+            out,
+            threads,
+        } => cmd_validate(&names, quick, &cases, &out, threads),
     }
+}
+
+const VALIDATE_EXIT_CODES: &str = "Exit codes:
+  0    every compared quantity met its target
+  1    some quantity missed its target (see the table), or the output could not be written
+  2    bad input: an unknown validation case, or a case file that does not load
+  3    a validation run diverged";
+
+fn set_threads(threads: Option<usize>) -> bool {
+    match threads {
+        None => true,
+        Some(n) => {
+            n > 0
+                && rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .build_global()
+                    .is_ok()
+        }
+    }
+}
+
+fn cmd_validate(
+    names: &[String],
+    quick: bool,
+    cases: &Path,
+    out: &Path,
+    threads: Option<usize>,
+) -> ExitCode {
+    use sphfsi::validation::{self, Level, NAMES};
+    if !set_threads(threads) {
+        eprintln!("error: --threads must be a positive number");
+        return ExitCode::from(2);
+    }
+    let names: Vec<String> = if names.is_empty() {
+        NAMES.iter().map(|s| s.to_string()).collect()
+    } else {
+        names.to_vec()
+    };
+    if let Some(bad) = names.iter().find(|n| !NAMES.contains(&n.as_str())) {
+        eprintln!(
+            "error: no validation case `{bad}`; known: {}",
+            NAMES.join(", ")
+        );
+        return ExitCode::from(2);
+    }
+    if let Err(e) = std::fs::create_dir_all(out) {
+        eprintln!("error: cannot create {}: {e}", out.display());
+        return ExitCode::from(1);
+    }
+    let level = if quick { Level::Quick } else { Level::Full };
+    let mut rows = Vec::new();
+    let mut code = ExitCode::SUCCESS;
+    println!(
+        "{:<36} {:<52} {:>9} {:>8}  result",
+        "case", "quantity", "error %", "target %"
+    );
+    for name in &names {
+        let report = match validation::validate(name, level, cases) {
+            Ok(r) => r,
+            Err(validation::Error::Case(e)) => return bad_input(&e),
+            Err(e) => {
+                eprintln!("error: {e}");
+                code = ExitCode::from(3);
+                continue;
+            }
+        };
+        for r in &report.rows {
+            let result = match r.pass() {
+                Some(true) => "pass",
+                Some(false) => "FAIL",
+                None => "report",
+            };
+            println!(
+                "{:<36} {:<52} {:>9.3} {:>8}  {result}",
+                r.case,
+                r.quantity,
+                100.0 * r.error,
+                r.target
+                    .map_or("-".to_string(), |t| format!("{:.2}", 100.0 * t))
+            );
+            if r.pass() == Some(false) && code == ExitCode::SUCCESS {
+                code = ExitCode::from(1);
+            }
+        }
+        println!(
+            "{:<36} ({} particles, {:.1} s)",
+            "", report.particles, report.wall_time
+        );
+        for p in &report.plots {
+            if let Err(e) = sphfsi::output::plot::write_png(out, p) {
+                eprintln!("error: {e}");
+                code = ExitCode::from(1);
+            }
+        }
+        rows.extend(report.rows);
+        // Rewritten after every case, so an interrupted validation keeps its rows.
+        let csv = validation::table_csv(&rows);
+        if let Err(e) = std::fs::write(out.join("validation.csv"), csv) {
+            eprintln!(
+                "error: cannot write {}: {e}",
+                out.join("validation.csv").display()
+            );
+            return ExitCode::from(1);
+        }
+    }
+    println!("table and plots in {}", out.display());
+    code
 }
 
 fn bad_input(e: &CaseError) -> ExitCode {

@@ -6,6 +6,7 @@
 //! rename), so a run that diverges or is interrupted keeps everything written so far.
 
 pub mod csv;
+pub mod plot;
 pub mod probes;
 pub mod progress;
 pub mod summary;

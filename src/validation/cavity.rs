@@ -1,0 +1,194 @@
+//! Lid-driven cavities: the centre lines `u(y)` on `x = L/2` and `v(x)` on `y = L/2`,
+//! averaged over the last stretch of the run (the flow is steady; averaging removes the
+//! acoustic noise of a weakly compressible fluid), against the Stokes solution (Re = 1)
+//! or Ghia et al. (1982). Stations closer than one particle spacing to a wall are left out:
+//! there the kernel support is mostly wall.
+
+use super::reference::{GHIA_U, GHIA_V, STOKES_U, STOKES_V, column};
+use super::{Context, Error, Report, Row};
+use crate::math::Vec2;
+use crate::output::plot::{Plot, Series};
+use crate::simulation::Simulation;
+
+/// The paper's shear cavity as written, and the same at c = 0.1 m/s with the Tait EOS
+/// (no background pressure), which separates the model from the paper's parameters.
+pub fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
+    let (u_ref, v_ref) = (column(STOKES_U, 1), column(STOKES_V, 1));
+    let quick = ["discretization.dx=5e-5"];
+    let mut report = Report::default();
+    for (variant, extra) in [
+        ("", &[][..]),
+        (
+            ", c = 0.1, Tait",
+            &["fluid.sound_speed=0.1", "fluid.eos=\"tait\""][..],
+        ),
+    ] {
+        let sim = ctx.simulation(&quick, extra)?;
+        let r = centrelines(
+            ctx,
+            sim,
+            variant,
+            0.2,
+            &u_ref,
+            &v_ref,
+            "Stokes (Re = 0)",
+            0.02,
+        )?;
+        report.rows.extend(r.rows);
+        report.plots.extend(r.plots);
+        report.particles = r.particles;
+    }
+    Ok(report)
+}
+
+/// Re = 100 or 1000 against Ghia et al.
+pub fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
+    let col = if re == 100 { 1 } else { 2 };
+    let (u_ref, v_ref) = (column(GHIA_U, col), column(GHIA_V, col));
+    let target = if re == 100 { 0.02 } else { 0.05 };
+    let window = if re == 100 { 5.0 } else { 10.0 };
+    let quick_end = if re == 100 {
+        "time.end=20.0"
+    } else {
+        "time.end=30.0"
+    };
+    let sim = ctx.simulation(&["discretization.dx=2e-5", quick_end], &[])?;
+    centrelines(
+        ctx,
+        sim,
+        "",
+        window,
+        &u_ref,
+        &v_ref,
+        "Ghia et al. 1982",
+        target,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn centrelines(
+    ctx: &Context,
+    mut sim: Simulation,
+    variant: &str,
+    window: f64,
+    u_ref: &[(f64, f64)],
+    v_ref: &[(f64, f64)],
+    ref_name: &str,
+    target_full: f64,
+) -> Result<Report, Error> {
+    let dx_full = ctx.load(&[])?.case.discretization.dx;
+    let (l, u_lid) = (1e-3, 1e-3);
+    let dx = sim.scheme.dx;
+    let end = sim.case.time.end;
+    let samples = 20;
+    let inside = |s: f64| s * l >= dx && (1.0 - s) * l >= dx;
+    let u_st: Vec<(f64, f64)> = u_ref.iter().copied().filter(|r| inside(r.0)).collect();
+    let v_st: Vec<(f64, f64)> = v_ref.iter().copied().filter(|r| inside(r.0)).collect();
+    // Stations first, then a fine line for the plot.
+    let fine: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0).collect();
+    let pu: Vec<Vec2> = u_st
+        .iter()
+        .map(|r| r.0)
+        .chain(fine.iter().copied())
+        .map(|s| Vec2::new(0.5 * l, s * l))
+        .collect();
+    let pv: Vec<Vec2> = v_st
+        .iter()
+        .map(|r| r.0)
+        .chain(fine.iter().copied())
+        .map(|s| Vec2::new(s * l, 0.5 * l))
+        .collect();
+    let (mut su, mut sv) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
+    sim.advance_to(end - window, |_| {})
+        .map_err(|e| ctx.run_error(e))?;
+    for k in 1..=samples {
+        let t = end - window + window * k as f64 / samples as f64;
+        sim.advance_to(t, |_| {}).map_err(|e| ctx.run_error(e))?;
+        for (a, s) in su.iter_mut().zip(sim.interpolate(&pu)) {
+            *a += s.map_or(f64::NAN, |s| s.velocity.x) / u_lid / samples as f64;
+        }
+        for (a, s) in sv.iter_mut().zip(sim.interpolate(&pv)) {
+            *a += s.map_or(f64::NAN, |s| s.velocity.y) / u_lid / samples as f64;
+        }
+    }
+    let err = |st: &[(f64, f64)], s: &[f64]| {
+        st.iter()
+            .zip(s)
+            .map(|(r, v)| (v - r.1).abs())
+            .fold(0.0, f64::max)
+    };
+    let (eu, ev) = (err(&u_st, &su), err(&v_st, &sv));
+    let label = ctx.label(&sim, variant);
+    let target = Some(ctx.target(target_full, dx, dx_full));
+    let span = format!("averaged over t = {} to {end} s", end - window);
+    let rows = vec![
+        Row {
+            case: label.clone(),
+            quantity: format!("u on x = L/2, {span}"),
+            measure: format!("max |u - u_ref| / U_lid ({} stations)", u_st.len()),
+            error: eu,
+            target,
+        },
+        Row {
+            case: label.clone(),
+            quantity: format!("v on y = L/2, {span}"),
+            measure: format!("max |v - v_ref| / U_lid ({} stations)", v_st.len()),
+            error: ev,
+            target,
+        },
+    ];
+    let stem = format!(
+        "{}{}",
+        ctx.name,
+        if variant.is_empty() { "" } else { "_variant" }
+    );
+    let n = u_st.len();
+    let plots = vec![
+        Plot {
+            stem: format!("{stem}_u"),
+            title: format!("{label}: u on x = L/2"),
+            x_label: "u / U_lid".into(),
+            y_label: "y / L".into(),
+            series: vec![
+                Series {
+                    label: "SPH".into(),
+                    points: fine.iter().zip(&su[n..]).map(|(&y, &u)| (u, y)).collect(),
+                    markers: false,
+                },
+                Series {
+                    label: ref_name.into(),
+                    points: u_ref.iter().map(|r| (r.1, r.0)).collect(),
+                    markers: true,
+                },
+            ],
+        },
+        Plot {
+            stem: format!("{stem}_v"),
+            title: format!("{label}: v on y = L/2"),
+            x_label: "x / L".into(),
+            y_label: "v / U_lid".into(),
+            series: vec![
+                Series {
+                    label: "SPH".into(),
+                    points: fine
+                        .iter()
+                        .zip(&sv[v_st.len()..])
+                        .map(|(&x, &v)| (x, v))
+                        .collect(),
+                    markers: false,
+                },
+                Series {
+                    label: ref_name.into(),
+                    points: v_ref.to_vec(),
+                    markers: true,
+                },
+            ],
+        },
+    ];
+    Ok(Report {
+        rows,
+        plots,
+        particles: sim.fluid.len(),
+        wall_time: 0.0,
+    })
+}
