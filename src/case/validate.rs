@@ -470,7 +470,14 @@ impl Case {
         }
         if let Some(e) = &self.energy {
             positive(text, o, "energy.heat_capacity", e.heat_capacity)?;
-            positive(text, o, "energy.conductivity", e.conductivity)?;
+            if !(e.conductivity.is_finite() && e.conductivity >= 0.0) {
+                return Err(invalid(
+                    text,
+                    o,
+                    "energy.conductivity",
+                    format!("must be zero or positive, got {}", e.conductivity),
+                ));
+            }
             e.initial_temperature
                 .compile(&["x", "y"])
                 .map_err(|m| invalid(text, o, "energy.initial_temperature", m))?;

@@ -5,10 +5,14 @@
 
 use crate::math::Vec2;
 
-/// `K_i K_j / (K_i + K_j)` (`K/2` for a uniform conductivity).
+/// `K_i K_j / (K_i + K_j)` (`K/2` for a uniform conductivity; 0 if both are 0).
 #[inline(always)]
 pub fn harmonic_conductivity(k_i: f64, k_j: f64) -> f64 {
-    k_i * k_j / (k_i + k_j)
+    if k_i + k_j > 0.0 {
+        k_i * k_j / (k_i + k_j)
+    } else {
+        0.0
+    }
 }
 
 /// One neighbour's contribution to `Q_i` (W/kg), for `k_ij` from [`harmonic_conductivity`].
