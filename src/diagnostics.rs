@@ -112,6 +112,7 @@ pub fn check_state(
             || x.x > max.x
             || x.y > max.y
             || r <= 0.0
+            || fluid.temp.get(i).is_some_and(|t| !t.is_finite())
     });
     match bad {
         None => Ok(()),
@@ -123,6 +124,8 @@ pub fn check_state(
                 "has a non-finite velocity".to_string()
             } else if !r.is_finite() || r <= 0.0 {
                 format!("has density {r}")
+            } else if let Some(t) = fluid.temp.get(i).filter(|t| !t.is_finite()) {
+                format!("has temperature {t} (a wall temperature expression may be undefined now)")
             } else {
                 format!(
                     "left the domain [{:.3}, {:.3}] × [{:.3}, {:.3}] with speed {:.3} m/s",

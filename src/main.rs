@@ -173,11 +173,17 @@ fn cmd_validate(
                 Some(false) => "FAIL",
                 None => "report",
             };
+            let pct = 100.0 * r.error;
+            let err = if pct != 0.0 && pct.abs() < 1e-3 {
+                format!("{pct:.1e}")
+            } else {
+                format!("{pct:.3}")
+            };
             println!(
-                "{:<36} {:<52} {:>9.3} {:>8}  {result}",
+                "{:<36} {:<52} {:>9} {:>8}  {result}",
                 r.case,
                 r.quantity,
-                100.0 * r.error,
+                err,
                 r.target
                     .map_or("-".to_string(), |t| format!("{:.2}", 100.0 * t))
             );

@@ -442,7 +442,7 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
 /// mechanical work (Eq. 31) and Cleary–Monaghan conduction (Eq. 33). Dummy particles of a
 /// wall with a prescribed temperature conduct heat at that temperature (adiabatic walls:
 /// weight 0); they do work at the wall's velocity.
-pub fn energy_pass<K: Kernel, const WALL: u8>(
+pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     k: K,
     e: &EnergyParams,
     nb: Neighbours<'_>,
@@ -459,9 +459,11 @@ pub fn energy_pass<K: Kernel, const WALL: u8>(
         grad_corr,
         temp,
         dtemp,
+        tau,
         ..
     } = fluid;
-    let (pos, vel, rho, mass, grad_corr, temp) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp);
+    let (pos, vel, rho, mass, grad_corr, temp, tau) =
+        (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp, &*tau);
     dtemp.par_iter_mut().enumerate().for_each(|(i, dt_i)| {
         let (vi, rhoi, li, si, ti) = (vel[i], rho[i], grad_corr[i], sigma[i], temp[i]);
         let (mut work, mut q) = (0.0, 0.0);
@@ -482,8 +484,8 @@ pub fn energy_pass<K: Kernel, const WALL: u8>(
                         let r = r2.sqrt();
                         let grad0 = x_iw * (k.dw_dr(r) / r);
                         let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
-                        let sw = -boundary.pressure[w] / (rho_w * rho_w);
-                        work += work_term(m_w, si, [sw, sw, 0.0], boundary.vel[w] - vi, li * grad0);
+                        let s_w = dummy_stress::<VISC>(boundary, w, tau[i]);
+                        work += work_term(m_w, si, s_w, boundary.vel[w] - vi, li * grad0);
                         let m_t = m_w * boundary.thermal[w];
                         let t_w = boundary.temp_ghost[w];
                         q += conduction_term(
@@ -615,6 +617,22 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
     });
 }
 
+/// `σ_w/ρ_w²` of dummy particle `w` seen by a fluid particle with viscous stress `tau_i`:
+/// the extrapolated pressure and, on a no-slip wall with the stress tensor, the fluid's own
+/// viscous stress (the shear stress is continuous at the wall). One place, so the momentum
+/// and the energy equation see the same wall stress.
+#[inline(always)]
+fn dummy_stress<const VISC: u8>(b: &Boundary, w: usize, tau_i: [f64; 3]) -> [f64; 3] {
+    let inv2 = 1.0 / (b.rho[w] * b.rho[w]);
+    let sw = -b.pressure[w] * inv2;
+    if VISC == visc::STRESS {
+        let f = b.no_slip[w] * inv2;
+        [sw + f * tau_i[0], sw + f * tau_i[1], f * tau_i[2]]
+    } else {
+        [sw, sw, 0.0]
+    }
+}
+
 /// What a wall pair term reads of the fluid particle.
 #[derive(Clone, Copy)]
 struct FluidPoint {
@@ -652,17 +670,9 @@ fn dummy_pair_acceleration<K: Kernel, const VISC: u8>(
     let r = r2.sqrt();
     let grad = li * (x_iw * (k.dw_dr(r) / r));
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
-    let inv2 = 1.0 / (rho_w * rho_w);
-    let sw = -b.pressure[w] * inv2;
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);
-    let s_w = if VISC == visc::STRESS {
-        // The wall takes the stress of the fluid beside it (continuous shear stress).
-        let f = b.no_slip[w] * inv2;
-        [sw + f * fi.tau[0], sw + f * fi.tau[1], f * fi.tau[2]]
-    } else {
-        [sw, sw, 0.0]
-    };
+    let s_w = dummy_stress::<VISC>(b, w, fi.tau);
     let mut a = stress_term(m_w, si, s_w, grad)
         + s.artificial
             .term(k.h(), m_w, s.c0, rho_mean, v_iw, x_iw, r2, grad);

@@ -248,7 +248,7 @@ impl Simulation {
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
         scheme::force_pass::<K, VISC, WALL>(k, s, nb, f, sg, b);
         if let Some(e) = &s.energy {
-            scheme::energy_pass::<K, WALL>(k, e, nb, f, sg, b);
+            scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, b);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
             scheme::boundary_reactions::<K, VISC, WALL>(

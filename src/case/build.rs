@@ -267,17 +267,41 @@ impl Case {
                 boundary.surface[k] = from_parry(w.shape.project_point(&w.pose, q, false).point);
             }
             apply_wall_conditions(&mut boundary, first, spec.conditions(), 0.0);
+            if let Some(k) = (first..boundary.len()).find(|&k| !boundary.temp[k].is_finite()) {
+                let s = boundary.surface[k];
+                return Err(invalid(
+                    text,
+                    origin,
+                    &format!("walls.{}.conditions.temperature", w.name),
+                    format!(
+                        "gives {} at the wall point ({}, {}) at t = 0",
+                        boundary.temp[k], s.x, s.y
+                    ),
+                ));
+            }
         }
-        // On a periodic axis the walls are sampled over one period `[lo, hi)` only: the
-        // neighbour search supplies their images across the seam. Where two walls meet (a
+        // On a periodic axis wall particles are wrapped into the period `[lo, hi)`, where
+        // the neighbour search supplies their images across the seam; those that land on
+        // another (a wall along the axis samples a little beyond both ends) are dropped. Where two walls meet (a
         // lid on a tank) both sample the same lattice points of the corner: the first wall
         // (in name order, permanent walls before settling-only gates, which must not take
         // a tank's floor with them when they go) keeps them, so no point carries mass twice. Massless surface
         // particles are duplicates only with the same normal too: a repulsive wall's corner
         // particle deliberately appears once per face.
         let periodic = self.periodic.axes();
-        let in_period =
-            |p: Vec2| (0..2).all(|a| periodic[a].is_none_or(|(lo, hi)| p[a] >= lo && p[a] < hi));
+        for (a, period) in periodic.iter().enumerate() {
+            if let Some((lo, hi)) = *period {
+                for k in 0..boundary.len() {
+                    let wrap = |x: f64| lo + (x - lo).rem_euclid(hi - lo);
+                    boundary.pos[k][a] = wrap(boundary.pos[k][a]);
+                    boundary.local[k][a] = wrap(boundary.local[k][a]);
+                    boundary.surface[k][a] = wrap(boundary.surface[k][a]);
+                }
+            }
+        }
+        // Lattice points compared to a millionth of dx (a wrapped point is computed
+        // differently from the one it lands on).
+        let q = |x: f64| (x / dx * 1e6).round() as i64;
         let mut seen = std::collections::HashSet::new();
         let mut order: Vec<u32> = (0..boundary.len() as u32).collect();
         order.sort_by_key(|&k| boundary.owners[boundary.owner[k as usize] as usize].settling_only);
@@ -291,8 +315,8 @@ impl Case {
                 } else {
                     boundary.normal[k]
                 };
-                let key = (p.x.to_bits(), p.y.to_bits(), n.x.to_bits(), n.y.to_bits());
-                in_period(p) && seen.insert(key)
+                let key = (q(p.x), q(p.y), n.x.to_bits(), n.y.to_bits());
+                seen.insert(key)
             })
             .collect();
         keep.sort_unstable();
@@ -414,14 +438,38 @@ impl Case {
                         }
                         (None, InitialDensity::Uniform) => rho0,
                     };
-                    // Mass from the initial density, so every particle starts with volume dx².
+                    // An expression may be undefined somewhere (1/x at x = 0): say where.
+                    let at = |key: &str, what: &str, v: f64| {
+                        invalid(
+                            text,
+                            origin,
+                            key,
+                            format!("gives {what} {v} at ({}, {})", p.x, p.y),
+                        )
+                    };
+                    if !(rho.is_finite() && rho > 0.0) {
+                        let key = if pressure.is_some() {
+                            "fluid.initial_pressure"
+                        } else {
+                            "fluid.initial"
+                        };
+                        return Err(at(key, "the density", rho));
+                    }
                     let vel = Vec2::new(
                         velocity[0].eval(p.x, p.y, 0.0),
                         velocity[1].eval(p.x, p.y, 0.0),
                     );
+                    if !(vel.x.is_finite() && vel.y.is_finite()) {
+                        return Err(at(&format!("{key}.velocity"), "the velocity", vel.norm()));
+                    }
+                    // Mass from the initial density, so every particle starts with volume dx².
                     fluid.push(p, vel, rho, rho * dx * dx);
                     if let Some(t) = &temperature {
-                        temp.push(t.eval(p.x, p.y, 0.0));
+                        let tp = t.eval(p.x, p.y, 0.0);
+                        if !tp.is_finite() {
+                            return Err(at(&format!("{key}.temperature"), "the temperature", tp));
+                        }
+                        temp.push(tp);
                     }
                 }
             }

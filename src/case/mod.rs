@@ -108,8 +108,9 @@ pub struct EnergySpec {
     /// gives its own.
     #[serde(default)]
     pub initial_temperature: FieldSpec,
-    /// Include the mechanical work (pressure work and viscous dissipation) beside
-    /// conduction.
+    /// Include the mechanical work of Eq. 31 beside conduction: pressure work, and viscous
+    /// dissipation with the stress tensor (`scheme.viscosity = "stress_tensor"`); the Morris
+    /// term and artificial viscosity are not in σ, so their dissipation is not heat here.
     #[serde(default = "yes")]
     pub mechanical_work: bool,
 }

@@ -98,6 +98,19 @@ impl Case {
                     ),
                 ));
             }
+            let cells = (hi - lo) / self.discretization.dx;
+            if (cells - cells.round()).abs() > 1e-6 * cells.max(1.0) {
+                return Err(invalid(
+                    text,
+                    o,
+                    &key,
+                    format!(
+                        "the period {} m is not a whole number of particle spacings (dx = {} m): the lattice would not close across the seam",
+                        hi - lo,
+                        self.discretization.dx
+                    ),
+                ));
+            }
             if let Some(name) = self.bodies.keys().next() {
                 return Err(invalid(
                     text,
@@ -167,10 +180,15 @@ impl Case {
                 return Err(invalid(text, o, &key, "the wall velocity must be finite"));
             }
             if moving && !c.no_slip {
+                let which = if c.velocity != [0.0, 0.0] {
+                    "velocity"
+                } else {
+                    "tangential_speed"
+                };
                 return Err(invalid(
                     text,
                     o,
-                    &format!("{key}.velocity"),
+                    &format!("{key}.{which}"),
                     "a wall velocity acts through the viscous stress only: set no_slip = true",
                 ));
             }
@@ -446,12 +464,35 @@ impl Case {
         }
         self.validate_periodic(text, o)?;
         for (name, p) in &self.probes {
-            if p.from.iter().chain(&p.to).any(|v| !v.is_finite()) {
+            // The name becomes a file name under probes/.
+            if name.is_empty()
+                || !name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+            {
                 return Err(invalid(
                     text,
                     o,
-                    &format!("probes.{name}.from"),
-                    "must be finite",
+                    &format!("probes.{name}"),
+                    "a probe name must be letters, digits, '_' or '-' (it names probes/<name>.csv)",
+                ));
+            }
+            for (end, q) in [("from", p.from), ("to", p.to)] {
+                if q.iter().any(|v| !v.is_finite()) {
+                    return Err(invalid(
+                        text,
+                        o,
+                        &format!("probes.{name}.{end}"),
+                        "must be finite",
+                    ));
+                }
+            }
+            if p.points > 100_000 {
+                return Err(invalid(
+                    text,
+                    o,
+                    &format!("probes.{name}.points"),
+                    format!("at most 100000 points per line, got {}", p.points),
                 ));
             }
             if p.points < 2 {
@@ -487,7 +528,9 @@ impl Case {
         }
         // Refuse a spacing the machine cannot hold before allocating anything.
         let n = self.lattice_count();
-        let need = n.saturating_mul(Fluid::BYTES_PER_PARTICLE as u64);
+        // The energy equation adds three f64 fields per particle.
+        let per_particle = Fluid::BYTES_PER_PARTICLE + if self.energy.is_some() { 24 } else { 0 };
+        let need = n.saturating_mul(per_particle as u64);
         let have = machine_memory();
         if need > have / 10 * 8 {
             return Err(invalid(

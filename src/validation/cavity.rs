@@ -5,7 +5,7 @@
 //! there the kernel support is mostly wall.
 
 use super::reference::{GHIA_U, GHIA_V, STOKES_U, STOKES_V, column};
-use super::{Context, Error, Report, Row};
+use super::{Context, Error, Report, Row, nan_max};
 use crate::math::Vec2;
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
@@ -16,13 +16,18 @@ pub fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
     let (u_ref, v_ref) = (column(STOKES_U, 1), column(STOKES_V, 1));
     let quick = ["discretization.dx=5e-5"];
     let mut report = Report::default();
-    for (variant, extra) in [
-        ("", &[][..]),
-        (
-            ", c = 0.1, Tait",
-            &["fluid.sound_speed=0.1", "fluid.eos=\"tait\""][..],
-        ),
-    ] {
+    let variant = ["fluid.sound_speed=0.1", "fluid.eos=\"tait\""];
+    let fine = [
+        "fluid.sound_speed=0.1",
+        "fluid.eos=\"tait\"",
+        "discretization.dx=1.25e-5",
+    ];
+    let mut runs = vec![("", &[][..]), (", c = 0.1, Tait", &variant[..])];
+    // The target must hold at 80 × 80 too: the full table adds that run.
+    if ctx.level == super::Level::Full {
+        runs.push((", c = 0.1, Tait", &fine[..]));
+    }
+    for (variant, extra) in runs {
         let sim = ctx.simulation(&quick, extra)?;
         let r = centrelines(
             ctx,
@@ -33,6 +38,7 @@ pub fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
             &v_ref,
             "Stokes (Re = 0)",
             0.02,
+            1.0,
         )?;
         report.rows.extend(r.rows);
         report.plots.extend(r.plots);
@@ -62,6 +68,7 @@ pub fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
         &v_ref,
         "Ghia et al. 1982",
         target,
+        re as f64,
     )
 }
 
@@ -75,9 +82,19 @@ fn centrelines(
     v_ref: &[(f64, f64)],
     ref_name: &str,
     target_full: f64,
+    re: f64,
 ) -> Result<Report, Error> {
     let dx_full = ctx.load(&[])?.case.discretization.dx;
     let (l, u_lid) = (1e-3, 1e-3);
+    let lid = super::wall_value(&sim, "lid", |c| c.velocity[0]);
+    super::expect_param(ctx, "walls.lid.conditions.velocity", lid, u_lid)?;
+    super::expect_param(ctx, "fluid.blocks.0.max", super::block_max(&sim, 0), l)?;
+    super::expect_param(
+        ctx,
+        "fluid.viscosity / fluid.density",
+        super::nu(&sim),
+        u_lid * l / re,
+    )?;
     let dx = sim.scheme.dx;
     let end = sim.case.time.end;
     let samples = 20;
@@ -115,7 +132,7 @@ fn centrelines(
         st.iter()
             .zip(s)
             .map(|(r, v)| (v - r.1).abs())
-            .fold(0.0, f64::max)
+            .fold(0.0, nan_max)
     };
     let (eu, ev) = (err(&u_st, &su), err(&v_st, &sv));
     let label = ctx.label(&sim, variant);
@@ -137,8 +154,9 @@ fn centrelines(
             target,
         },
     ];
+    let n_side = (sim.fluid.len() as f64).sqrt().round();
     let stem = format!(
-        "{}{}",
+        "{}{}_{n_side}",
         ctx.name,
         if variant.is_empty() { "" } else { "_variant" }
     );

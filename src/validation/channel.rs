@@ -3,7 +3,7 @@
 //! Morris's four times and at the end (steady to 1.4e-4), as a fraction of the steady peak.
 
 use super::analytic;
-use super::{Context, Error, Report, Row};
+use super::{Context, Error, Report, Row, block_max, expect_param, nu, wall_value};
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
 
@@ -15,7 +15,11 @@ const NU: f64 = 1e-6;
 
 pub fn couette(ctx: &Context) -> Result<Report, Error> {
     let v = 2.5e-5;
-    run(ctx, v, "Couette", move |z, t| {
+    let check = |sim: &Simulation| {
+        let lid = wall_value(sim, "top", |c| c.velocity[0]);
+        expect_param(ctx, "walls.top.conditions.velocity", lid, v)
+    };
+    run(ctx, v, "Couette", check, move |z, t| {
         analytic::couette(z, t, L, v, NU)
     })
 }
@@ -23,7 +27,9 @@ pub fn couette(ctx: &Context) -> Result<Report, Error> {
 pub fn poiseuille(ctx: &Context) -> Result<Report, Error> {
     let f = 2e-4;
     let peak = f * L * L / (8.0 * NU);
-    run(ctx, peak, "Poiseuille", move |z, t| {
+    let check =
+        |sim: &Simulation| expect_param(ctx, "fluid.body_force", sim.case.fluid.body_force[0], f);
+    run(ctx, peak, "Poiseuille", check, move |z, t| {
         analytic::poiseuille(z, t, L, f, NU)
     })
 }
@@ -32,9 +38,13 @@ fn run(
     ctx: &Context,
     scale: f64,
     title: &str,
+    check: impl Fn(&Simulation) -> Result<(), Error>,
     exact: impl Fn(f64, f64) -> f64,
 ) -> Result<Report, Error> {
     let mut sim = ctx.simulation(&["discretization.dx=5e-5"], &[])?;
+    check(&sim)?;
+    expect_param(ctx, "fluid.viscosity / fluid.density", nu(&sim), NU)?;
+    expect_param(ctx, "fluid.blocks.0.max", block_max(&sim, 1), L)?;
     let dx_full = ctx.load(&[])?.case.discretization.dx;
     let dx = sim.scheme.dx;
     let label = ctx.label_channel(&sim);
@@ -45,7 +55,7 @@ fn run(
         sim.advance_to(t, |_| {}).map_err(|e| ctx.run_error(e))?;
         let e = super::channel_profile_error(&sim, 0.0, &exact) / scale;
         if t < end {
-            transient = transient.max(e);
+            transient = super::nan_max(transient, e);
         }
         let name = if t < end {
             format!("t = {t} s")

@@ -3,12 +3,21 @@
 //! temperature, which the steady field equals everywhere).
 
 use super::reference::{CONDUCTION, column};
-use super::{Context, Error, Report, Row, analytic};
+use super::{
+    Context, Error, Report, Row, analytic, block_max, expect_param, nan_max, wall_temperature,
+};
 use crate::math::Vec2;
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
 
 const L: f64 = 1e-3;
+
+fn initial_temperature(sim: &Simulation) -> f64 {
+    match sim.case.energy.as_ref().map(|e| &e.initial_temperature) {
+        Some(crate::case::FieldSpec::Constant(t)) => *t,
+        _ => f64::NAN,
+    }
+}
 
 fn diffusivity(sim: &Simulation) -> f64 {
     let e = sim.case.energy.as_ref().expect("a heat case has [energy]");
@@ -19,6 +28,19 @@ pub fn fixed_walls(ctx: &Context) -> Result<Report, Error> {
     let mut sim = ctx.simulation(&["discretization.dx=5e-5"], &[])?;
     let dx_full = ctx.load(&[])?.case.discretization.dx;
     let (t_wall, t0) = (60.0, 20.0);
+    expect_param(
+        ctx,
+        "walls.square.conditions.temperature",
+        wall_temperature(&sim, "square", 0.0, 0.0),
+        t_wall,
+    )?;
+    expect_param(
+        ctx,
+        "energy.initial_temperature",
+        initial_temperature(&sim),
+        t0,
+    )?;
+    expect_param(ctx, "fluid.blocks.0.max", block_max(&sim, 0), L)?;
     let alpha = diffusivity(&sim);
     let theta = |t: f64| (t - t_wall) / (t0 - t_wall);
     let centre = Vec2::new(0.5 * L, 0.5 * L);
@@ -47,7 +69,7 @@ pub fn fixed_walls(ctx: &Context) -> Result<Report, Error> {
                 .map(|(p, &tp)| {
                     (theta(tp) - analytic::conduction_square(p.x, p.y, t, L, alpha)).abs()
                 })
-                .fold(0.0, f64::max);
+                .fold(0.0, nan_max);
             field_rows.push(Row {
                 case: label.clone(),
                 quantity: format!("temperature field at Fo = {fo:.2}"),
@@ -94,6 +116,14 @@ pub fn varying_walls(ctx: &Context) -> Result<Report, Error> {
     let mut sim = ctx.simulation(&["discretization.dx=5e-5"], &[])?;
     let dx_full = ctx.load(&[])?.case.discretization.dx;
     let wall = |x: f64, y: f64| 40.0 + 20.0 * ((x / L).powi(2) - (y / L).powi(2));
+    let (x, y) = (0.3 * L, 0.7 * L);
+    expect_param(
+        ctx,
+        "walls.square.conditions.temperature",
+        wall_temperature(&sim, "square", x, y),
+        wall(x, y),
+    )?;
+    expect_param(ctx, "fluid.blocks.0.max", block_max(&sim, 0), L)?;
     let range = 40.0;
     let end = sim.case.time.end;
     sim.advance_to(end, |_| {}).map_err(|e| ctx.run_error(e))?;
@@ -103,7 +133,7 @@ pub fn varying_walls(ctx: &Context) -> Result<Report, Error> {
         .iter()
         .zip(&sim.fluid.temp)
         .map(|(p, &tp)| (tp - wall(p.x, p.y)).abs() / range)
-        .fold(0.0, f64::max);
+        .fold(0.0, nan_max);
     let fo = end * diffusivity(&sim) / (L * L);
     let line: Vec<Vec2> = (0..=50)
         .map(|k| Vec2::new(k as f64 * L / 50.0, 0.25 * L))

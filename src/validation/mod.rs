@@ -47,9 +47,60 @@ pub struct Row {
 }
 
 impl Row {
-    /// Whether the error meets the target (`None` without a target).
+    /// Whether the error meets the target (`None` without a target); a NaN error fails.
     pub fn pass(&self) -> Option<bool> {
         self.target.map(|t| self.error <= t)
+    }
+}
+
+/// A wall's condition value, NaN if the wall is missing (then `expect_param` refuses it).
+fn wall_value(
+    sim: &Simulation,
+    wall: &str,
+    f: impl Fn(&crate::case::WallConditions) -> f64,
+) -> f64 {
+    sim.case
+        .walls
+        .get(wall)
+        .map_or(f64::NAN, |w| f(w.conditions()))
+}
+
+/// A wall's temperature field evaluated at `(x, y, t)`, NaN if absent.
+fn wall_temperature(sim: &Simulation, wall: &str, x: f64, y: f64) -> f64 {
+    sim.case
+        .walls
+        .get(wall)
+        .and_then(|w| w.conditions().temperature.as_ref())
+        .and_then(|f| f.compile(&["x", "y", "t"]).ok())
+        .map_or(f64::NAN, |f| f.eval(x, y, 0.0))
+}
+
+/// The kinematic viscosity of the case (m²/s).
+fn nu(sim: &Simulation) -> f64 {
+    sim.scheme.mu / sim.scheme.rho0
+}
+
+/// The first fluid block's upper corner.
+fn block_max(sim: &Simulation, axis: usize) -> f64 {
+    sim.case
+        .fluid
+        .blocks
+        .first()
+        .map_or(f64::NAN, |b| b.max[axis])
+}
+
+/// The case file must still describe the flow the reference is for: a validator's exact
+/// solution has the case's parameters built in, so an edited case is refused, not compared.
+fn expect_param(ctx: &Context, key: &str, actual: f64, expected: f64) -> Result<(), Error> {
+    if (actual - expected).abs() <= 1e-9 * expected.abs().max(1e-300) {
+        Ok(())
+    } else {
+        Err(Error::Mismatch {
+            case: ctx.name.clone(),
+            key: key.to_string(),
+            actual,
+            expected,
+        })
     }
 }
 
@@ -79,6 +130,20 @@ pub enum Error {
         case: String,
         /// Why.
         source: RunError,
+    },
+    /// The case file no longer matches its reference.
+    #[error(
+        "{case}: `{key}` is {actual}, but the reference is for {expected}; restore the case file"
+    )]
+    Mismatch {
+        /// Case.
+        case: String,
+        /// Key.
+        key: String,
+        /// In the case file.
+        actual: f64,
+        /// What the reference needs.
+        expected: f64,
     },
     /// Unknown validation case.
     #[error("no validation case `{0}`; known: {known}", known = NAMES.join(", "))]
@@ -166,12 +231,22 @@ impl Context {
     }
 }
 
+/// The larger of two errors, NaN if either is (a station without fluid must not count as
+/// zero error).
+pub fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
 /// Writes the table as CSV.
 pub fn table_csv(rows: &[Row]) -> String {
     let mut s = String::from("case,quantity,measure,error_percent,target_percent,pass\n");
     for r in rows {
         s.push_str(&format!(
-            "{},{},{},{:.4},{},{}\n",
+            "{},{},{},{:.4e},{},{}\n",
             r.case,
             r.quantity,
             r.measure,
@@ -196,5 +271,5 @@ pub fn channel_profile_error(sim: &Simulation, y0: f64, exact: impl Fn(f64, f64)
         .iter()
         .zip(&sim.fluid.vel)
         .map(|(p, v)| (v.x - exact(p.y - y0, sim.time)).abs())
-        .fold(0.0, f64::max)
+        .fold(0.0, nan_max)
 }

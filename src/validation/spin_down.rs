@@ -3,7 +3,7 @@
 //! equal `u` on `x = L/2` at `y = L/2 + s`. Reported: that symmetry error, and the distance
 //! of the centre lines from a run at half the spacing (the fine reference, computed here).
 
-use super::{Context, Error, Report, Row};
+use super::{Context, Error, Report, Row, nan_max};
 use crate::math::Vec2;
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
@@ -42,6 +42,9 @@ fn centrelines(
 pub fn validate(ctx: &Context) -> Result<Report, Error> {
     let quick = ["discretization.dx=5e-5"];
     let mut sim = ctx.simulation(&quick, &[])?;
+    let speed = super::wall_value(&sim, "square", |c| c.tangential_speed);
+    super::expect_param(ctx, "walls.square.conditions.tangential_speed", speed, U)?;
+    super::expect_param(ctx, "fluid.blocks.0.max", super::block_max(&sim, 0), L)?;
     let dx = sim.scheme.dx;
     let half = 0.5 * L - dx;
     let s: Vec<f64> = (0..=40)
@@ -53,7 +56,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
         .iter()
         .zip(&v)
         .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+        .fold(0.0, nan_max);
     let label = ctx.label(&sim, "");
     let fine_dx = format!("discretization.dx={}", 0.5 * dx);
     let mut fine = ctx.simulation(&[], &[&fine_dx])?;
@@ -62,7 +65,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
         .iter()
         .zip(&uf)
         .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+        .fold(0.0, nan_max);
     let rows = vec![
         Row {
             case: label.clone(),

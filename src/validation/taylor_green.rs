@@ -1,7 +1,7 @@
 //! The Taylor–Green vortex at Re = 100: the kinetic energy against `e^{2bt}`.
 
 use super::analytic;
-use super::{Context, Error, Report, Row};
+use super::{Context, Error, Report, Row, expect_param};
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
 
@@ -17,7 +17,10 @@ fn kinetic_energy(sim: &Simulation) -> f64 {
 pub fn validate(ctx: &Context) -> Result<Report, Error> {
     let mut sim = ctx.simulation(&["discretization.dx=0.02"], &[])?;
     let dx_full = ctx.load(&[])?.case.discretization.dx;
-    let (l, nu) = (1.0, sim.scheme.mu / sim.scheme.rho0);
+    let (l, nu) = (1.0, 0.01);
+    expect_param(ctx, "fluid.viscosity / fluid.density", super::nu(&sim), nu)?;
+    let period = sim.case.periodic.x.map_or(f64::NAN, |p| p[1] - p[0]);
+    expect_param(ctx, "periodic.x", period, l)?;
     let k0 = kinetic_energy(&sim);
     let end = sim.case.time.end;
     let dt_out = sim.case.time.output_interval;
