@@ -230,6 +230,16 @@ pub struct Boundary {
     pub owners: Vec<Owner>,
     /// Spacing `Δp` between boundary particles (m).
     pub spacing: f64,
+    /// Reused buffers of [`Boundary::permute`].
+    scratch: BoundaryScratch,
+}
+
+/// Reusable buffers for [`Boundary::permute`].
+#[derive(Debug, Clone, Default)]
+struct BoundaryScratch {
+    vecs: Vec<Vec2>,
+    scalars: Vec<f64>,
+    u32s: Vec<u32>,
 }
 
 impl Boundary {
@@ -254,24 +264,25 @@ impl Boundary {
     /// Reorders every per-particle field so that new index `k` holds old particle `perm[k]`
     /// (a shorter `perm` keeps only the particles it names).
     pub fn permute(&mut self, perm: &[u32]) {
-        let mut v = Vec::new();
-        permute_field(&mut self.pos, perm, &mut v);
-        permute_field(&mut self.normal, perm, &mut v);
-        permute_field(&mut self.vel, perm, &mut v);
-        permute_field(&mut self.local, perm, &mut v);
-        permute_field(&mut self.local_normal, perm, &mut v);
-        permute_field(&mut self.acc, perm, &mut v);
-        permute_field(&mut self.vel_ghost, perm, &mut v);
-        permute_field(&mut self.surface, perm, &mut v);
-        let mut f = Vec::new();
-        permute_field(&mut self.no_slip, perm, &mut f);
-        permute_field(&mut self.temp, perm, &mut f);
-        permute_field(&mut self.temp_ghost, perm, &mut f);
-        permute_field(&mut self.thermal, perm, &mut f);
-        permute_field(&mut self.pressure, perm, &mut f);
-        permute_field(&mut self.rho, perm, &mut f);
-        permute_field(&mut self.mass, perm, &mut f);
-        let mut o = Vec::new();
-        permute_field(&mut self.owner, perm, &mut o);
+        // Scratch buffers kept between calls: with bodies this runs every step.
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let (v, f, o) = (&mut scratch.vecs, &mut scratch.scalars, &mut scratch.u32s);
+        permute_field(&mut self.pos, perm, v);
+        permute_field(&mut self.normal, perm, v);
+        permute_field(&mut self.vel, perm, v);
+        permute_field(&mut self.local, perm, v);
+        permute_field(&mut self.local_normal, perm, v);
+        permute_field(&mut self.acc, perm, v);
+        permute_field(&mut self.vel_ghost, perm, v);
+        permute_field(&mut self.surface, perm, v);
+        permute_field(&mut self.no_slip, perm, f);
+        permute_field(&mut self.temp, perm, f);
+        permute_field(&mut self.temp_ghost, perm, f);
+        permute_field(&mut self.thermal, perm, f);
+        permute_field(&mut self.pressure, perm, f);
+        permute_field(&mut self.rho, perm, f);
+        permute_field(&mut self.mass, perm, f);
+        permute_field(&mut self.owner, perm, o);
+        self.scratch = scratch;
     }
 }

@@ -156,11 +156,8 @@ impl Simulation {
     }
 
     fn sort_boundary(&mut self) {
-        let perm = self
-            .boundary_index
-            .sort(&self.grid, &self.boundary.pos)
-            .to_vec();
-        self.boundary.permute(&perm);
+        let perm = self.boundary_index.sort(&self.grid, &self.boundary.pos);
+        self.boundary.permute(perm);
     }
 
     /// Reorders the fluid by cell and rebuilds the cell index.

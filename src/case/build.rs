@@ -217,10 +217,8 @@ impl Case {
         let spacing = 0.5 * dx;
         let walls = wall_geometry(self);
 
-        let mut boundary = Boundary {
-            spacing,
-            ..Default::default()
-        };
+        let mut boundary = Boundary::default();
+        boundary.spacing = spacing;
         let adami = self.boundary.model == BoundaryModel::Adami;
         let rho0 = self.fluid.density;
         let dummy_mass = rho0 * dx * dx;

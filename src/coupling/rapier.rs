@@ -47,6 +47,8 @@ pub struct RapierCoupling {
     poses: Vec<PoseState>,
     /// Per owner: linear and angular acceleration over the last step.
     accelerations: Vec<(Vec2, f64)>,
+    /// `poses` before the current step.
+    poses_before: Vec<PoseState>,
     time: f64,
 }
 
@@ -202,6 +204,7 @@ impl RapierCoupling {
                 boundary.owners.len()
             ],
             accelerations: vec![(Vec2::zeros(), 0.0); boundary.owners.len()],
+            poses_before: Vec::new(),
             time: 0.0,
         };
         c.refresh_poses();
@@ -301,20 +304,13 @@ impl Coupling for RapierCoupling {
                 BodyKind::Fixed => {}
             }
         }
-        let before: Vec<(Vec2, f64)> = self
-            .bodies
-            .iter()
-            .map(|b| {
-                (
-                    self.poses[b.owner as usize].2,
-                    self.poses[b.owner as usize].3,
-                )
-            })
-            .collect();
+        // The velocities before the step, in a buffer kept between steps (no allocation).
+        self.poses_before.clone_from(&self.poses);
         self.world.step();
         self.time = t_next;
         self.refresh_poses();
-        for (b, (v0, w0)) in self.bodies.iter().zip(before) {
+        for b in &self.bodies {
+            let (_, _, v0, w0, _) = self.poses_before[b.owner as usize];
             let (_, _, v1, w1, _) = self.poses[b.owner as usize];
             self.accelerations[b.owner as usize] = ((v1 - v0) / dt, (w1 - w0) / dt);
         }
