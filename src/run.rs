@@ -144,7 +144,11 @@ impl Writer {
 pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut sim = Simulation::new(loaded)?;
-    let settled = sim.settle();
+    let settled = sim.settle_unless(|| {
+        opts.interrupt
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
+    });
     let mut writer = Writer::new(&opts.out_dir, &sim, &loaded.text)?;
     let end = sim.case.time.end;
     let interval = sim.case.time.output_interval;
