@@ -229,6 +229,29 @@ fn for_each_fluid_neighbour(
     }
 }
 
+/// Calls `f(w, x_pw, r2, r)` for every boundary particle `w` within the support of `p`
+/// (`x_pw` from the image of `p` nearest `w`, across a periodic seam), as
+/// [`for_each_fluid_neighbour`] does for the fluid.
+#[inline(always)]
+fn for_each_wall_neighbour(
+    nb: Neighbours<'_>,
+    wall_pos: &[Vec2],
+    p: Vec2,
+    support2: f64,
+    mut f: impl FnMut(usize, Vec2, f64, f64),
+) {
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, p) {
+        let xp = p + shift;
+        for w in range {
+            let x_pw = xp - wall_pos[w];
+            let r2 = x_pw.norm_squared();
+            if r2 < support2 && r2 > 0.0 {
+                f(w, x_pw, r2, r2.sqrt());
+            }
+        }
+    }
+}
+
 /// Summation density (Eq. 27), self included.
 pub fn summation_density<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid) {
     let s2 = k.support() * k.support();
@@ -339,24 +362,16 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
             });
             if WALL == wall::ADAMI {
                 // Dummy particles enter the continuity sum with the wall's velocity.
-                for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
-                    let xi = pos[i] + shift;
-                    for w in range {
-                        let x_iw = xi - boundary.pos[w];
-                        let r2 = x_iw.norm_squared();
-                        if r2 < s2 && r2 > 0.0 {
-                            let r = r2.sqrt();
-                            let grad = li * (x_iw * (k.dw_dr(r) / r));
-                            let vol = boundary.mass[w] / boundary.rho[w];
-                            div += continuity_term(vol, vi - boundary.vel[w], grad);
-                            if STRAIN {
-                                // A no-slip wall shears the fluid near it (free-slip: weight 0).
-                                let v_wi = boundary.vel_ghost[w] - vi;
-                                g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
-                            }
-                        }
+                for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r| {
+                    let grad = li * (x_iw * (k.dw_dr(r) / r));
+                    let vol = boundary.mass[w] / boundary.rho[w];
+                    div += continuity_term(vol, vi - boundary.vel[w], grad);
+                    if STRAIN {
+                        // A no-slip wall shears the fluid near it (free-slip: weight 0).
+                        let v_wi = boundary.vel_ghost[w] - vi;
+                        g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
                     }
-                }
+                });
             }
             *drho_i = if continuity { rhoi * div + diff } else { 0.0 };
             *tau_i = if STRAIN {
@@ -475,25 +490,15 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
             );
         });
         if WALL == wall::ADAMI {
-            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
-                let xi = pos[i] + shift;
-                for w in range {
-                    let x_iw = xi - boundary.pos[w];
-                    let r2 = x_iw.norm_squared();
-                    if r2 < s2 && r2 > 0.0 {
-                        let r = r2.sqrt();
-                        let grad0 = x_iw * (k.dw_dr(r) / r);
-                        let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
-                        let s_w = dummy_stress::<VISC>(boundary, w, tau[i]);
-                        work += work_term(m_w, si, s_w, boundary.vel[w] - vi, li * grad0);
-                        let m_t = m_w * boundary.thermal[w];
-                        let t_w = boundary.temp_ghost[w];
-                        q += conduction_term(
-                            m_t, rhoi, rho_w, e.k_pair, ti, t_w, x_iw, r2, grad0, e.eta2,
-                        );
-                    }
-                }
-            }
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, r2, r| {
+                let grad0 = x_iw * (k.dw_dr(r) / r);
+                let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
+                let s_w = dummy_stress::<VISC>(boundary, w, tau[i]);
+                work += work_term(m_w, si, s_w, boundary.vel[w] - vi, li * grad0);
+                let m_t = m_w * boundary.thermal[w];
+                let t_w = boundary.temp_ghost[w];
+                q += conduction_term(m_t, rhoi, rho_w, e.k_pair, ti, t_w, x_iw, r2, grad0, e.eta2);
+            });
         }
         *dt_i = (e.work * work + q) / e.cv;
     });
@@ -529,25 +534,13 @@ pub fn shifting_pass<K: Kernel, const WALL: u8>(
             div_r += dv;
         });
         if WALL == wall::ADAMI {
-            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, pos[i]) {
-                let xi = pos[i] + shift;
-                for w in range {
-                    let x_iw = xi - boundary.pos[w];
-                    let r2 = x_iw.norm_squared();
-                    if r2 < s2 && r2 > 0.0 {
-                        let r = r2.sqrt();
-                        let vol = boundary.mass[w] / boundary.rho[w];
-                        let (g, dv) = concentration_terms(
-                            vol,
-                            x_iw,
-                            x_iw * (k.dw_dr(r) / r),
-                            k.w(r) * inv_w_dx,
-                        );
-                        grad_c += g;
-                        div_r += dv;
-                    }
-                }
-            }
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r| {
+                let vol = boundary.mass[w] / boundary.rho[w];
+                let grad = x_iw * (k.dw_dr(r) / r);
+                let (g, dv) = concentration_terms(vol, x_iw, grad, k.w(r) * inv_w_dx);
+                grad_c += g;
+                div_r += dv;
+            });
         }
         *d = shifting_shift(coefficient, k.h(), vel[i].norm(), dt, grad_c, div_r);
     });
