@@ -15,6 +15,7 @@ fn main() {
         "particles", "steps", "wall (s)", "particle-steps/s", "ns/particle-step"
     );
     // dx = 1/29, 1/100 and 1/224 m: 1682, 20000 and 100352 particles in the 1 m × 2 m column.
+    let mut breakdown = Vec::new();
     for (dx, steps) in [(1.0 / 29.0, 2000u64), (1.0 / 100.0, 300), (1.0 / 224.0, 80)] {
         let loaded = Case::load(&case, &[format!("discretization.dx={dx}")]).expect("case loads");
         let mut sim = Simulation::new(&loaded).expect("case builds");
@@ -22,11 +23,13 @@ fn main() {
         for _ in 0..10 {
             sim.advance(f64::INFINITY).expect("no divergence");
         }
+        let before = sim.phases;
         let t0 = Instant::now();
         for _ in 0..steps {
             sim.advance(f64::INFINITY).expect("no divergence");
         }
         let wall = t0.elapsed().as_secs_f64();
+        breakdown.push((sim.fluid.len(), before, sim.phases, wall));
         let n = sim.fluid.len() as f64;
         let rate = n * steps as f64 / wall;
         println!(
@@ -37,5 +40,19 @@ fn main() {
             rate,
             1e9 / rate
         );
+    }
+    println!();
+    println!("share of the step's wall time by phase (%)");
+    print!("{:>10}", "particles");
+    for (name, _) in sphfsi::profile::PhaseTimes::default().entries() {
+        print!(" {name:>20}");
+    }
+    println!();
+    for (n, before, after, wall) in breakdown {
+        print!("{n:>10}");
+        for ((_, a), (_, b)) in after.entries().iter().zip(before.entries()) {
+            print!(" {:>20.1}", 100.0 * (a - b) / wall);
+        }
+        println!();
     }
 }

@@ -20,6 +20,7 @@ pub mod math;
 pub mod neighbors;
 pub mod output;
 pub mod particles;
+pub mod profile;
 pub mod run;
 pub mod scheme;
 pub mod simulation;

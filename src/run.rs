@@ -177,7 +177,9 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
         }
         if sim.time >= target - tol {
             sim.time = sim.time.max(target);
+            let t = Instant::now();
             outcome = writer.frame(&mut sim);
+            sim.phases.output += t.elapsed().as_secs_f64();
             next_output += 1;
         }
         if sim.step % 64 == 0 {
@@ -215,6 +217,7 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
         wall_time_s: wall,
         particle_steps_per_second: sim.fluid.len() as f64 * sim.step as f64 / wall.max(1e-9),
         threads: rayon::current_num_threads(),
+        phases: sim.phases,
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
     write_atomic(&opts.out_dir.join("summary.json"), json.as_bytes())?;

@@ -13,7 +13,9 @@ use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::math::Vec2;
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, PermuteScratch};
+use crate::profile::{PhaseTimes, lap};
 use crate::scheme::{self, Neighbours, Scheme, visc, wall};
+use std::time::Instant;
 
 /// Fields interpolated at a point (see [`Simulation::interpolate`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -70,6 +72,8 @@ pub struct Simulation {
     sigma: Vec<[f64; 3]>,
     reinit_buffer: Vec<f64>,
     shift_buffer: Vec<Vec2>,
+    /// Wall time per phase since the start.
+    pub phases: PhaseTimes,
 }
 
 /// Calls `$body` with `K` bound to the case's kernel type.
@@ -148,6 +152,7 @@ impl Simulation {
             sigma: Vec::new(),
             reinit_buffer: Vec::new(),
             shift_buffer: Vec::new(),
+            phases: PhaseTimes::default(),
         };
         sim.sort_boundary();
         sim.evaluate();
@@ -169,10 +174,14 @@ impl Simulation {
 
     /// Evaluates all rates at the current positions, velocities and densities.
     fn evaluate(&mut self) {
-        if self.coupling.update_boundaries(&mut self.boundary) {
+        let mut t = Instant::now();
+        let moved = self.coupling.update_boundaries(&mut self.boundary);
+        lap(&mut t, &mut self.phases.rigid_coupling);
+        if moved {
             self.sort_boundary();
         }
         self.sort_fluid();
+        lap(&mut t, &mut self.phases.neighbour_search);
         match self.scheme.wall_model {
             BoundaryModel::MonaghanKos => {
                 with_kernel!(
@@ -202,10 +211,12 @@ impl Simulation {
             boundary: &self.boundary_index,
         };
         let s = &self.scheme;
+        let mut t = Instant::now();
         if let Some(every) = s.kgc_every
             && self.step.is_multiple_of(every)
         {
             scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
+            lap(&mut t, &mut self.phases.corrections);
         }
         if s.density == DensityForm::Summation {
             scheme::summation_density(k, nb, &mut self.fluid);
@@ -213,8 +224,10 @@ impl Simulation {
         // Pressure first: the dummy particles' pressure, density and no-slip velocity are
         // extrapolated from the current fluid state before any pass reads them.
         scheme::update_pressure(&s.eos, &mut self.fluid);
+        lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
+            lap(&mut t, &mut self.phases.boundaries);
         }
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
@@ -226,6 +239,7 @@ impl Simulation {
             (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, b),
         }
         scheme::update_stress(&self.fluid, &mut self.sigma);
+        lap(&mut t, &mut self.phases.density_strain);
         match s.viscosity {
             ViscosityModel::Morris if s.mu > 0.0 => self.forces::<K, { visc::MORRIS }, WALL>(k),
             ViscosityModel::StressTensor => self.forces::<K, { visc::STRESS }, WALL>(k),
@@ -243,9 +257,12 @@ impl Simulation {
         };
         let s = &self.scheme;
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
+        let mut t = Instant::now();
         scheme::force_pass::<K, VISC, WALL>(k, s, nb, f, sg, b);
+        lap(&mut t, &mut self.phases.forces);
         if let Some(e) = &s.energy {
             scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, b);
+            lap(&mut t, &mut self.phases.energy);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
             scheme::boundary_reactions::<K, VISC, WALL>(
@@ -257,8 +274,10 @@ impl Simulation {
                 &self.boundary,
                 &mut self.reactions,
             );
+            lap(&mut t, &mut self.phases.boundaries);
             self.coupling
                 .transmit_forces(&self.reactions, &self.boundary);
+            lap(&mut t, &mut self.phases.rigid_coupling);
         }
     }
 
@@ -367,21 +386,28 @@ impl Simulation {
     pub fn advance(&mut self, max_dt: f64) -> Result<(), RunError> {
         let dt = self.dt.min(max_dt);
         let kick_density = self.scheme.density == DensityForm::Continuity;
+        let mut t = Instant::now();
         kick_drift_predict(&mut self.fluid, dt, kick_density);
         if self.grid.is_periodic() {
             let grid = &self.grid;
             self.fluid.pos.iter_mut().for_each(|p| grid.wrap(p));
         }
+        lap(&mut t, &mut self.phases.integration);
         if !self.bodies_frozen {
             self.coupling.step(dt);
+            lap(&mut t, &mut self.phases.rigid_coupling);
         }
         self.time += dt;
         self.step += 1;
         self.update_wall_temperatures();
+        lap(&mut t, &mut self.phases.boundaries);
         self.evaluate();
+        let mut t = Instant::now();
         final_kick(&mut self.fluid, dt, kick_density);
+        lap(&mut t, &mut self.phases.integration);
         self.reinitialise_density();
         self.shift_particles(dt);
+        lap(&mut t, &mut self.phases.corrections);
         self.remove_escaped()?;
         check_state(
             &self.fluid,
@@ -391,6 +417,7 @@ impl Simulation {
             self.step,
         )?;
         self.dt = self.next_dt();
+        lap(&mut t, &mut self.phases.integration);
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(RunError::Diverged {
                 time: self.time,

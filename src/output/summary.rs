@@ -39,4 +39,6 @@ pub struct Summary {
     pub particle_steps_per_second: f64,
     /// Threads used.
     pub threads: usize,
+    /// Wall time per phase of the step (s), settling included.
+    pub phases: crate::profile::PhaseTimes,
 }
