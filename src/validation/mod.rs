@@ -12,7 +12,7 @@ pub mod analytic;
 mod cavity;
 mod channel;
 mod heat;
-mod reference;
+pub mod reference;
 mod spin_down;
 mod taylor_green;
 

@@ -25,15 +25,7 @@ pub fn settled(name: &str, overrides: &[&str]) -> Simulation {
 /// Reads a reference CSV (lines starting with '#' are its source; one header line).
 pub fn reference(rel: &str) -> Vec<Vec<f64>> {
     let text = std::fs::read_to_string(crate_path(rel)).expect("reference file");
-    text.lines()
-        .filter(|l| !l.starts_with('#'))
-        .skip(1)
-        .map(|l| {
-            l.split(',')
-                .map(|v| v.trim().parse().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect()
+    sphfsi::validation::reference::table(&text)
 }
 
 /// Least-squares slope of y over x.
