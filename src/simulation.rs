@@ -92,6 +92,23 @@ macro_rules! with_kernel {
     };
 }
 
+/// Calls `$body` with `K` bound to the kernel type and `W` to the wall-model constant of
+/// `$scheme`: the one place where the case's kernel and wall model pick the compiled loops.
+macro_rules! with_kernel_and_wall {
+    ($scheme:expr, $k:ident, $w:ident, $body:expr) => {
+        match $scheme.wall_model {
+            BoundaryModel::MonaghanKos => {
+                const $w: u8 = wall::MONAGHAN_KOS;
+                with_kernel!($scheme.kernel, $k, $body)
+            }
+            BoundaryModel::Adami => {
+                const $w: u8 = wall::ADAMI;
+                with_kernel!($scheme.kernel, $k, $body)
+            }
+        }
+    };
+}
+
 impl Simulation {
     /// Builds the initial state of a loaded case and evaluates the first rates.
     pub fn new(loaded: &LoadedCase) -> Result<Self, CaseError> {
@@ -182,22 +199,7 @@ impl Simulation {
         }
         self.sort_fluid();
         lap(&mut t, &mut self.phases.neighbour_search);
-        match self.scheme.wall_model {
-            BoundaryModel::MonaghanKos => {
-                with_kernel!(
-                    self.scheme.kernel,
-                    K,
-                    self.evaluate_with::<K, { wall::MONAGHAN_KOS }>()
-                )
-            }
-            BoundaryModel::Adami => {
-                with_kernel!(
-                    self.scheme.kernel,
-                    K,
-                    self.evaluate_with::<K, { wall::ADAMI }>()
-                )
-            }
-        }
+        with_kernel_and_wall!(self.scheme, K, W, self.evaluate_with::<K, W>())
     }
 
     /// One evaluation of every rate, for kernel `K` and wall model `WALL`: the options
@@ -316,30 +318,10 @@ impl Simulation {
             boundary: &self.boundary_index,
         };
         let (f, b, out) = (&self.fluid, &self.boundary, &mut self.shift_buffer);
-        match self.scheme.wall_model {
-            BoundaryModel::MonaghanKos => with_kernel!(self.scheme.kernel, K, {
-                scheme::shifting_pass::<K, { wall::MONAGHAN_KOS }>(
-                    K::new(self.scheme.h),
-                    &self.scheme,
-                    dt,
-                    nb,
-                    f,
-                    b,
-                    out,
-                )
-            }),
-            BoundaryModel::Adami => with_kernel!(self.scheme.kernel, K, {
-                scheme::shifting_pass::<K, { wall::ADAMI }>(
-                    K::new(self.scheme.h),
-                    &self.scheme,
-                    dt,
-                    nb,
-                    f,
-                    b,
-                    out,
-                )
-            }),
-        }
+        let s = &self.scheme;
+        with_kernel_and_wall!(s, K, W, {
+            scheme::shifting_pass::<K, W>(K::new(s.h), s, dt, nb, f, b, out)
+        });
         let grid = &self.grid;
         for (p, d) in self.fluid.pos.iter_mut().zip(&self.shift_buffer) {
             *p += d;
