@@ -8,7 +8,8 @@ use crate::output::csv::CsvWriter;
 use crate::output::probes::Probe;
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
-use crate::output::vtk::{PvdSeries, write_bodies, write_boundary, write_fluid};
+use crate::output::vtk::{PvdSeries, write_bodies, write_boundary};
+use crate::output::writer::FrameWriter;
 use crate::output::{create_dir, write_atomic};
 use crate::simulation::Simulation;
 use std::path::{Path, PathBuf};
@@ -43,7 +44,7 @@ pub enum Error {
 
 struct Writer {
     dir: PathBuf,
-    fluid_pvd: PvdSeries,
+    fluid: FrameWriter,
     bodies_pvd: Option<PvdSeries>,
     bodies_csv: Option<CsvWriter>,
     timeseries: CsvWriter,
@@ -88,7 +89,7 @@ impl Writer {
         Ok(Self {
             probes,
             dir: dir.to_path_buf(),
-            fluid_pvd: PvdSeries::new(dir.join("fluid.pvd")),
+            fluid: FrameWriter::new(PvdSeries::new(dir.join("fluid.pvd"))),
             bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
             bodies_csv: if has_bodies {
                 Some(CsvWriter::create(&dir.join("bodies.csv"), BODIES_HEADER)?)
@@ -106,8 +107,8 @@ impl Writer {
         self.timeseries.row(&sim.diagnostics().csv_row())?;
         if self.vtk {
             let name = format!("fluid/fluid_{:06}.vtu", self.frames);
-            write_fluid(&self.dir.join(&name), &sim.fluid)?;
-            self.fluid_pvd.push(sim.time, name)?;
+            let path = self.dir.join(&name);
+            self.fluid.fluid_frame(path, name, sim.time, &sim.fluid)?;
         }
         if let Some(csv) = &mut self.bodies_csv {
             for b in sim.bodies() {
@@ -191,6 +192,11 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
         }
     }
     progress.finish();
+    // Every frame is on disk before the summary says how the run ended.
+    let written = writer.fluid.finish();
+    if outcome.is_ok() {
+        outcome = written;
+    }
 
     let wall = started.elapsed().as_secs_f64();
     let summary = Summary {

@@ -47,6 +47,10 @@ fn write_points(
     n: usize,
     point_data: Vec<Attribute>,
 ) -> Result<(), RunError> {
+    export(path, points_model(points, n, point_data))
+}
+
+fn points_model(points: Vec<f64>, n: usize, point_data: Vec<Attribute>) -> Vtk {
     let cells = Cells {
         cell_verts: VertexNumbers::XML {
             connectivity: (0..n as u64).collect(),
@@ -54,7 +58,7 @@ fn write_points(
         },
         types: vec![CellType::Vertex; n],
     };
-    write_grid(path, points, cells, point_data)
+    grid_model(points, cells, point_data)
 }
 
 fn write_grid(
@@ -63,7 +67,11 @@ fn write_grid(
     cells: Cells,
     point_data: Vec<Attribute>,
 ) -> Result<(), RunError> {
-    let vtk = Vtk {
+    export(path, grid_model(points, cells, point_data))
+}
+
+fn grid_model(points: Vec<f64>, cells: Cells, point_data: Vec<Attribute>) -> Vtk {
+    Vtk {
         version: Version { major: 1, minor: 0 },
         title: String::new(),
         byte_order: ByteOrder::LittleEndian,
@@ -76,12 +84,22 @@ fn write_grid(
                 cell: vec![],
             },
         }),
-    };
-    vtk.export(path).map_err(|e| RunError::output(path, e))
+    }
 }
 
 /// Writes the fluid particles with every per-particle field.
 pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
+    export(path, fluid_frame(f))
+}
+
+/// Writes a model built by [`fluid_frame`] (the slow part: encoding and the file itself).
+pub fn export(path: &Path, vtk: Vtk) -> Result<(), RunError> {
+    vtk.export(path).map_err(|e| RunError::output(path, e))
+}
+
+/// The VTK model of the fluid particles with every per-particle field: a copy of the
+/// state, so it can be written while the simulation goes on.
+pub fn fluid_frame(f: &Fluid) -> Vtk {
     let n = f.len();
     let mut data = vec![
         vectors("velocity", xyz(&f.vel)),
@@ -103,7 +121,7 @@ pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
         data.push(scalars("temperature", f.temp.clone()));
         data.push(scalars("temperature_rate", f.dtemp.clone()));
     }
-    write_points(path, xyz(&f.pos), n, data)
+    points_model(xyz(&f.pos), n, data)
 }
 
 /// Writes the boundary particles with normals, velocities and owners.

@@ -1,0 +1,89 @@
+//! Output off the hot path: the fluid frames, the largest files a run writes, are encoded
+//! and written by a background thread while the simulation goes on.
+//!
+//! The main thread copies the fields into a VTK model at the output time (a plain copy,
+//! a few milliseconds at 100 k particles) and hands it over; the thread writes the `.vtu`
+//! and only then lists it in the `.pvd`, so the collection never names a missing file.
+//! The hand-over is a rendezvous: if the thread is still writing the previous frame, the
+//! simulation waits for it, so at most two frames are ever held in memory. The first
+//! write error stops the thread and is returned by the next [`FrameWriter::fluid_frame`]
+//! or by [`FrameWriter::finish`]; frames already written stay written.
+
+use super::vtk::{PvdSeries, export, fluid_frame};
+use crate::error::RunError;
+use crate::particles::Fluid;
+use std::path::PathBuf;
+use std::sync::mpsc::{SyncSender, sync_channel};
+use std::thread::JoinHandle;
+
+struct Job {
+    vtk: vtkio::Vtk,
+    path: PathBuf,
+    name: String,
+    time: f64,
+}
+
+/// Writes fluid frames and their `.pvd` collection on a background thread.
+pub struct FrameWriter {
+    tx: Option<SyncSender<Job>>,
+    handle: Option<JoinHandle<Result<(), RunError>>>,
+}
+
+impl FrameWriter {
+    /// Starts the writer thread; it owns the collection `pvd`.
+    pub fn new(mut pvd: PvdSeries) -> Self {
+        let (tx, rx) = sync_channel::<Job>(0);
+        let handle = std::thread::Builder::new()
+            .name("sphfsi-writer".into())
+            .spawn(move || {
+                for job in rx {
+                    export(&job.path, job.vtk)?;
+                    pvd.push(job.time, job.name)?;
+                }
+                Ok(())
+            })
+            .expect("the writer thread starts");
+        Self {
+            tx: Some(tx),
+            handle: Some(handle),
+        }
+    }
+
+    /// Queues the frame of `fluid` at `time`, written to `path` and listed in the `.pvd`
+    /// as `name` (relative to it). Returns the error that stopped the thread, if any.
+    pub fn fluid_frame(
+        &mut self,
+        path: PathBuf,
+        name: String,
+        time: f64,
+        fluid: &Fluid,
+    ) -> Result<(), RunError> {
+        let job = Job {
+            vtk: fluid_frame(fluid),
+            path,
+            name,
+            time,
+        };
+        match &self.tx {
+            Some(tx) if tx.send(job).is_ok() => Ok(()),
+            // The thread has stopped: its result says why.
+            _ => self.finish(),
+        }
+    }
+
+    /// Waits until every queued frame is written; the first write error, if any.
+    pub fn finish(&mut self) -> Result<(), RunError> {
+        self.tx = None;
+        match self.handle.take() {
+            Some(h) => h.join().expect("the writer thread does not panic"),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for FrameWriter {
+    fn drop(&mut self) {
+        // Frames queued before an early return are still written.
+        let _ = self.finish();
+    }
+}
