@@ -33,7 +33,9 @@ pub struct Fluid {
     pub xsph: Vec<Vec2>,
     /// Viscous (deviatoric) stress `τ = μ ε̇` as (xx, yy, xy) (Pa), Eq. 36.
     pub tau: Vec<[f64; 3]>,
-    /// Randles–Libersky kernel-gradient correction matrix `L_i` (identity when off).
+    /// Randles–Libersky kernel-gradient correction matrix `L_i`; empty when the correction
+    /// is off (read through [`correction`], which gives the identity then), which saves
+    /// 64 bytes a particle with its reorder scratch.
     pub grad_corr: Vec<Mat2>,
     /// Temperature (°C or K, as the case gives it); empty without the energy equation.
     pub temp: Vec<f64>,
@@ -70,7 +72,6 @@ impl Fluid {
         self.drho.push(0.0);
         self.xsph.push(Vec2::zeros());
         self.tau.push([0.0; 3]);
-        self.grad_corr.push(Mat2::identity());
     }
 
     /// Reorders every field so that new index `k` holds old particle `perm[k]`.
@@ -94,6 +95,11 @@ impl Fluid {
         permute_field(&mut self.dtemp, perm, &mut scratch.scalars);
     }
 
+    /// Switches the kernel-gradient correction on (`L_i = 1` until the first refresh).
+    pub fn enable_gradient_correction(&mut self) {
+        self.grad_corr = vec![Mat2::identity(); self.len()];
+    }
+
     /// Switches the energy equation on, with the initial temperature of every particle.
     pub fn set_temperature(&mut self, temp: Vec<f64>) {
         assert_eq!(temp.len(), self.len());
@@ -104,7 +110,15 @@ impl Fluid {
 
     /// Approximate bytes of memory held per fluid particle (fields above plus grid and
     /// scratch), used to refuse runs that cannot fit in memory.
-    pub const BYTES_PER_PARTICLE: usize = 4 + 5 * 16 + 6 * 8 + 24 + 32 + 4 + 4 + 16 + 32;
+    /// (Fields; the stress and volume scratch; cell and permutation indices; reorder
+    /// scratch; without the kernel-gradient correction, which adds 64.)
+    pub const BYTES_PER_PARTICLE: usize = (4 + 5 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
+}
+
+/// `L_i` of particle `i`: the identity when the kernel-gradient correction is off.
+#[inline(always)]
+pub fn correction(grad_corr: &[Mat2], i: usize) -> Mat2 {
+    grad_corr.get(i).copied().unwrap_or_else(Mat2::identity)
 }
 
 /// Reusable buffers for [`Fluid::permute`].

@@ -28,7 +28,7 @@ use crate::equations::summation::summation_term;
 use crate::kernel::{Kernel, KernelKind};
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, Fluid};
+use crate::particles::{Boundary, Fluid, correction};
 use rayon::prelude::*;
 
 /// `VISC` values of [`force_pass`].
@@ -206,7 +206,7 @@ pub struct Neighbours<'a> {
     pub boundary: &'a CellIndex,
 }
 
-/// Calls `f(j, x_ij, r2, r)` for every fluid neighbour `j ≠ i` of `x_i` within the support.
+/// Calls `f(j, x_ij, r2, r, 1/r)` for every fluid neighbour `j ≠ i` of `x_i` within the support.
 /// `r2 > 0` skips the particle itself and any neighbour at exactly the same point, whose
 /// pair terms have no direction (∇W = 0 there for both kernels).
 #[inline(always)]
@@ -215,21 +215,149 @@ fn for_each_fluid_neighbour(
     pos: &[Vec2],
     i: usize,
     support2: f64,
-    mut f: impl FnMut(usize, Vec2, f64, f64),
+    f: impl FnMut(usize, Vec2, f64, f64, f64),
 ) {
-    for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, pos[i]) {
-        let xi = pos[i] + shift;
-        for j in range {
-            let x_ij = xi - pos[j];
-            let r2 = x_ij.norm_squared();
-            if r2 < support2 && r2 > 0.0 {
-                f(j, x_ij, r2, r2.sqrt());
+    for_each_within(
+        nb.grid.neighbour_ranges(nb.fluid, pos[i]),
+        pos,
+        pos[i],
+        support2,
+        f,
+    );
+}
+
+/// Candidates are screened in chunks of this many into a stack buffer.
+const CHUNK: usize = 64;
+
+/// Calls `f(j, x_pj, r2, r, 1/r)` for every `j` of the ranges with `0 < r2 < support2`, in index
+/// order. The distance test runs first over a chunk of candidates without a branch
+/// (compacting the hits into a stack buffer), and `f` then runs over the hits alone: about
+/// two candidates in three of a 3 × 3 cell block are out of reach, and a per-candidate
+/// branch on that is mispredicted often enough to cost more than the pair term itself.
+#[inline(always)]
+fn for_each_within(
+    ranges: crate::neighbors::NeighbourRanges,
+    pos: &[Vec2],
+    p: Vec2,
+    support2: f64,
+    mut f: impl FnMut(usize, Vec2, f64, f64, f64),
+) {
+    let mut hits = [0u32; CHUNK];
+    let mut hit_r2 = [0.0f64; CHUNK];
+    for (range, shift) in ranges {
+        let xp = p + shift;
+        let mut start = range.start;
+        while start < range.end {
+            let end = (start + CHUNK).min(range.end);
+            // Hits are compacted without a branch (`&`, not `&&`).
+            let mut n = 0;
+            for (j, q) in (start..end).zip(&pos[start..end]) {
+                let (dx, dy) = (xp.x - q.x, xp.y - q.y);
+                let r2 = dx * dx + dy * dy;
+                hits[n] = j as u32;
+                hit_r2[n] = r2;
+                n += usize::from((r2 < support2) & (r2 > 0.0));
             }
+            for (&j, &r2) in hits[..n].iter().zip(&hit_r2[..n]) {
+                let j = j as usize;
+                // One square root and one division per pair: r = r² / r.
+                let inv_r = 1.0 / r2.sqrt();
+                f(j, xp - pos[j], r2, r2 * inv_r, inv_r);
+            }
+            start = end;
         }
     }
 }
 
-/// Calls `f(w, x_pw, r2, r)` for every boundary particle `w` within the support of `p`
+/// The neighbours of one particle within the support, a block of up to [`CHUNK`] at a time,
+/// as arrays over the neighbours: index, `x_ij` and `r²`. A pass gathers the fields it
+/// needs into arrays of its own and computes its pair terms over the block in plain
+/// element-wise loops, which the compiler vectorises, then sums them in neighbour order
+/// (so the result does not depend on the vector width).
+pub struct Block {
+    /// Neighbours in the block.
+    pub n: usize,
+    /// Their indices.
+    pub j: [u32; CHUNK],
+    /// `x_ij` components.
+    pub x: [f64; CHUNK],
+    /// `y_ij` components.
+    pub y: [f64; CHUNK],
+    /// `r²`.
+    pub r2: [f64; CHUNK],
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Self {
+            n: 0,
+            j: [0; CHUNK],
+            x: [0.0; CHUNK],
+            y: [0.0; CHUNK],
+            r2: [0.0; CHUNK],
+        }
+    }
+}
+
+/// Calls `f(block)` for the neighbours `j` of the ranges with `0 < r² < support2`, in
+/// index order, in blocks of at most [`CHUNK`] (the hits are compacted without a branch).
+#[inline(always)]
+fn for_each_block(
+    ranges: crate::neighbors::NeighbourRanges,
+    pos: &[Vec2],
+    p: Vec2,
+    support2: f64,
+    b: &mut Block,
+    mut f: impl FnMut(&Block),
+) {
+    b.n = 0;
+    for (range, shift) in ranges {
+        let xp = p + shift;
+        let mut start = range.start;
+        while start < range.end {
+            if b.n == CHUNK {
+                f(b);
+                b.n = 0;
+            }
+            // At most as many hits as candidates: never more than the room left.
+            let end = (start + (CHUNK - b.n)).min(range.end);
+            for (j, q) in (start..end).zip(&pos[start..end]) {
+                let (dx, dy) = (xp.x - q.x, xp.y - q.y);
+                let r2 = dx * dx + dy * dy;
+                let n = b.n.min(CHUNK - 1);
+                b.j[n] = j as u32;
+                b.x[n] = dx;
+                b.y[n] = dy;
+                b.r2[n] = r2;
+                b.n += usize::from((r2 < support2) & (r2 > 0.0));
+            }
+            start = end;
+        }
+    }
+    if b.n > 0 {
+        f(b);
+    }
+}
+
+/// Per-thread scratch of a block pass: the block and arrays over its neighbours for the
+/// gathered fields and the pair terms (each pass names the ones it uses).
+pub struct PairScratch {
+    block: Block,
+    a: [[f64; CHUNK]; 14],
+}
+
+impl PairScratch {
+    /// A new scratch, on the stack of the rayon job that uses it (`for_each_init` makes
+    /// one per job, not per particle): no heap allocation in a step.
+    fn new() -> Self {
+        Self {
+            block: Block::default(),
+            a: [[0.0; CHUNK]; 14],
+        }
+    }
+}
+
+/// Calls `f(w, x_pw, r2, r, 1/r)` for every boundary particle `w` within the support of `p`
 /// (`x_pw` from the image of `p` nearest `w`, across a periodic seam), as
 /// [`for_each_fluid_neighbour`] does for the fluid.
 #[inline(always)]
@@ -238,18 +366,15 @@ fn for_each_wall_neighbour(
     wall_pos: &[Vec2],
     p: Vec2,
     support2: f64,
-    mut f: impl FnMut(usize, Vec2, f64, f64),
+    f: impl FnMut(usize, Vec2, f64, f64, f64),
 ) {
-    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, p) {
-        let xp = p + shift;
-        for w in range {
-            let x_pw = xp - wall_pos[w];
-            let r2 = x_pw.norm_squared();
-            if r2 < support2 && r2 > 0.0 {
-                f(w, x_pw, r2, r2.sqrt());
-            }
-        }
-    }
+    for_each_within(
+        nb.grid.neighbour_ranges(nb.boundary, p),
+        wall_pos,
+        p,
+        support2,
+        f,
+    );
 }
 
 /// Summation density (Eq. 27), self included.
@@ -258,7 +383,7 @@ pub fn summation_density<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid)
     let (pos, mass) = (&fluid.pos, &fluid.mass);
     fluid.rho.par_iter_mut().enumerate().for_each(|(i, rho)| {
         let mut sum = summation_term(mass[i], k.w(0.0));
-        for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r| {
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r, _| {
             sum += summation_term(mass[j], k.w(r))
         });
         *rho = sum;
@@ -275,8 +400,8 @@ pub fn refresh_gradient_correction<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &
         .enumerate()
         .for_each(|(i, l)| {
             let mut m = Mat2::zeros();
-            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
-                let grad = x_ij * (k.dw_dr(r) / r);
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
+                let grad = x_ij * k.grad_factor(r, inv_r);
                 m += moment_term(mass[j] / rho[j], -x_ij, grad);
             });
             *l = correction_matrix(&m);
@@ -299,13 +424,15 @@ pub fn reinitialise_density<K: Kernel>(
         ReinitMethod::Shepard => out.par_iter_mut().enumerate().for_each(|(i, o)| {
             let mut s = ShepardSums::default();
             s.add(mass[i], rho[i], w0);
-            for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r| s.add(mass[j], rho[j], k.w(r)));
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r, _| {
+                s.add(mass[j], rho[j], k.w(r))
+            });
             *o = s.density();
         }),
         ReinitMethod::Mls => out.par_iter_mut().enumerate().for_each(|(i, o)| {
             let mut s = MlsSums::default();
             s.add(mass[i], rho[i], Vec2::zeros(), w0);
-            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, _| {
                 s.add(mass[j], rho[j], x_ij, k.w(r))
             });
             *o = s.density(k.h());
@@ -315,11 +442,13 @@ pub fn reinitialise_density<K: Kernel>(
 
 /// First pass: density rate (Eq. 26 plus density diffusion), velocity gradient and viscous
 /// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`).
+/// `volume` holds `m_j/ρ_j` of every particle (see [`update_volume`]).
 pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &mut Fluid,
+    volume: &[f64],
     boundary: &Boundary,
 ) {
     let s2 = k.support() * k.support();
@@ -340,30 +469,81 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
         .zip(xsph.par_iter_mut())
         .zip(tau.par_iter_mut())
         .enumerate()
-        .for_each(|(i, ((drho_i, xsph_i), tau_i))| {
-            let (vi, rhoi, li) = (vel[i], rho[i], grad_corr[i]);
+        .for_each_init(PairScratch::new, |sc, (i, ((drho_i, xsph_i), tau_i))| {
+            let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
             let mut div = 0.0;
             let mut diff = 0.0;
             let mut g = Mat2::zeros();
             let mut xs = Vec2::zeros();
-            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
-                let grad0 = x_ij * (k.dw_dr(r) / r);
-                let grad = li * grad0;
-                let volj = mass[j] / rho[j];
-                let v_ij = vi - vel[j];
-                div += continuity_term(volj, v_ij, grad);
-                diff += s.diffusion.term(rhoi, rho[j], volj, x_ij, r2, grad0);
-                if STRAIN {
-                    g += velocity_gradient_term(volj, -v_ij, grad);
+            let PairScratch { block, a } = sc;
+            let [
+                vx,
+                vy,
+                rho_j,
+                vol_j,
+                m_j,
+                t_div,
+                t_diff,
+                g00,
+                g01,
+                g10,
+                g11,
+                xsx,
+                xsy,
+                ..,
+            ] = a;
+            let ranges = nb.grid.neighbour_ranges(nb.fluid, pos[i]);
+            for_each_block(ranges, pos, pos[i], s2, block, |b| {
+                let n = b.n;
+                assert!(n <= CHUNK);
+                for q in 0..n {
+                    let j = b.j[q] as usize;
+                    (vx[q], vy[q], rho_j[q], vol_j[q]) = (vel[j].x, vel[j].y, rho[j], volume[j]);
+                    if XSPH {
+                        m_j[q] = mass[j];
+                    }
                 }
-                if XSPH {
-                    xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
+                // Element-wise over the block (vectorised), then summed in order.
+                for q in 0..n {
+                    let x_ij = Vec2::new(b.x[q], b.y[q]);
+                    let inv_r = 1.0 / b.r2[q].sqrt();
+                    let r = b.r2[q] * inv_r;
+                    let grad0 = x_ij * k.grad_factor(r, inv_r);
+                    let grad = li * grad0;
+                    let v_ij = vi - Vec2::new(vx[q], vy[q]);
+                    t_div[q] = continuity_term(vol_j[q], v_ij, grad);
+                    t_diff[q] =
+                        s.diffusion
+                            .term(rhoi, rho_j[q], vol_j[q], x_ij, inv_r * inv_r, grad0);
+                    if STRAIN {
+                        let t = velocity_gradient_term(vol_j[q], -v_ij, grad);
+                        (g00[q], g01[q], g10[q], g11[q]) =
+                            (t[(0, 0)], t[(0, 1)], t[(1, 0)], t[(1, 1)]);
+                    }
+                    if XSPH {
+                        let t = xsph_term(m_j[q], rhoi, rho_j[q], -v_ij, k.w(r));
+                        (xsx[q], xsy[q]) = (t.x, t.y);
+                    }
+                }
+                for q in 0..n {
+                    div += t_div[q];
+                    diff += t_diff[q];
+                    if STRAIN {
+                        g[(0, 0)] += g00[q];
+                        g[(0, 1)] += g01[q];
+                        g[(1, 0)] += g10[q];
+                        g[(1, 1)] += g11[q];
+                    }
+                    if XSPH {
+                        xs.x += xsx[q];
+                        xs.y += xsy[q];
+                    }
                 }
             });
             if WALL == wall::ADAMI {
                 // Dummy particles enter the continuity sum with the wall's velocity.
-                for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r| {
-                    let grad = li * (x_iw * (k.dw_dr(r) / r));
+                for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
+                    let grad = li * (x_iw * k.grad_factor(r, inv_r));
                     let vol = boundary.mass[w] / boundary.rho[w];
                     div += continuity_term(vol, vi - boundary.vel[w], grad);
                     if STRAIN {
@@ -407,50 +587,75 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
         ..
     } = fluid;
     let (pos, vel, rho, mass, grad_corr, tau) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*tau);
-    acc.par_iter_mut().enumerate().for_each(|(i, acc_i)| {
-        let (xi, vi, rhoi, li, si) = (pos[i], vel[i], rho[i], grad_corr[i], sigma[i]);
-        let fi = FluidPoint {
-            x: xi,
-            v: vi,
-            rho: rhoi,
-            l: li,
-            sigma: si,
-            tau: tau[i],
-        };
-        let mut a = s.gravity;
-        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
-            let grad = li * (x_ij * (k.dw_dr(r) / r));
-            let v_ij = vi - vel[j];
-            a += stress_term(mass[j], si, sigma[j], grad);
-            a += s.artificial.term(
-                h,
-                mass[j],
-                s.c0,
-                0.5 * (rhoi + rho[j]),
-                v_ij,
-                x_ij,
-                r2,
-                grad,
-            );
-            if VISC == visc::MORRIS {
-                a += morris_term(s.mu, h, mass[j], rhoi, rho[j], v_ij, x_ij, r2, grad);
-            }
-        });
-        for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, xi) {
-            let xi = xi + shift;
-            let fi = FluidPoint { x: xi, ..fi };
-            for kb in range {
-                if WALL == wall::ADAMI {
-                    a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
-                } else {
-                    a += s
-                        .wall
-                        .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
+    acc.par_iter_mut()
+        .enumerate()
+        .for_each_init(PairScratch::new, |sc, (i, acc_i)| {
+            let (xi, vi, rhoi, li, si) =
+                (pos[i], vel[i], rho[i], correction(grad_corr, i), sigma[i]);
+            let fi = FluidPoint {
+                x: xi,
+                v: vi,
+                rho: rhoi,
+                l: li,
+                sigma: si,
+                tau: tau[i],
+            };
+            let mut a = s.gravity;
+            let PairScratch { block, a: arrays } = sc;
+            let [vx, vy, rho_j, m, s0, s1, s2_j, ax, ay, ..] = arrays;
+            let ranges = nb.grid.neighbour_ranges(nb.fluid, xi);
+            for_each_block(ranges, pos, xi, s2, block, |b| {
+                let n = b.n;
+                assert!(n <= CHUNK);
+                for q in 0..n {
+                    let j = b.j[q] as usize;
+                    (vx[q], vy[q], rho_j[q], m[q]) = (vel[j].x, vel[j].y, rho[j], mass[j]);
+                    [s0[q], s1[q], s2_j[q]] = sigma[j];
+                }
+                // Element-wise over the block: no branch, no gather, vectorised.
+                for q in 0..n {
+                    let x_ij = Vec2::new(b.x[q], b.y[q]);
+                    let r2 = b.r2[q];
+                    let inv_r = 1.0 / r2.sqrt();
+                    let r = r2 * inv_r;
+                    let grad = li * (x_ij * k.grad_factor(r, inv_r));
+                    let v_ij = vi - Vec2::new(vx[q], vy[q]);
+                    let mut t = stress_term(m[q], si, [s0[q], s1[q], s2_j[q]], grad);
+                    t += s.artificial.term(
+                        h,
+                        m[q],
+                        s.c0,
+                        0.5 * (rhoi + rho_j[q]),
+                        v_ij,
+                        x_ij,
+                        r2,
+                        grad,
+                    );
+                    if VISC == visc::MORRIS {
+                        t += morris_term(s.mu, h, m[q], rhoi, rho_j[q], v_ij, x_ij, r2, grad);
+                    }
+                    (ax[q], ay[q]) = (t.x, t.y);
+                }
+                for q in 0..n {
+                    a.x += ax[q];
+                    a.y += ay[q];
+                }
+            });
+            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, xi) {
+                let xi = xi + shift;
+                let fi = FluidPoint { x: xi, ..fi };
+                for kb in range {
+                    if WALL == wall::ADAMI {
+                        a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
+                    } else {
+                        a += s
+                            .wall
+                            .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
+                    }
                 }
             }
-        }
-        *acc_i = a;
-    });
+            *acc_i = a;
+        });
 }
 
 /// Third pass (with `[energy]`): the temperature rate `dT_i/dt = (dE_i/dt)/C_v` from the
@@ -480,18 +685,18 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     let (pos, vel, rho, mass, grad_corr, temp, tau) =
         (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp, &*tau);
     dtemp.par_iter_mut().enumerate().for_each(|(i, dt_i)| {
-        let (vi, rhoi, li, si, ti) = (vel[i], rho[i], grad_corr[i], sigma[i], temp[i]);
+        let (vi, rhoi, li, si, ti) = (vel[i], rho[i], correction(grad_corr, i), sigma[i], temp[i]);
         let (mut work, mut q) = (0.0, 0.0);
-        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r| {
-            let grad0 = x_ij * (k.dw_dr(r) / r);
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r, inv_r| {
+            let grad0 = x_ij * k.grad_factor(r, inv_r);
             work += work_term(mass[j], si, sigma[j], vel[j] - vi, li * grad0);
             q += conduction_term(
                 mass[j], rhoi, rho[j], e.k_pair, ti, temp[j], x_ij, r2, grad0, e.eta2,
             );
         });
         if WALL == wall::ADAMI {
-            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, r2, r| {
-                let grad0 = x_iw * (k.dw_dr(r) / r);
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, r2, r, inv_r| {
+                let grad0 = x_iw * k.grad_factor(r, inv_r);
                 let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
                 let s_w = dummy_stress::<VISC>(boundary, w, tau[i]);
                 work += work_term(m_w, si, s_w, boundary.vel[w] - vi, li * grad0);
@@ -523,20 +728,20 @@ pub fn shifting_pass<K: Kernel, const WALL: u8>(
     out.resize(fluid.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(i, d)| {
         let (mut grad_c, mut div_r) = (Vec2::zeros(), 0.0);
-        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r| {
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
             let (g, dv) = concentration_terms(
                 mass[j] / rho[j],
                 x_ij,
-                x_ij * (k.dw_dr(r) / r),
+                x_ij * k.grad_factor(r, inv_r),
                 k.w(r) * inv_w_dx,
             );
             grad_c += g;
             div_r += dv;
         });
         if WALL == wall::ADAMI {
-            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r| {
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
                 let vol = boundary.mass[w] / boundary.rho[w];
-                let grad = x_iw * (k.dw_dr(r) / r);
+                let grad = x_iw * k.grad_factor(r, inv_r);
                 let (g, dv) = concentration_terms(vol, x_iw, grad, k.w(r) * inv_w_dx);
                 grad_c += g;
                 div_r += dv;
@@ -554,6 +759,16 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
         .par_iter_mut()
         .zip(rho.par_iter())
         .for_each(|(p, &r)| *p = eos.pressure(r));
+}
+
+/// The volume `m_i/ρ_i` of every particle, once per evaluation rather than once per pair.
+pub fn update_volume(fluid: &Fluid, volume: &mut Vec<f64>) {
+    volume.resize(fluid.len(), 0.0);
+    let (m, rho) = (&fluid.mass, &fluid.rho);
+    volume
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(i, v)| *v = m[i] / rho[i]);
 }
 
 /// `σ_i/ρ_i²` of every particle, from its pressure and viscous stress (Eq. 35).
@@ -595,7 +810,7 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
                         x: xi,
                         v: fluid.vel[i],
                         rho: fluid.rho[i],
-                        l: fluid.grad_corr[i],
+                        l: correction(&fluid.grad_corr, i),
                         sigma: sigma[i],
                         tau: fluid.tau[i],
                     };
@@ -661,7 +876,8 @@ fn dummy_pair_acceleration<K: Kernel, const VISC: u8>(
         return Vec2::zeros();
     }
     let r = r2.sqrt();
-    let grad = li * (x_iw * (k.dw_dr(r) / r));
+    let inv_r = 1.0 / r;
+    let grad = li * (x_iw * k.grad_factor(r, inv_r));
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);

@@ -70,6 +70,7 @@ pub struct Simulation {
     boundary_index: CellIndex,
     scratch: PermuteScratch,
     sigma: Vec<[f64; 3]>,
+    volume: Vec<f64>,
     reinit_buffer: Vec<f64>,
     shift_buffer: Vec<Vec2>,
     /// Wall time per phase since the start.
@@ -124,6 +125,10 @@ impl Simulation {
             domain_max,
             left_wall_x,
         } = case.build(&loaded.source, &loaded.origin, &scheme.eos)?;
+        let mut fluid = fluid;
+        if scheme.kgc_every.is_some() {
+            fluid.enable_gradient_correction();
+        }
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)
@@ -167,6 +172,7 @@ impl Simulation {
             boundary_index: CellIndex::default(),
             scratch: PermuteScratch::default(),
             sigma: Vec::new(),
+            volume: Vec::new(),
             reinit_buffer: Vec::new(),
             shift_buffer: Vec::new(),
             phases: PhaseTimes::default(),
@@ -226,6 +232,7 @@ impl Simulation {
         // Pressure first: the dummy particles' pressure, density and no-slip velocity are
         // extrapolated from the current fluid state before any pass reads them.
         scheme::update_pressure(&s.eos, &mut self.fluid);
+        scheme::update_volume(&self.fluid, &mut self.volume);
         lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
@@ -233,12 +240,12 @@ impl Simulation {
         }
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
-        let (f, b) = (&mut self.fluid, &self.boundary);
+        let (f, vol, b) = (&mut self.fluid, &self.volume, &self.boundary);
         match (strain, xsph) {
-            (true, true) => scheme::rate_pass::<K, true, true, WALL>(k, s, nb, f, b),
-            (true, false) => scheme::rate_pass::<K, true, false, WALL>(k, s, nb, f, b),
-            (false, true) => scheme::rate_pass::<K, false, true, WALL>(k, s, nb, f, b),
-            (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, b),
+            (true, true) => scheme::rate_pass::<K, true, true, WALL>(k, s, nb, f, vol, b),
+            (true, false) => scheme::rate_pass::<K, true, false, WALL>(k, s, nb, f, vol, b),
+            (false, true) => scheme::rate_pass::<K, false, true, WALL>(k, s, nb, f, vol, b),
+            (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, vol, b),
         }
         scheme::update_stress(&self.fluid, &mut self.sigma);
         lap(&mut t, &mut self.phases.density_strain);

@@ -45,7 +45,17 @@ fn check_shape<K: Kernel>(name: &str) {
                     k.dw_dr(r)
                 );
             }
+            // The pair loops' division-free (dW/dr)/r is the same function.
+            if r > 0.0 {
+                let g = k.grad_factor(r, 1.0 / r);
+                let expected = k.dw_dr(r) / r;
+                assert!(
+                    (g - expected).abs() <= 1e-12 * expected.abs().max(k.w(0.0) / (h * h)),
+                    "{name}: (dW/dr)/r at r = {r}: {g} vs {expected}"
+                );
+            }
         }
+        assert_eq!(k.grad_factor(s * 1.0001, 1.0 / (s * 1.0001)), 0.0);
     }
 }
 

@@ -28,12 +28,12 @@ impl Monaghan1992Viscosity {
         r2: f64,
         grad_w: Vec2,
     ) -> Vec2 {
-        let vx = v_ij.dot(&x_ij);
-        if vx >= 0.0 {
-            return Vec2::zeros();
-        }
-        let mu = h * vx / (r2 + 0.01 * h * h);
-        let pi = (-self.alpha * c_mean * mu + self.beta * mu * mu) / rho_mean;
+        // hv = h v_ij·x_ij for approaching pairs and 0 for separating ones (Π = 0), without
+        // a branch: which way a neighbour moves is a coin toss for the branch predictor.
+        let hv = h * v_ij.dot(&x_ij).min(0.0);
+        let d = r2 + 0.01 * h * h;
+        // Π = (-α c̄ μ + β μ²)/ρ̄ with μ = hv/d, over a single division.
+        let pi = hv * (self.beta * hv - self.alpha * c_mean * d) / (d * d * rho_mean);
         -m_j * pi * grad_w
     }
 }

@@ -42,7 +42,8 @@ impl DensityDiffusion {
         }
     }
 
-    /// One neighbour's contribution, with `x_ij = x_i - x_j` and the uncorrected `∇_i W_ij`.
+    /// One neighbour's contribution, with `x_ij = x_i - x_j`, `inv_r2 = 1/|x_ij|²` and the
+    /// uncorrected `∇_i W_ij`.
     #[inline(always)]
     pub fn term(
         &self,
@@ -50,12 +51,12 @@ impl DensityDiffusion {
         rho_j: f64,
         volume_j: f64,
         x_ij: Vec2,
-        r2: f64,
+        inv_r2: f64,
         grad_w: Vec2,
     ) -> f64 {
         // Δρ^H_ji = ρ0 g·(x_j - x_i)/c0² = -hydrostatic·x_ij
         let drho = (rho_j - rho_i) + self.hydrostatic.dot(&x_ij);
         // x_ji·∇_iW = -x_ij·∇_iW ≥ 0
-        self.coefficient * drho * (-x_ij.dot(&grad_w)) / r2 * volume_j
+        self.coefficient * drho * (-x_ij.dot(&grad_w)) * inv_r2 * volume_j
     }
 }

@@ -40,6 +40,16 @@ impl Kernel for CubicSpline {
         }
     }
     #[inline(always)]
+    fn grad_factor(&self, r: f64, inv_r: f64) -> f64 {
+        // W = σ/4 [(2-q)₊³ - 4 (1-q)₊³], so dW/dq = σ [3 (1-q)₊² - 0.75 (2-q)₊²]: one
+        // expression for both pieces, without a branch on q < 1 (which goes either way at
+        // random from one neighbour to the next and is mispredicted a quarter of the time).
+        let q = r * self.inv_h;
+        let t1 = (1.0 - q).max(0.0);
+        let t2 = (2.0 - q).max(0.0);
+        self.sigma * self.inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) * inv_r
+    }
+    #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
         let q = r * self.inv_h;
         if q < 1.0 {

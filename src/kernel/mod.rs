@@ -21,6 +21,12 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     fn w(&self, r: f64) -> f64;
     /// `dW/dr` (1/m³); non-positive.
     fn dw_dr(&self, r: f64) -> f64;
+    /// `(dW/dr)/r` given `r` and `1/r` (1/m⁴): the factor of the gradient
+    /// `∇_i W_ij = x_ij (dW/dr)/r` that every pair loop needs, without a division.
+    #[inline(always)]
+    fn grad_factor(&self, r: f64, inv_r: f64) -> f64 {
+        self.dw_dr(r) * inv_r
+    }
 }
 
 /// Which kernel a case uses (chosen once, from the case file).

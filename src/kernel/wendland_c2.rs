@@ -39,6 +39,12 @@ impl Kernel for WendlandC2 {
         }
     }
     #[inline(always)]
+    fn grad_factor(&self, r: f64, _inv_r: f64) -> f64 {
+        // dW/dr carries a factor q = r/h, so (dW/dr)/r needs no 1/r.
+        let t = (1.0 - 0.5 * r * self.inv_h).max(0.0);
+        -5.0 * self.alpha * self.inv_h * self.inv_h * t * t * t
+    }
+    #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
         let q = r * self.inv_h;
         if q < 2.0 {
