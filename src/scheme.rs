@@ -343,7 +343,7 @@ fn for_each_block(
 /// gathered fields and the pair terms (each pass names the ones it uses).
 pub struct PairScratch {
     block: Block,
-    a: [[f64; CHUNK]; 14],
+    a: [[f64; CHUNK]; 9],
 }
 
 impl PairScratch {
@@ -352,7 +352,7 @@ impl PairScratch {
     fn new() -> Self {
         Self {
             block: Block::default(),
-            a: [[0.0; CHUNK]; 14],
+            a: [[0.0; CHUNK]; 9],
         }
     }
 }
@@ -469,75 +469,29 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
         .zip(xsph.par_iter_mut())
         .zip(tau.par_iter_mut())
         .enumerate()
-        .for_each_init(PairScratch::new, |sc, (i, ((drho_i, xsph_i), tau_i))| {
+        .for_each(|(i, ((drho_i, xsph_i), tau_i))| {
             let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
             let mut div = 0.0;
             let mut diff = 0.0;
             let mut g = Mat2::zeros();
             let mut xs = Vec2::zeros();
-            let PairScratch { block, a } = sc;
-            let [
-                vx,
-                vy,
-                rho_j,
-                vol_j,
-                m_j,
-                t_div,
-                t_diff,
-                g00,
-                g01,
-                g10,
-                g11,
-                xsx,
-                xsy,
-                ..,
-            ] = a;
-            let ranges = nb.grid.neighbour_ranges(nb.fluid, pos[i]);
-            for_each_block(ranges, pos, pos[i], s2, block, |b| {
-                let n = b.n;
-                assert!(n <= CHUNK);
-                for q in 0..n {
-                    let j = b.j[q] as usize;
-                    (vx[q], vy[q], rho_j[q], vol_j[q]) = (vel[j].x, vel[j].y, rho[j], volume[j]);
-                    if XSPH {
-                        m_j[q] = mass[j];
-                    }
+            // A closure per pair, not the block form of the force pass: the block form
+            // made this pass slower (more instructions, measured with cachegrind), as
+            // its gathers outweigh what the compiler vectorises here.
+            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
+                let grad0 = x_ij * k.grad_factor(r, inv_r);
+                let grad = li * grad0;
+                let volj = volume[j];
+                let v_ij = vi - vel[j];
+                div += continuity_term(volj, v_ij, grad);
+                diff += s
+                    .diffusion
+                    .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
+                if STRAIN {
+                    g += velocity_gradient_term(volj, -v_ij, grad);
                 }
-                // Element-wise over the block (vectorised), then summed in order.
-                for q in 0..n {
-                    let x_ij = Vec2::new(b.x[q], b.y[q]);
-                    let inv_r = 1.0 / b.r2[q].sqrt();
-                    let r = b.r2[q] * inv_r;
-                    let grad0 = x_ij * k.grad_factor(r, inv_r);
-                    let grad = li * grad0;
-                    let v_ij = vi - Vec2::new(vx[q], vy[q]);
-                    t_div[q] = continuity_term(vol_j[q], v_ij, grad);
-                    t_diff[q] =
-                        s.diffusion
-                            .term(rhoi, rho_j[q], vol_j[q], x_ij, inv_r * inv_r, grad0);
-                    if STRAIN {
-                        let t = velocity_gradient_term(vol_j[q], -v_ij, grad);
-                        (g00[q], g01[q], g10[q], g11[q]) =
-                            (t[(0, 0)], t[(0, 1)], t[(1, 0)], t[(1, 1)]);
-                    }
-                    if XSPH {
-                        let t = xsph_term(m_j[q], rhoi, rho_j[q], -v_ij, k.w(r));
-                        (xsx[q], xsy[q]) = (t.x, t.y);
-                    }
-                }
-                for q in 0..n {
-                    div += t_div[q];
-                    diff += t_diff[q];
-                    if STRAIN {
-                        g[(0, 0)] += g00[q];
-                        g[(0, 1)] += g01[q];
-                        g[(1, 0)] += g10[q];
-                        g[(1, 1)] += g11[q];
-                    }
-                    if XSPH {
-                        xs.x += xsx[q];
-                        xs.y += xsy[q];
-                    }
+                if XSPH {
+                    xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
                 }
             });
             if WALL == wall::ADAMI {
