@@ -12,6 +12,7 @@
 //! the predicted velocity, which keeps second order. See [`crate::scheme::Scheme::time_step`]
 //! for the step limits.
 
+use crate::math::Vec2;
 use crate::particles::Fluid;
 use rayon::prelude::*;
 
@@ -29,16 +30,24 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         xsph,
         ..
     } = fluid;
-    pos.par_iter_mut()
+    let states = pos
+        .par_iter_mut()
         .zip(vel.par_iter_mut())
         .zip(vel_half.par_iter_mut())
-        .zip(acc.par_iter())
-        .zip(xsph.par_iter())
-        .for_each(|((((x, v), vh), a), xs)| {
-            *vh = *v + half * a;
-            *x += dt * (*vh + xs);
-            *v = *vh + half * a;
-        });
+        .zip(acc.par_iter());
+    let step = |x: &mut Vec2, v: &mut Vec2, vh: &mut Vec2, a: &Vec2, xs: Vec2| {
+        *vh = *v + half * a;
+        *x += dt * (*vh + xs);
+        *v = *vh + half * a;
+    };
+    // The XSPH corrections are stored only when XSPH is on.
+    if xsph.is_empty() {
+        states.for_each(|(((x, v), vh), a)| step(x, v, vh, a, Vec2::zeros()));
+    } else {
+        states
+            .zip(xsph.par_iter())
+            .for_each(|((((x, v), vh), a), xs)| step(x, v, vh, a, *xs));
+    }
     if kick_density {
         first_kick_scalar(rho, rho_half, drho, half);
     }

@@ -29,7 +29,7 @@ pub struct Fluid {
     pub acc: Vec<Vec2>,
     /// Density rate `dρ/dt` (kg/m³/s).
     pub drho: Vec<f64>,
-    /// XSPH velocity correction `ṽ - v` (m/s), Eq. 39.
+    /// XSPH velocity correction `ṽ - v` (m/s), Eq. 39; empty when XSPH is off.
     pub xsph: Vec<Vec2>,
     /// Viscous (deviatoric) stress `τ = μ ε̇` as (xx, yy, xy) (Pa), Eq. 36.
     pub tau: Vec<[f64; 3]>,
@@ -70,7 +70,6 @@ impl Fluid {
         self.pressure.push(0.0);
         self.acc.push(Vec2::zeros());
         self.drho.push(0.0);
-        self.xsph.push(Vec2::zeros());
         self.tau.push([0.0; 3]);
     }
 
@@ -95,6 +94,11 @@ impl Fluid {
         permute_field(&mut self.dtemp, perm, &mut scratch.scalars);
     }
 
+    /// Switches the XSPH correction on (zero until the first rate pass).
+    pub fn enable_xsph(&mut self) {
+        self.xsph = vec![Vec2::zeros(); self.len()];
+    }
+
     /// Switches the kernel-gradient correction on (`L_i = 1` until the first refresh).
     pub fn enable_gradient_correction(&mut self) {
         self.grad_corr = vec![Mat2::identity(); self.len()];
@@ -111,8 +115,8 @@ impl Fluid {
     /// Approximate bytes of memory held per fluid particle (fields above plus grid and
     /// scratch), used to refuse runs that cannot fit in memory.
     /// (Fields; the stress and volume scratch; cell and permutation indices; reorder
-    /// scratch; without the kernel-gradient correction, which adds 64.)
-    pub const BYTES_PER_PARTICLE: usize = (4 + 5 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
+    /// scratch; without the kernel-gradient correction, which adds 64, and XSPH, 16.)
+    pub const BYTES_PER_PARTICLE: usize = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
 }
 
 /// `L_i` of particle `i`: the identity when the kernel-gradient correction is off.

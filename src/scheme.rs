@@ -465,11 +465,9 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
         ..
     } = fluid;
     let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
-    drho.par_iter_mut()
-        .zip(xsph.par_iter_mut())
-        .zip(tau.par_iter_mut())
-        .enumerate()
-        .for_each(|(i, ((drho_i, xsph_i), tau_i))| {
+    // The rates of particle i: dρ/dt, the XSPH correction and τ.
+    let rates = |i: usize| -> (f64, Vec2, [f64; 3]) {
+        {
             let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
             let mut div = 0.0;
             let mut diff = 0.0;
@@ -507,14 +505,28 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
                     }
                 });
             }
-            *drho_i = if continuity { rhoi * div + diff } else { 0.0 };
-            *tau_i = if STRAIN {
+            let drho_i = if continuity { rhoi * div + diff } else { 0.0 };
+            let tau_i = if STRAIN {
                 viscous_stress(s.mu, &g)
             } else {
                 [0.0; 3]
             };
-            *xsph_i = s.xsph_epsilon * xs;
-        });
+            (drho_i, s.xsph_epsilon * xs, tau_i)
+        }
+    };
+    // The XSPH corrections are stored only when XSPH is on.
+    if XSPH {
+        drho.par_iter_mut()
+            .zip(xsph.par_iter_mut())
+            .zip(tau.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((d, x), t))| (*d, *x, *t) = rates(i));
+    } else {
+        drho.par_iter_mut()
+            .zip(tau.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (d, t))| (*d, _, *t) = rates(i));
+    }
 }
 
 /// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris

@@ -129,6 +129,9 @@ impl Simulation {
         if scheme.kgc_every.is_some() {
             fluid.enable_gradient_correction();
         }
+        if scheme.xsph_epsilon > 0.0 {
+            fluid.enable_xsph();
+        }
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)

@@ -535,7 +535,8 @@ impl Case {
                 64
             } else {
                 0
-            };
+            }
+            + if self.scheme.xsph.is_some() { 16 } else { 0 };
         let need = n.saturating_mul(per_particle as u64);
         let have = machine_memory();
         if need > have / 10 * 8 {

@@ -11,6 +11,7 @@ pub mod probes;
 pub mod progress;
 pub mod summary;
 pub mod vtk;
+pub mod vtu;
 pub mod writer;
 
 use crate::error::RunError;

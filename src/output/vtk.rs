@@ -87,41 +87,13 @@ fn grid_model(points: Vec<f64>, cells: Cells, point_data: Vec<Attribute>) -> Vtk
     }
 }
 
-/// Writes the fluid particles with every per-particle field.
-pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
-    export(path, fluid_frame(f))
-}
-
-/// Writes a model built by [`fluid_frame`] (the slow part: encoding and the file itself).
-pub fn export(path: &Path, vtk: Vtk) -> Result<(), RunError> {
+fn export(path: &Path, vtk: Vtk) -> Result<(), RunError> {
     vtk.export(path).map_err(|e| RunError::output(path, e))
 }
 
-/// The VTK model of the fluid particles with every per-particle field: a copy of the
-/// state, so it can be written while the simulation goes on.
-pub fn fluid_frame(f: &Fluid) -> Vtk {
-    let n = f.len();
-    let mut data = vec![
-        vectors("velocity", xyz(&f.vel)),
-        scalars("pressure", f.pressure.clone()),
-        scalars("density", f.rho.clone()),
-        scalars("mass", f.mass.clone()),
-        vectors("acceleration", xyz(&f.acc)),
-        scalars("density_rate", f.drho.clone()),
-        vectors("xsph_correction", xyz(&f.xsph)),
-        Attribute::DataArray(DataArrayBase {
-            name: "viscous_stress".into(),
-            elem: ElementType::Generic(3),
-            data: IOBuffer::F64(f.tau.iter().flatten().copied().collect()),
-        }),
-        scalars("speed", f.vel.iter().map(|v| v.norm()).collect()),
-        ids("id", f.id.iter().map(|&i| i as i32).collect()),
-    ];
-    if !f.temp.is_empty() {
-        data.push(scalars("temperature", f.temp.clone()));
-        data.push(scalars("temperature_rate", f.dtemp.clone()));
-    }
-    points_model(xyz(&f.pos), n, data)
+/// Writes the fluid particles with every per-particle field (see [`super::vtu`]).
+pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
+    super::vtu::FluidFrame::new(f).write(path)
 }
 
 /// Writes the boundary particles with normals, velocities and owners.

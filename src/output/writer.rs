@@ -1,7 +1,7 @@
 //! Output off the hot path: the fluid frames, the largest files a run writes, are encoded
 //! and written by a background thread while the simulation goes on.
 //!
-//! The main thread copies the fields into a VTK model at the output time (a plain copy,
+//! The main thread copies the fields into an f32 snapshot at the output time (a plain copy,
 //! a few milliseconds at 100 k particles) and hands it over; the thread writes the `.vtu`
 //! and only then lists it in the `.pvd`, so the collection never names a missing file.
 //! The hand-over is a rendezvous: if the thread is still writing the previous frame, the
@@ -9,7 +9,8 @@
 //! write error stops the thread and is returned by the next [`FrameWriter::fluid_frame`]
 //! or by [`FrameWriter::finish`]; frames already written stay written.
 
-use super::vtk::{PvdSeries, export, fluid_frame};
+use super::vtk::PvdSeries;
+use super::vtu::FluidFrame;
 use crate::error::RunError;
 use crate::particles::Fluid;
 use std::path::PathBuf;
@@ -17,7 +18,7 @@ use std::sync::mpsc::{SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
 struct Job {
-    vtk: vtkio::Vtk,
+    frame: FluidFrame,
     path: PathBuf,
     name: String,
     time: f64,
@@ -37,7 +38,7 @@ impl FrameWriter {
             .name("sphfsi-writer".into())
             .spawn(move || {
                 for job in rx {
-                    export(&job.path, job.vtk)?;
+                    job.frame.write(&job.path)?;
                     pvd.push(job.time, job.name)?;
                 }
                 Ok(())
@@ -59,7 +60,7 @@ impl FrameWriter {
         fluid: &Fluid,
     ) -> Result<(), RunError> {
         let job = Job {
-            vtk: fluid_frame(fluid),
+            frame: FluidFrame::new(fluid),
             path,
             name,
             time,
