@@ -3,7 +3,7 @@
 
 use super::write_atomic;
 use crate::error::RunError;
-use crate::particles::{Boundary, Fluid};
+use crate::particles::Boundary;
 use std::path::{Path, PathBuf};
 use vtkio::model::*;
 
@@ -47,10 +47,6 @@ fn write_points(
     n: usize,
     point_data: Vec<Attribute>,
 ) -> Result<(), RunError> {
-    export(path, points_model(points, n, point_data))
-}
-
-fn points_model(points: Vec<f64>, n: usize, point_data: Vec<Attribute>) -> Vtk {
     let cells = Cells {
         cell_verts: VertexNumbers::XML {
             connectivity: (0..n as u64).collect(),
@@ -58,7 +54,7 @@ fn points_model(points: Vec<f64>, n: usize, point_data: Vec<Attribute>) -> Vtk {
         },
         types: vec![CellType::Vertex; n],
     };
-    grid_model(points, cells, point_data)
+    write_grid(path, points, cells, point_data)
 }
 
 fn write_grid(
@@ -67,11 +63,7 @@ fn write_grid(
     cells: Cells,
     point_data: Vec<Attribute>,
 ) -> Result<(), RunError> {
-    export(path, grid_model(points, cells, point_data))
-}
-
-fn grid_model(points: Vec<f64>, cells: Cells, point_data: Vec<Attribute>) -> Vtk {
-    Vtk {
+    let vtk = Vtk {
         version: Version { major: 1, minor: 0 },
         title: String::new(),
         byte_order: ByteOrder::LittleEndian,
@@ -84,16 +76,8 @@ fn grid_model(points: Vec<f64>, cells: Cells, point_data: Vec<Attribute>) -> Vtk
                 cell: vec![],
             },
         }),
-    }
-}
-
-fn export(path: &Path, vtk: Vtk) -> Result<(), RunError> {
+    };
     vtk.export(path).map_err(|e| RunError::output(path, e))
-}
-
-/// Writes the fluid particles with every per-particle field (see [`super::vtu`]).
-pub fn write_fluid(path: &Path, f: &Fluid) -> Result<(), RunError> {
-    super::vtu::FluidFrame::new(f).write(path)
 }
 
 /// Writes the boundary particles with normals, velocities and owners.
