@@ -59,17 +59,21 @@ impl FrameWriter {
         time: f64,
         fluid: &Fluid,
     ) -> Result<(), RunError> {
+        let stopped = RunError::output(&path, "the frame writer has stopped");
+        let Some(tx) = &self.tx else {
+            return Err(stopped);
+        };
         let job = Job {
             frame: FluidFrame::new(fluid),
             path,
             name,
             time,
         };
-        match &self.tx {
-            Some(tx) if tx.send(job).is_ok() => Ok(()),
-            // The thread has stopped: its result says why.
-            _ => self.finish(),
+        if tx.send(job).is_ok() {
+            return Ok(());
         }
+        // The thread has stopped on a write error: that error says why.
+        self.finish().and(Err(stopped))
     }
 
     /// Waits until every queued frame is written; the first write error, if any.
@@ -86,5 +90,36 @@ impl Drop for FrameWriter {
     fn drop(&mut self) {
         // Frames queued before an early return are still written.
         let _ = self.finish();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vec2;
+
+    #[test]
+    fn a_write_error_is_returned_and_later_frames_are_refused() {
+        let dir = std::env::temp_dir().join(format!("sphfsi-writer-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut f = Fluid::default();
+        f.push(Vec2::new(0.1, 0.2), Vec2::zeros(), 1000.0, 1.0);
+        let mut w = FrameWriter::new(PvdSeries::new(dir.join("fluid.pvd")));
+        w.fluid_frame(dir.join("a.vtu"), "a.vtu".into(), 0.0, &f)
+            .unwrap();
+        // A folder that does not exist: the thread's write fails.
+        let bad = dir.join("missing/b.vtu");
+        let queued = w.fluid_frame(bad.clone(), "missing/b.vtu".into(), 1.0, &f);
+        let result = queued.and_then(|_| w.finish());
+        let err = result.expect_err("the failed write is reported");
+        assert!(err.to_string().contains("missing"), "{err}");
+        assert!(
+            w.fluid_frame(dir.join("c.vtu"), "c.vtu".into(), 2.0, &f)
+                .is_err()
+        );
+        // The frame written before the error is listed; the failed one is not.
+        let pvd = std::fs::read_to_string(dir.join("fluid.pvd")).unwrap();
+        assert!(pvd.contains("a.vtu") && !pvd.contains("b.vtu"), "{pvd}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
