@@ -113,10 +113,17 @@ impl Fluid {
     }
 
     /// Approximate bytes of memory held per fluid particle (fields above plus grid and
-    /// scratch), used to refuse runs that cannot fit in memory.
-    /// (Fields; the stress and volume scratch; cell and permutation indices; reorder
-    /// scratch; without the kernel-gradient correction, which adds 64, and XSPH, 16.)
-    pub const BYTES_PER_PARTICLE: usize = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
+    /// scratch), used to refuse runs that cannot fit in memory: the fields always stored,
+    /// the stress and volume scratch, the cell and permutation indices and the reorder
+    /// scratch, plus the fields of the options that are on (energy: three f64; the
+    /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
+    pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
+        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
+        always
+            + usize::from(energy) * 24
+            + usize::from(gradient_correction) * 64
+            + usize::from(xsph) * 16
+    }
 }
 
 /// `L_i` of particle `i`: the identity when the kernel-gradient correction is off.

@@ -528,15 +528,11 @@ impl Case {
         }
         // Refuse a spacing the machine cannot hold before allocating anything.
         let n = self.lattice_count();
-        // The energy equation adds three f64 fields per particle.
-        let per_particle = Fluid::BYTES_PER_PARTICLE
-            + if self.energy.is_some() { 24 } else { 0 }
-            + if self.scheme.kernel_gradient_correction.is_some() {
-                64
-            } else {
-                0
-            }
-            + if self.scheme.xsph.is_some() { 16 } else { 0 };
+        let per_particle = Fluid::bytes_per_particle(
+            self.energy.is_some(),
+            self.scheme.kernel_gradient_correction.is_some(),
+            self.scheme.xsph.is_some(),
+        );
         let need = n.saturating_mul(per_particle as u64);
         let have = machine_memory();
         if need > have / 10 * 8 {
