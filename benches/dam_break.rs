@@ -39,6 +39,14 @@ fn list(var: &str, default: &[usize]) -> Vec<usize> {
         .unwrap_or_else(|| default.to_vec())
 }
 
+/// `var` parsed, or `default` when it is unset or not a number.
+fn env_or(var: &str, default: u64) -> u64 {
+    std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
 /// Peak resident memory of this process (bytes), from /proc.
 fn peak_rss() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
@@ -50,14 +58,8 @@ fn peak_rss() -> Option<f64> {
 /// One size on the current rayon pool; prints one line `RESULT <fields...>`.
 fn child(size: usize) {
     let (dx, steps) = SIZES[size];
-    let steps = std::env::var("BENCH_STEPS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(steps);
-    let output_every = std::env::var("BENCH_OUTPUT_EVERY")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(OUTPUT_EVERY);
+    let steps = env_or("BENCH_STEPS", steps);
+    let output_every = env_or("BENCH_OUTPUT_EVERY", OUTPUT_EVERY);
     let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/dam_break.toml");
     let loaded = Case::load(&case, &[format!("discretization.dx={dx}")]).expect("case loads");
     let mut sim = Simulation::new(&loaded).expect("case builds");
@@ -101,8 +103,8 @@ fn child(size: usize) {
 }
 
 fn main() {
-    if let Ok(size) = std::env::var("SPHFSI_BENCH_CHILD") {
-        child(size.parse().expect("size index"));
+    if std::env::var("SPHFSI_BENCH_CHILD").is_ok() {
+        child(env_or("SPHFSI_BENCH_CHILD", 0) as usize);
         return;
     }
     let exe = std::env::current_exe().expect("own path");

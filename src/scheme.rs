@@ -234,6 +234,9 @@ const CHUNK: usize = 64;
 /// (compacting the hits into a stack buffer), and `f` then runs over the hits alone: about
 /// two candidates in three of a 3 × 3 cell block are out of reach, and a per-candidate
 /// branch on that is mispredicted often enough to cost more than the pair term itself.
+/// The same screening as [`for_each_block`], kept apart on purpose: built on a [`Block`],
+/// this costs 5 % more instructions a step (zeroing and filling the block's x and y
+/// arrays, measured with cachegrind on the dam break), and it runs the hot rate pass.
 #[inline(always)]
 fn for_each_within(
     ranges: crate::neighbors::NeighbourRanges,
@@ -467,52 +470,50 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
     let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
     // The rates of particle i: dρ/dt, the XSPH correction and τ.
     let rates = |i: usize| -> (f64, Vec2, [f64; 3]) {
-        {
-            let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
-            let mut div = 0.0;
-            let mut diff = 0.0;
-            let mut g = Mat2::zeros();
-            let mut xs = Vec2::zeros();
-            // A closure per pair, not the block form of the force pass: the block form
-            // made this pass slower (more instructions, measured with cachegrind), as
-            // its gathers outweigh what the compiler vectorises here.
-            for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
-                let grad0 = x_ij * k.grad_factor(r, inv_r);
-                let grad = li * grad0;
-                let volj = volume[j];
-                let v_ij = vi - vel[j];
-                div += continuity_term(volj, v_ij, grad);
-                diff += s
-                    .diffusion
-                    .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
+        let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
+        let mut div = 0.0;
+        let mut diff = 0.0;
+        let mut g = Mat2::zeros();
+        let mut xs = Vec2::zeros();
+        // A closure per pair, not the block form of the force pass: the block form
+        // made this pass slower (more instructions, measured with cachegrind), as
+        // its gathers outweigh what the compiler vectorises here.
+        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
+            let grad0 = x_ij * k.grad_factor(r, inv_r);
+            let grad = li * grad0;
+            let volj = volume[j];
+            let v_ij = vi - vel[j];
+            div += continuity_term(volj, v_ij, grad);
+            diff += s
+                .diffusion
+                .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
+            if STRAIN {
+                g += velocity_gradient_term(volj, -v_ij, grad);
+            }
+            if XSPH {
+                xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
+            }
+        });
+        if WALL == wall::ADAMI {
+            // Dummy particles enter the continuity sum with the wall's velocity.
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
+                let grad = li * (x_iw * k.grad_factor(r, inv_r));
+                let vol = boundary.mass[w] / boundary.rho[w];
+                div += continuity_term(vol, vi - boundary.vel[w], grad);
                 if STRAIN {
-                    g += velocity_gradient_term(volj, -v_ij, grad);
-                }
-                if XSPH {
-                    xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
+                    // A no-slip wall shears the fluid near it (free-slip: weight 0).
+                    let v_wi = boundary.vel_ghost[w] - vi;
+                    g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
                 }
             });
-            if WALL == wall::ADAMI {
-                // Dummy particles enter the continuity sum with the wall's velocity.
-                for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
-                    let grad = li * (x_iw * k.grad_factor(r, inv_r));
-                    let vol = boundary.mass[w] / boundary.rho[w];
-                    div += continuity_term(vol, vi - boundary.vel[w], grad);
-                    if STRAIN {
-                        // A no-slip wall shears the fluid near it (free-slip: weight 0).
-                        let v_wi = boundary.vel_ghost[w] - vi;
-                        g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
-                    }
-                });
-            }
-            let drho_i = if continuity { rhoi * div + diff } else { 0.0 };
-            let tau_i = if STRAIN {
-                viscous_stress(s.mu, &g)
-            } else {
-                [0.0; 3]
-            };
-            (drho_i, s.xsph_epsilon * xs, tau_i)
         }
+        let drho_i = if continuity { rhoi * div + diff } else { 0.0 };
+        let tau_i = if STRAIN {
+            viscous_stress(s.mu, &g)
+        } else {
+            [0.0; 3]
+        };
+        (drho_i, s.xsph_epsilon * xs, tau_i)
     };
     // The XSPH corrections are stored only when XSPH is on.
     if XSPH {
