@@ -13,7 +13,7 @@ use crate::corrections::ReinitMethod;
 use crate::corrections::kernel_gradient::{correction_matrix, moment_term};
 use crate::corrections::mls::MlsSums;
 use crate::corrections::shepard::ShepardSums;
-use crate::corrections::shifting::{concentration_terms, shift as shifting_shift};
+use crate::corrections::shifting::concentration_terms;
 use crate::corrections::xsph::xsph_term;
 use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
 use crate::equations::continuity::continuity_term;
@@ -676,22 +676,23 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     });
 }
 
-/// Particle shifting (see [`crate::corrections::shifting`]): the shift of every particle
-/// for a step `dt`, into `out`. Dummy particles count in the concentration, so a wall does
-/// not draw the fluid towards it.
+/// Particle shifting (see [`crate::corrections::shifting`]): the shift of every particle,
+/// `shift(i, ∇C_i, ∇·r_i)`, into `out`. Dummy particles count in the concentration, so a wall
+/// does not draw the fluid towards it. The flow's shifting and the settling phase's packing
+/// differ only in `shift`.
+#[allow(clippy::too_many_arguments)]
 pub fn shifting_pass<K: Kernel, const WALL: u8>(
     k: K,
     s: &Scheme,
-    dt: f64,
     nb: Neighbours<'_>,
     fluid: &Fluid,
     boundary: &Boundary,
     out: &mut Vec<Vec2>,
+    shift: impl Fn(usize, Vec2, f64) -> Vec2 + Sync,
 ) {
     let s2 = k.support() * k.support();
-    let (pos, vel, rho, mass) = (&fluid.pos, &fluid.vel, &fluid.rho, &fluid.mass);
+    let (pos, rho, mass) = (&fluid.pos, &fluid.rho, &fluid.mass);
     let inv_w_dx = 1.0 / k.w(s.dx);
-    let coefficient = s.shifting.unwrap_or(0.0);
     out.resize(fluid.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(i, d)| {
         let (mut grad_c, mut div_r) = (Vec2::zeros(), 0.0);
@@ -714,7 +715,7 @@ pub fn shifting_pass<K: Kernel, const WALL: u8>(
                 div_r += dv;
             });
         }
-        *d = shifting_shift(coefficient, k.h(), vel[i].norm(), dt, grad_c, div_r);
+        *d = shift(i, grad_c, div_r);
     });
 }
 

@@ -4,6 +4,7 @@ use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, Field, LoadedCase, ViscosityModel};
+use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{Diagnostics, check_state};
@@ -108,6 +109,15 @@ macro_rules! with_kernel_and_wall {
             }
         }
     };
+}
+
+/// What moves the particles in [`Simulation::move_by`].
+#[derive(Debug, Clone, Copy)]
+enum Shift {
+    /// The flow's particle shifting over a step `dt`.
+    Flow { coefficient: f64, dt: f64 },
+    /// One packing iteration of the settling phase.
+    Packing,
 }
 
 impl Simulation {
@@ -319,18 +329,32 @@ impl Simulation {
 
     /// Particle shifting, when on: moves every particle by its shift (and wraps it).
     fn shift_particles(&mut self, dt: f64) {
-        if self.scheme.shifting.is_none() {
-            return;
+        if let Some(a) = self.scheme.shifting {
+            self.move_by(Shift::Flow { coefficient: a, dt });
         }
+    }
+
+    /// Moves every fluid particle by its shift of kind `kind` (and wraps it).
+    fn move_by(&mut self, kind: Shift) {
         let nb = Neighbours {
             grid: &self.grid,
             fluid: &self.fluid_index,
             boundary: &self.boundary_index,
         };
         let (f, b, out) = (&self.fluid, &self.boundary, &mut self.shift_buffer);
-        let s = &self.scheme;
+        let (s, h, vel) = (&self.scheme, self.scheme.h, &self.fluid.vel);
         with_kernel_and_wall!(s, K, W, {
-            scheme::shifting_pass::<K, W>(K::new(s.h), s, dt, nb, f, b, out)
+            let k = K::new(h);
+            match kind {
+                Shift::Flow { coefficient, dt } => {
+                    scheme::shifting_pass::<K, W>(k, s, nb, f, b, out, |i, g, d| {
+                        shifting::shift(coefficient, h, vel[i].norm(), dt, g, d)
+                    })
+                }
+                Shift::Packing => scheme::shifting_pass::<K, W>(k, s, nb, f, b, out, |_, g, d| {
+                    shifting::packing_shift(h, g, d)
+                }),
+            }
         });
         let grid = &self.grid;
         for (p, d) in self.fluid.pos.iter_mut().zip(&self.shift_buffer) {
@@ -448,6 +472,9 @@ impl Simulation {
             }
             let dt = self.dt.min(spec.duration - self.time);
             self.advance(dt)?;
+            if spec.packing {
+                self.move_by(Shift::Packing);
+            }
             let damp = (-dt / tau).exp();
             for v in &mut self.fluid.vel {
                 *v *= damp;

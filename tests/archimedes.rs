@@ -147,10 +147,11 @@ fn floating_disc_takes_the_archimedes_draft() {
 }
 
 /// The full target: within 2 % at 10 particles across the body too, the same within
-/// 2 % when dx is halved, and never a fluid particle inside the body. Not met yet for the box
-/// (see the README): `cargo test --release --test archimedes -- --ignored --nocapture`.
+/// 2 % when dx is halved, and never a fluid particle inside the body. The box meets it only
+/// with the settling phase's packing (`settling.packing` in the case): without it the first
+/// fluid row starts dx/4 below the box at 10 across and dx at 20, and the draft is +2.13 % and
+/// −1.15 % (a 3.3 % change).
 #[test]
-#[ignore = "not met for the box: +2.13 % at 10 particles across, 3.3 % change when dx is halved, 2 fluid particles at its corners at 10 across (the disc meets every target)"]
 fn archimedes_draft_is_resolution_independent() {
     for disc in [false, true] {
         let (coarse, fine, draft_ref) = runs(disc);

@@ -14,7 +14,12 @@ use sphfsi::math::Vec2;
 fn check(model: &str) {
     let mut sim = common::settled(
         "floating_box_still_water",
-        &[&format!("boundary.model={model}"), "discretization.dx=0.04"],
+        &[
+            &format!("boundary.model={model}"),
+            "discretization.dx=0.04",
+            // Packing needs dummy particles; the balance does not depend on it.
+            &format!("settling.packing={}", model == "adami"),
+        ],
     );
     sim.compute_reactions = true;
     let gravity = sim.scheme.gravity;

@@ -227,6 +227,8 @@ impl Case {
             .layers
             .unwrap_or((2.0 * self.h() / dx).ceil() as u32);
         let thickness = layers as f64 * dx;
+        // The massless surface particles of dummy-particle bodies (the backstop, reach dx/4).
+        let backstop_spacing = 0.25 * dx;
         if adami {
             boundary.spacing = dx;
         }
@@ -353,8 +355,14 @@ impl Case {
             };
             let mass = if adami { dummy_mass } else { 0.0 };
             // With dummy particles, the massless surface samples carry only the backstop.
+            // A body's are dx/4 apart, the backstop's reach, so their reaches overlap and no
+            // point of its surface is out of reach: at dx/2 the midpoint between two was,
+            // and a particle squeezed into the contact wedge of a disc landing on the floor
+            // slipped through there. (Walls keep dx/2: their dummy lattice is the tank's own,
+            // with no curved face, and denser samples in a cavity's corners kicked a particle
+            // pushed there hard enough to blow the Re = 100 cavity up.)
             let surface = if adami {
-                self.bodies[&b.name].shape.samples(spacing)
+                self.bodies[&b.name].shape.samples(backstop_spacing)
             } else {
                 Vec::new()
             };

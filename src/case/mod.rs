@@ -532,6 +532,11 @@ pub struct SettlingSpec {
     /// Time constant of the velocity damping `v ← v e^{-dt/τ}` (s); default duration / 20.
     #[serde(default)]
     pub damping_time: Option<f64>,
+    /// Pack the fluid against the walls and bodies while it settles (dummy-particle walls
+    /// only): the first fluid row moves to dx/2 from every face, whatever the start lattice
+    /// (see [`crate::corrections::shifting::packing_shift`]).
+    #[serde(default)]
+    pub packing: bool,
 }
 
 impl WallSpec {

@@ -156,6 +156,28 @@ impl Case {
         Ok(())
     }
 
+    /// The settling phase needs a positive duration and damping time; packing needs
+    /// dummy-particle walls, whose lattice continues the fluid's (a line of repulsive
+    /// particles is no volume: packing would pull the fluid into it).
+    fn validate_settling(&self, text: &str, o: &str) -> Result<(), CaseError> {
+        let Some(s) = &self.settling else {
+            return Ok(());
+        };
+        positive(text, o, "settling.duration", s.duration)?;
+        if let Some(tau) = s.damping_time {
+            positive(text, o, "settling.damping_time", tau)?;
+        }
+        if s.packing && self.boundary.model != crate::boundary::BoundaryModel::Adami {
+            return Err(invalid(
+                text,
+                o,
+                "settling.packing",
+                "packing needs dummy-particle walls: set boundary.model = \"adami\"",
+            ));
+        }
+        Ok(())
+    }
+
     /// Wall conditions must be possible: no-slip and heated walls need dummy particles (a
     /// single line of repulsive particles does not fill the kernel support, so it cannot
     /// carry a viscous or heat flux), a wall velocity needs no-slip and must be tangential,
@@ -269,6 +291,7 @@ impl Case {
         let d = &self.discretization;
         positive(text, o, "discretization.dx", d.dx)?;
         in_range(text, o, "discretization.h_factor", d.h_factor, 1.0, 2.5)?;
+        self.validate_settling(text, o)?;
         let f = &self.fluid;
         positive(text, o, "fluid.density", f.density)?;
         if !(f.viscosity.is_finite() && f.viscosity >= 0.0) {

@@ -41,3 +41,29 @@ pub fn shift(coefficient: f64, h: f64, speed: f64, dt: f64, grad_c: Vec2, div_r:
     let n = d.norm();
     if n > cap { d * (cap / n) } else { d }
 }
+
+/// The packing coefficient `β` of [`packing_shift`]: an explicit diffusion of the particle
+/// positions with diffusivity `β h²` per iteration, stable for `β` well below 0.5.
+pub const PACKING_COEFFICIENT: f64 = 0.1;
+
+/// One packing iteration of the settling phase (Colagrossi et al. 2012's idea of packing the
+/// start-up lattice against the bodies; here with the concentration gradient of the
+/// shifting above): `δr_i = -β h² ∇C_i`, capped at `0.05 h`, free-surface particles kept.
+///
+/// Why it is needed: dummy-particle walls extrapolate the fluid's pressure, so a gap between
+/// the fluid and a body's face has no restoring force and stays as it started. A face that
+/// cuts the start lattice anywhere between two rows leaves the first fluid row anywhere from
+/// 0 to dx from it instead of dx/2, and the body displaces that much more or less water: its
+/// draft carries ±dx/2. The dummy lattice starts dx/2 inside every face, so the concentration
+/// is uniform exactly when the first fluid row is dx/2 outside it; packing moves the fluid
+/// there while the bodies are held, independently of the shape and of dx.
+#[inline(always)]
+pub fn packing_shift(h: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
+    if div_r < SURFACE_DIVERGENCE {
+        return Vec2::zeros();
+    }
+    let d = -PACKING_COEFFICIENT * h * h * grad_c;
+    let cap = 0.05 * h;
+    let n = d.norm();
+    if n > cap { d * (cap / n) } else { d }
+}
