@@ -169,3 +169,46 @@ fn archimedes_draft_is_resolution_independent() {
         assert_eq!(coarse.inside + fine.inside, 0, "fluid inside the body");
     }
 }
+
+/// The packing itself: after the settling phase the fluid row under the held box stands dx/2
+/// below its bottom face (the dummy lattice starts dx/2 inside it), not where the start
+/// lattice put it: dx/4 below the face at 10 particles across (too close), dx at 20 (too
+/// far). The same measure without packing shows that it would catch a packing that does
+/// nothing.
+#[test]
+fn packing_moves_the_first_row_half_a_spacing_from_the_face() {
+    for dx in [0.04, 0.02] {
+        first_row_gap(dx);
+    }
+}
+
+fn first_row_gap(dx: f64) {
+    let gap = |packing: bool| {
+        let sim = common::settled(
+            "floating_box_still_water",
+            &[
+                "bodies.box.position=[1.0, 1.03]",
+                &format!("discretization.dx={dx}"),
+                &format!("settling.packing={packing}"),
+            ],
+        );
+        let bottom = sim.bodies()[0].position.y - R;
+        // The row under the face, away from its corners.
+        let ys: Vec<f64> = (0..sim.fluid.len())
+            .map(|i| sim.fluid.pos[i])
+            .filter(|p| (p.x - 1.0).abs() < R - 2.0 * dx && p.y < bottom && p.y > bottom - dx)
+            .map(|p| p.y)
+            .collect();
+        assert!(ys.len() >= 4, "{} particles under the box", ys.len());
+        (bottom - ys.iter().sum::<f64>() / ys.len() as f64) / dx
+    };
+    let (packed, unpacked) = (gap(true), gap(false));
+    println!(
+        "dx = {dx}: first fluid row under the box {packed:.3} dx below the face packed, {unpacked:.3} dx unpacked"
+    );
+    assert!((packed - 0.5).abs() <= 0.1, "packed gap {packed} dx");
+    assert!(
+        (unpacked - 0.5).abs() > 0.2,
+        "the unpacked start already had the right gap"
+    );
+}
