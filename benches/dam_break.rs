@@ -104,7 +104,8 @@ fn child(size: usize) {
 
 fn main() {
     if std::env::var("SPHFSI_BENCH_CHILD").is_ok() {
-        child(env_or("SPHFSI_BENCH_CHILD", 0) as usize);
+        // On a worker of the pool, as the sphfsi binary runs (see its main).
+        rayon::scope(|_| child(env_or("SPHFSI_BENCH_CHILD", 0) as usize));
         return;
     }
     let exe = std::env::current_exe().expect("own path");

@@ -83,14 +83,30 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let threads = match &cli.command {
+        Command::Run { threads, .. } | Command::Validate { threads, .. } => *threads,
+        Command::Check { .. } | Command::List { .. } => None,
+    };
+    if !set_threads(threads) {
+        eprintln!("error: --threads must be a positive number");
+        return ExitCode::from(2);
+    }
+    // The whole command runs on a worker of the pool: every parallel loop of a step is then
+    // started from inside the pool. From the main thread, outside it, each of the ~20
+    // parallel loops of a step would be injected and the main thread put to sleep and woken
+    // up again; at 1.7 k particles that costs more than the loops themselves.
+    rayon::scope(|_| dispatch(cli))
+}
+
+fn dispatch(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Run {
             case,
             out,
             set,
             quiet,
-            threads,
-        } => cmd_run(&case, out, &set, quiet, threads),
+            threads: _,
+        } => cmd_run(&case, out, &set, quiet),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
         Command::Validate {
@@ -98,8 +114,8 @@ fn main() -> ExitCode {
             quick,
             cases,
             out,
-            threads,
-        } => cmd_validate(&names, quick, &cases, &out, threads),
+            threads: _,
+        } => cmd_validate(&names, quick, &cases, &out),
     }
 }
 
@@ -122,18 +138,8 @@ fn set_threads(threads: Option<usize>) -> bool {
     }
 }
 
-fn cmd_validate(
-    names: &[String],
-    quick: bool,
-    cases: &Path,
-    out: &Path,
-    threads: Option<usize>,
-) -> ExitCode {
+fn cmd_validate(names: &[String], quick: bool, cases: &Path, out: &Path) -> ExitCode {
     use sphfsi::validation::{self, Level, NAMES};
-    if !set_threads(threads) {
-        eprintln!("error: --threads must be a positive number");
-        return ExitCode::from(2);
-    }
     let names: Vec<String> = if names.is_empty() {
         NAMES.iter().map(|s| s.to_string()).collect()
     } else {
@@ -221,23 +227,7 @@ fn bad_input(e: &CaseError) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn cmd_run(
-    path: &Path,
-    out: Option<PathBuf>,
-    set: &[String],
-    quiet: bool,
-    threads: Option<usize>,
-) -> ExitCode {
-    if let Some(n) = threads
-        && (n == 0
-            || rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build_global()
-                .is_err())
-    {
-        eprintln!("error: --threads must be a positive number");
-        return ExitCode::from(2);
-    }
+fn cmd_run(path: &Path, out: Option<PathBuf>, set: &[String], quiet: bool) -> ExitCode {
     let loaded = match Case::load(path, set) {
         Ok(l) => l,
         Err(e) => return bad_input(&e),
