@@ -95,7 +95,10 @@ fn main() -> ExitCode {
     // started from inside the pool. From the main thread, outside it, each of the ~20
     // parallel loops of a step would be injected and the main thread put to sleep and woken
     // up again; at 1.7 k particles that costs more than the loops themselves.
-    rayon::scope(|_| dispatch(cli))
+    match cli.command {
+        Command::Run { .. } | Command::Validate { .. } => rayon::scope(|_| dispatch(cli)),
+        Command::Check { .. } | Command::List { .. } => dispatch(cli),
+    }
 }
 
 fn dispatch(cli: Cli) -> ExitCode {
@@ -290,7 +293,7 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
     let steps = (c.time.end / sim.dt).ceil();
     let n = sim.fluid.len();
     // Rough cost from the benchmark's throughput on this kind of machine (see README).
-    let rate = 2.0e6;
+    let rate = 1.0e6;
     println!("case        {} ({})", c.name, loaded.origin);
     if !c.description.is_empty() {
         println!("            {}", c.description);

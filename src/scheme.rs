@@ -680,7 +680,6 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
 /// `shift(i, ∇C_i, ∇·r_i)`, into `out`. Dummy particles count in the concentration, so a wall
 /// does not draw the fluid towards it. The flow's shifting and the settling phase's packing
 /// differ only in `shift`.
-#[allow(clippy::too_many_arguments)]
 pub fn shifting_pass<K: Kernel, const WALL: u8>(
     k: K,
     s: &Scheme,

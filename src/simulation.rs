@@ -473,7 +473,9 @@ impl Simulation {
             let dt = self.dt.min(spec.duration - self.time);
             self.advance(dt)?;
             if spec.packing {
+                let mut t = Instant::now();
                 self.move_by(Shift::Packing);
+                lap(&mut t, &mut self.phases.corrections);
             }
             let damp = (-dt / tau).exp();
             for v in &mut self.fluid.vel {

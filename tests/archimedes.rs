@@ -200,13 +200,24 @@ fn first_row_gap(dx: f64) {
             .map(|p| p.y)
             .collect();
         assert!(ys.len() >= 4, "{} particles under the box", ys.len());
-        (bottom - ys.iter().sum::<f64>() / ys.len() as f64) / dx
+        assert_eq!(
+            sim.fluid_inside_solids().0,
+            0,
+            "fluid inside the box after settling"
+        );
+        let gaps: Vec<f64> = ys.iter().map(|y| (bottom - y) / dx).collect();
+        let mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
+        let var = gaps.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / gaps.len() as f64;
+        (mean, var.sqrt())
     };
-    let (packed, unpacked) = (gap(true), gap(false));
+    let ((packed, spread), (unpacked, _)) = (gap(true), gap(false));
     println!(
-        "dx = {dx}: first fluid row under the box {packed:.3} dx below the face packed, {unpacked:.3} dx unpacked"
+        "dx = {dx}: first fluid row under the box {packed:.3} dx below the face packed (standard deviation {spread:.3} dx), {unpacked:.3} dx unpacked"
     );
     assert!((packed - 0.5).abs() <= 0.1, "packed gap {packed} dx");
+    // A row, not a scatter whose mean happens to be right (half at 0.1 dx and half at 0.9 dx
+    // would have a standard deviation of 0.4 dx).
+    assert!(spread <= 0.1, "the packed row scatters by {spread} dx");
     assert!(
         (unpacked - 0.5).abs() > 0.2,
         "the unpacked start already had the right gap"

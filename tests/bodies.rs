@@ -28,11 +28,11 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
         lowest >= r - 2e-3,
         "the disc passed into the floor: y = {lowest}"
     );
-    // At rest on the floor: the last film between disc and floor is one particle layer,
-    // which cannot drain at particle resolution, so "on the floor" is within one dx.
+    // At rest on the floor: what film is left between disc and floor is thinner than a
+    // particle layer (which would hold the disc dx/2 to dx up), so within dx/4.
     let dx = sim.scheme.dx;
     assert!(
-        b.position.y - r < dx,
+        b.position.y - r < 0.25 * dx,
         "the disc is not on the floor: y = {}",
         b.position.y
     );

@@ -56,7 +56,10 @@ pub const PACKING_COEFFICIENT: f64 = 0.1;
 /// 0 to dx from it instead of dx/2, and the body displaces that much more or less water: its
 /// draft carries ±dx/2. The dummy lattice starts dx/2 inside every face, so the concentration
 /// is uniform exactly when the first fluid row is dx/2 outside it; packing moves the fluid
-/// there while the bodies are held, independently of the shape and of dx.
+/// there while the bodies are held, whatever dx and wherever the faces cut the start lattice.
+/// On a curved face the dummy rings approximate the surface, and so does the packed row:
+/// the disc of `tests/archimedes.rs` keeps a −1.96 % draft error at R = 3.8 h (−0.32 % at
+/// 7.7 h).
 #[inline(always)]
 pub fn packing_shift(h: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
     if div_r < SURFACE_DIVERGENCE {
