@@ -83,22 +83,18 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let threads = match &cli.command {
-        Command::Run { threads, .. } | Command::Validate { threads, .. } => *threads,
-        Command::Check { .. } | Command::List { .. } => None,
+    let (Command::Run { threads, .. } | Command::Validate { threads, .. }) = &cli.command else {
+        return dispatch(cli);
     };
-    if !set_threads(threads) {
+    if !set_threads(*threads) {
         eprintln!("error: --threads must be a positive number");
         return ExitCode::from(2);
     }
-    // The whole command runs on a worker of the pool: every parallel loop of a step is then
-    // started from inside the pool. From the main thread, outside it, each of the ~20
+    // A simulating command runs on a worker of the pool: every parallel loop of a step is
+    // then started from inside the pool. From the main thread, outside it, each of the ~20
     // parallel loops of a step would be injected and the main thread put to sleep and woken
     // up again; at 1.7 k particles that costs more than the loops themselves.
-    match cli.command {
-        Command::Run { .. } | Command::Validate { .. } => rayon::scope(|_| dispatch(cli)),
-        Command::Check { .. } | Command::List { .. } => dispatch(cli),
-    }
+    rayon::scope(|_| dispatch(cli))
 }
 
 fn dispatch(cli: Cli) -> ExitCode {

@@ -214,6 +214,8 @@ fn first_row_gap(dx: f64) {
     println!(
         "dx = {dx}: first fluid row under the box {packed:.3} dx below the face packed (standard deviation {spread:.3} dx), {unpacked:.3} dx unpacked"
     );
+    // Every 0.1 dx of gap error moves the draft by 0.1 dx, 1 % of the height at 10 particles
+    // across: half the 2 % draft budget, the other half left to the rest of the model.
     assert!((packed - 0.5).abs() <= 0.1, "packed gap {packed} dx");
     // A row, not a scatter whose mean happens to be right (half at 0.1 dx and half at 0.9 dx
     // would have a standard deviation of 0.4 dx).

@@ -30,16 +30,22 @@ pub fn concentration_terms(volume_j: f64, x_ij: Vec2, grad_w: Vec2, w_ratio: f64
     )
 }
 
-/// The shift of one particle from its sums.
+/// `-scale ∇C`, capped at length `cap`; zero for a free-surface particle. The flow's shift
+/// and the packing differ only in `scale` and `cap`.
 #[inline(always)]
-pub fn shift(coefficient: f64, h: f64, speed: f64, dt: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
+fn down_gradient(scale: f64, cap: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
     if div_r < SURFACE_DIVERGENCE {
         return Vec2::zeros();
     }
-    let d = -coefficient * h * speed * dt * grad_c;
-    let cap = 0.2 * h;
+    let d = -scale * grad_c;
     let n = d.norm();
     if n > cap { d * (cap / n) } else { d }
+}
+
+/// The shift of one particle from its sums.
+#[inline(always)]
+pub fn shift(coefficient: f64, h: f64, speed: f64, dt: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
+    down_gradient(coefficient * h * speed * dt, 0.2 * h, grad_c, div_r)
 }
 
 /// The packing coefficient `β` of [`packing_shift`]: an explicit diffusion of the particle
@@ -62,11 +68,5 @@ pub const PACKING_COEFFICIENT: f64 = 0.1;
 /// 7.7 h).
 #[inline(always)]
 pub fn packing_shift(h: f64, grad_c: Vec2, div_r: f64) -> Vec2 {
-    if div_r < SURFACE_DIVERGENCE {
-        return Vec2::zeros();
-    }
-    let d = -PACKING_COEFFICIENT * h * h * grad_c;
-    let cap = 0.05 * h;
-    let n = d.norm();
-    if n > cap { d * (cap / n) } else { d }
+    down_gradient(PACKING_COEFFICIENT * h * h, 0.05 * h, grad_c, div_r)
 }

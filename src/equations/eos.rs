@@ -28,6 +28,11 @@ pub enum Eos {
         c0: f64,
         /// Polytropic exponent γ (7 for water).
         gamma: f64,
+        /// `B = c0² ρ0 / γ` (Pa).
+        b: f64,
+        /// γ when it is a whole number up to 16 (7 for water): `(ρ/ρ0)^γ` by multiplications,
+        /// a twentieth of `powf`'s cost. Decided once, here, not at every pressure.
+        whole_gamma: Option<i32>,
     },
 }
 
@@ -36,7 +41,14 @@ impl Eos {
     pub fn new(kind: EosKind, rho0: f64, c0: f64, gamma: f64) -> Self {
         match kind {
             EosKind::Morris => Eos::Morris1997 { c: c0 },
-            EosKind::Tait => Eos::Tait { rho0, c0, gamma },
+            EosKind::Tait => Eos::Tait {
+                rho0,
+                c0,
+                gamma,
+                b: c0 * c0 * rho0 / gamma,
+                whole_gamma: (gamma == gamma.round() && gamma.abs() <= 16.0)
+                    .then_some(gamma as i32),
+            },
         }
     }
 
@@ -45,14 +57,17 @@ impl Eos {
     pub fn pressure(&self, rho: f64) -> f64 {
         match *self {
             Eos::Morris1997 { c } => c * c * rho,
-            Eos::Tait { rho0, c0, gamma } => {
-                let b = c0 * c0 * rho0 / gamma;
+            Eos::Tait {
+                rho0,
+                gamma,
+                b,
+                whole_gamma,
+                ..
+            } => {
                 let x = rho / rho0;
-                // A whole γ (7 for water) by multiplications: a twentieth of powf's cost.
-                let xg = if gamma == gamma.round() && gamma.abs() <= 16.0 {
-                    x.powi(gamma as i32)
-                } else {
-                    x.powf(gamma)
+                let xg = match whole_gamma {
+                    Some(n) => x.powi(n),
+                    None => x.powf(gamma),
                 };
                 b * (xg - 1.0)
             }
@@ -64,10 +79,7 @@ impl Eos {
     pub fn density(&self, p: f64) -> f64 {
         match *self {
             Eos::Morris1997 { c } => p / (c * c),
-            Eos::Tait { rho0, c0, gamma } => {
-                let b = c0 * c0 * rho0 / gamma;
-                rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma)
-            }
+            Eos::Tait { rho0, gamma, b, .. } => rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma),
         }
     }
 
@@ -85,8 +97,7 @@ impl Eos {
     pub fn hydrostatic_density(&self, rho0: f64, g: f64, depth: f64) -> f64 {
         match *self {
             Eos::Morris1997 { c } => rho0 + rho0 * g * depth / (c * c),
-            Eos::Tait { rho0, c0, gamma } => {
-                let b = c0 * c0 * rho0 / gamma;
+            Eos::Tait { rho0, gamma, b, .. } => {
                 rho0 * (1.0 + rho0 * g * depth / b).powf(1.0 / gamma)
             }
         }

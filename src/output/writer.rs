@@ -59,9 +59,9 @@ impl FrameWriter {
         time: f64,
         fluid: &Fluid,
     ) -> Result<(), RunError> {
-        let stopped = RunError::output(&path, "the frame writer has stopped");
+        let stopped = |path: &PathBuf| RunError::output(path, "the frame writer has stopped");
         let Some(tx) = &self.tx else {
-            return Err(stopped);
+            return Err(stopped(&path));
         };
         let job = Job {
             frame: FluidFrame::new(fluid),
@@ -69,11 +69,11 @@ impl FrameWriter {
             name,
             time,
         };
-        if tx.send(job).is_ok() {
+        let Err(refused) = tx.send(job) else {
             return Ok(());
-        }
+        };
         // The thread has stopped on a write error: that error says why.
-        self.finish().and(Err(stopped))
+        self.finish().and(Err(stopped(&refused.0.path)))
     }
 
     /// Waits until every queued frame is written; the first write error, if any.
