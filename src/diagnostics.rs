@@ -96,6 +96,50 @@ impl Diagnostics {
     }
 }
 
+/// What the end of a step needs to know of the whole fluid, from one parallel pass: the
+/// largest speed and acceleration (the next time step) and whether any particle left the
+/// domain or went bad (only then are the slower passes that find and report it run).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepScan {
+    /// Largest `|v|²`.
+    pub max_speed2: f64,
+    /// Largest `|a|²`.
+    pub max_acc2: f64,
+    /// A particle with a finite position outside `[min, max]`.
+    pub escaped: bool,
+    /// A particle with a non-finite state or a density ≤ 0.
+    pub bad: bool,
+}
+
+impl StepScan {
+    /// Scans `fluid` against the domain `[min, max]`. The reduction (max, or) is exact in
+    /// any order, so the result does not depend on the thread count.
+    pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
+        let (pos, vel, acc, rho, temp) =
+            (&fluid.pos, &fluid.vel, &fluid.acc, &fluid.rho, &fluid.temp);
+        (0..fluid.len())
+            .into_par_iter()
+            .map(|i| {
+                let (x, v, r) = (pos[i], vel[i], rho[i]);
+                let finite_x = x.x.is_finite() && x.y.is_finite();
+                StepScan {
+                    max_speed2: v.norm_squared(),
+                    max_acc2: acc[i].norm_squared(),
+                    escaped: finite_x && (x.x < min.x || x.y < min.y || x.x > max.x || x.y > max.y),
+                    bad: !(finite_x && v.x.is_finite() && v.y.is_finite() && r.is_finite())
+                        || r <= 0.0
+                        || temp.get(i).is_some_and(|t| !t.is_finite()),
+                }
+            })
+            .reduce(StepScan::default, |a, b| StepScan {
+                max_speed2: a.max_speed2.max(b.max_speed2),
+                max_acc2: a.max_acc2.max(b.max_acc2),
+                escaped: a.escaped | b.escaped,
+                bad: a.bad | b.bad,
+            })
+    }
+}
+
 /// The first particle (in storage order) whose state is not finite or that left the domain.
 pub fn check_state(
     fluid: &Fluid,

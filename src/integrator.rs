@@ -30,26 +30,32 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         xsph,
         ..
     } = fluid;
+    // Velocity, position and density in one parallel loop.
     let states = pos
         .par_iter_mut()
-        .zip(vel.par_iter_mut())
-        .zip(vel_half.par_iter_mut())
-        .zip(acc.par_iter());
-    let step = |x: &mut Vec2, v: &mut Vec2, vh: &mut Vec2, a: &Vec2, xs: Vec2| {
+        .zip(vel.par_iter_mut().zip(vel_half.par_iter_mut()))
+        .zip(rho.par_iter_mut().zip(rho_half.par_iter_mut()))
+        .zip(acc.par_iter().zip(drho.par_iter()));
+    let step = |x: &mut Vec2,
+                (v, vh): (&mut Vec2, &mut Vec2),
+                (r, rh): (&mut f64, &mut f64),
+                (a, d): (&Vec2, &f64),
+                xs: Vec2| {
         *vh = *v + half * a;
         *x += dt * (*vh + xs);
         *v = *vh + half * a;
+        if kick_density {
+            *rh = *r + half * d;
+            *r = *rh + half * d;
+        }
     };
     // The XSPH corrections are stored only when XSPH is on.
     if xsph.is_empty() {
-        states.for_each(|(((x, v), vh), a)| step(x, v, vh, a, Vec2::zeros()));
+        states.for_each(|(((x, v), r), a)| step(x, v, r, a, Vec2::zeros()));
     } else {
         states
             .zip(xsph.par_iter())
-            .for_each(|((((x, v), vh), a), xs)| step(x, v, vh, a, *xs));
-    }
-    if kick_density {
-        first_kick_scalar(rho, rho_half, drho, half);
+            .for_each(|((((x, v), r), a), xs)| step(x, v, r, a, *xs));
     }
     // Temperature (empty without the energy equation) is kicked like density.
     first_kick_scalar(&mut fluid.temp, &mut fluid.temp_half, &fluid.dtemp, half);
@@ -74,7 +80,7 @@ fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
         .for_each(|((r, rh), d)| *r = *rh + half * d);
 }
 
-/// Step 4: second kick with the new rates.
+/// Step 4: second kick with the new rates; velocity and density in one parallel loop.
 pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
     let half = 0.5 * dt;
     let Fluid {
@@ -87,11 +93,14 @@ pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         ..
     } = fluid;
     vel.par_iter_mut()
-        .zip(vel_half.par_iter())
-        .zip(acc.par_iter())
-        .for_each(|((v, vh), a)| *v = *vh + half * a);
-    if kick_density {
-        final_kick_scalar(rho, rho_half, drho, half);
-    }
+        .zip(rho.par_iter_mut())
+        .zip(vel_half.par_iter().zip(rho_half.par_iter()))
+        .zip(acc.par_iter().zip(drho.par_iter()))
+        .for_each(|(((v, r), (vh, rh)), (a, d))| {
+            *v = *vh + half * a;
+            if kick_density {
+                *r = *rh + half * d;
+            }
+        });
     final_kick_scalar(&mut fluid.temp, &fluid.temp_half, &fluid.dtemp, half);
 }

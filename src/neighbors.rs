@@ -141,7 +141,8 @@ impl CellGrid {
             ranges: [(0, 0, Vec2::zeros()); 6],
             len: 0,
         };
-        let st = &index.starts;
+        // `st[c]..st[c + 1]` are the particles of cell `c`.
+        let st = &index.starts[1..];
         for dy in [-1i64, 0, 1] {
             // The row and its shift in y.
             let (row, sy) = match self.y.period {
@@ -196,12 +197,11 @@ impl CellGrid {
     }
 }
 
-/// Where each cell's particles start in a cell-sorted array (`starts.len() = cells + 1`).
+/// Where each cell's particles start in a cell-sorted array: cell `c` holds
+/// `starts[c + 1]..starts[c + 2]` (see [`CellIndex::sort`] for the leading slot).
 #[derive(Debug, Clone, Default)]
 pub struct CellIndex {
     starts: Vec<u32>,
-    cells: Vec<u32>,
-    cursor: Vec<u32>,
     perm: Vec<u32>,
 }
 
@@ -209,27 +209,31 @@ impl CellIndex {
     /// Sorts `pos` by cell: returns the permutation (new index → old index) that puts the
     /// particles in cell order, and records the cell starts for that order. Stable, so the
     /// result depends on positions only. Reuses its buffers (no allocation once warmed up).
+    ///
+    /// A counting sort with no per-cell cursor and no per-particle cell array (on a 1 M
+    /// particle dam break the grid covers the whole domain, 3 M cells, and each array over
+    /// the cells is 12 MB): `starts[c + 1]` first counts the particles of cell `c`, the
+    /// prefix sum makes it the end of cell `c`, and placing the particles in reverse order,
+    /// each at `--starts[c + 1]`, leaves it at the start of cell `c`, with the order within
+    /// a cell that of the particles.
     pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> &[u32] {
         let ncell = grid.cell_count();
         self.starts.clear();
-        self.starts.resize(ncell + 1, 0);
-        self.cells.clear();
-        self.cells.extend(pos.iter().map(|&p| grid.cell(p) as u32));
-        for &c in &self.cells {
-            self.starts[c as usize + 1] += 1;
+        self.starts.resize(ncell + 2, 0);
+        for &p in pos {
+            self.starts[grid.cell(p) + 1] += 1;
         }
-        for c in 0..ncell {
+        for c in 1..=ncell {
             self.starts[c + 1] += self.starts[c];
         }
         self.perm.clear();
         self.perm.resize(pos.len(), 0);
-        self.cursor.clear();
-        self.cursor.extend_from_slice(&self.starts[..ncell]);
-        for (i, &c) in self.cells.iter().enumerate() {
-            let slot = &mut self.cursor[c as usize];
+        for (i, &p) in pos.iter().enumerate().rev() {
+            let slot = &mut self.starts[grid.cell(p) + 1];
+            *slot -= 1;
             self.perm[*slot as usize] = i as u32;
-            *slot += 1;
         }
+        self.starts[ncell + 1] = pos.len() as u32;
         &self.perm
     }
 

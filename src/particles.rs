@@ -73,25 +73,38 @@ impl Fluid {
         self.tau.push([0.0; 3]);
     }
 
-    /// Reorders every field so that new index `k` holds old particle `perm[k]`.
-    /// `scratch` is reused between calls so no step allocates.
-    pub fn permute(&mut self, perm: &[u32], scratch: &mut PermuteScratch) {
+    /// Reorders the fields so that new index `k` holds old particle `perm[k]`: the state
+    /// always, the rates of the last evaluation (acceleration, density and temperature
+    /// rates, XSPH correction, viscous stress, pressure) only with [`Rates::Reorder`].
+    /// `scratch` is reused between calls so no step allocates; `scalars` and `tensors` are
+    /// scratch of those types (the simulation lends its per-evaluation volume and stress
+    /// buffers, which the next evaluation rebuilds: 32 bytes a particle not held twice).
+    pub fn permute(
+        &mut self,
+        perm: &[u32],
+        scratch: &mut PermuteScratch,
+        scalars: &mut Vec<f64>,
+        tensors: &mut Vec<[f64; 3]>,
+        rates: Rates,
+    ) {
         permute_field(&mut self.id, perm, &mut scratch.u32s);
         permute_field(&mut self.pos, perm, &mut scratch.vecs);
         permute_field(&mut self.vel, perm, &mut scratch.vecs);
         permute_field(&mut self.vel_half, perm, &mut scratch.vecs);
-        permute_field(&mut self.acc, perm, &mut scratch.vecs);
-        permute_field(&mut self.xsph, perm, &mut scratch.vecs);
-        permute_field(&mut self.rho, perm, &mut scratch.scalars);
-        permute_field(&mut self.rho_half, perm, &mut scratch.scalars);
-        permute_field(&mut self.mass, perm, &mut scratch.scalars);
-        permute_field(&mut self.pressure, perm, &mut scratch.scalars);
-        permute_field(&mut self.drho, perm, &mut scratch.scalars);
-        permute_field(&mut self.tau, perm, &mut scratch.tensors);
+        permute_field(&mut self.rho, perm, scalars);
+        permute_field(&mut self.rho_half, perm, scalars);
+        permute_field(&mut self.mass, perm, scalars);
         permute_field(&mut self.grad_corr, perm, &mut scratch.mats);
-        permute_field(&mut self.temp, perm, &mut scratch.scalars);
-        permute_field(&mut self.temp_half, perm, &mut scratch.scalars);
-        permute_field(&mut self.dtemp, perm, &mut scratch.scalars);
+        permute_field(&mut self.temp, perm, scalars);
+        permute_field(&mut self.temp_half, perm, scalars);
+        if rates == Rates::Reorder {
+            permute_field(&mut self.acc, perm, &mut scratch.vecs);
+            permute_field(&mut self.xsph, perm, &mut scratch.vecs);
+            permute_field(&mut self.pressure, perm, scalars);
+            permute_field(&mut self.drho, perm, scalars);
+            permute_field(&mut self.tau, perm, tensors);
+            permute_field(&mut self.dtemp, perm, scalars);
+        }
     }
 
     /// Switches the XSPH correction on (zero until the first rate pass).
@@ -118,7 +131,9 @@ impl Fluid {
     /// scratch, plus the fields of the options that are on (energy: three f64; the
     /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
     pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
-        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 52;
+        // Fields, stress and volume buffers, the cell permutation, the reorder's own
+        // scratch (u32 and vector; scalars and tensors go through the stress and volume).
+        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + 4 + (4 + 16);
         always
             + usize::from(energy) * 24
             + usize::from(gradient_correction) * 64
@@ -132,23 +147,37 @@ pub fn correction(grad_corr: &[Mat2], i: usize) -> Mat2 {
     grad_corr.get(i).copied().unwrap_or_else(Mat2::identity)
 }
 
-/// Reusable buffers for [`Fluid::permute`].
+/// Reusable buffers for [`Fluid::permute`] (the scalar and tensor scratch are lent by
+/// the caller).
 #[derive(Debug, Default)]
 pub struct PermuteScratch {
     u32s: Vec<u32>,
     vecs: Vec<Vec2>,
-    scalars: Vec<f64>,
-    tensors: Vec<[f64; 3]>,
     mats: Vec<Mat2>,
 }
 
-/// Reorders one field; an empty field (an equation that is off) stays empty.
-fn permute_field<T: Copy>(field: &mut Vec<T>, perm: &[u32], scratch: &mut Vec<T>) {
+/// What [`Fluid::permute`] does with the rates of the last evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rates {
+    /// Reorder them with the state: they are read before the next evaluation (the next
+    /// step's first kick, output).
+    Reorder,
+    /// Leave them in the old order: the reorder is the start of an evaluation, which
+    /// overwrites every one of them before reading it (saves a third of the reorder).
+    Stale,
+}
+
+/// Reorders one field; an empty field (an equation that is off) stays empty. In parallel
+/// (a gather: each new slot reads its old one), so the reorder is not a serial part of
+/// every step.
+fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratch: &mut Vec<T>) {
+    use rayon::prelude::*;
     if field.is_empty() {
         return;
     }
     scratch.clear();
-    scratch.extend(perm.iter().map(|&p| field[p as usize]));
+    let old = &*field;
+    scratch.par_extend(perm.par_iter().map(|&p| old[p as usize]));
     std::mem::swap(field, scratch);
 }
 

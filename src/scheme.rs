@@ -23,7 +23,7 @@ use crate::equations::eos::Eos;
 use crate::equations::heat_conduction::{conduction_term, harmonic_conductivity};
 use crate::equations::momentum::{stress_over_rho2, stress_term};
 use crate::equations::morris_viscosity::morris_term;
-use crate::equations::strain_rate::{velocity_gradient_term, viscous_stress};
+use crate::equations::strain_rate::{add_velocity_gradient_term, viscous_stress};
 use crate::equations::summation::summation_term;
 use crate::kernel::{Kernel, KernelKind};
 use crate::math::{Mat2, Vec2};
@@ -444,9 +444,17 @@ pub fn reinitialise_density<K: Kernel>(
 }
 
 /// First pass: density rate (Eq. 26 plus density diffusion), velocity gradient and viscous
-/// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`).
-/// `volume` holds `m_j/ρ_j` of every particle (see [`update_volume`]).
-pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8>(
+/// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`); `KGC` applies the
+/// kernel-gradient correction `L_i` (off: the gradient is used as it is, not multiplied by
+/// an identity matrix in every pair).
+/// `volume` holds `m_j/ρ_j` of every particle (see [`update_pressure_and_volume`]).
+pub fn rate_pass<
+    K: Kernel,
+    const STRAIN: bool,
+    const XSPH: bool,
+    const KGC: bool,
+    const WALL: u8,
+>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -471,16 +479,17 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
     // The rates of particle i: dρ/dt, the XSPH correction and τ.
     let rates = |i: usize| -> (f64, Vec2, [f64; 3]) {
         let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
+        let corrected = |g: Vec2| if KGC { li * g } else { g };
         let mut div = 0.0;
         let mut diff = 0.0;
-        let mut g = Mat2::zeros();
+        let mut g = [0.0; 4];
         let mut xs = Vec2::zeros();
         // A closure per pair, not the block form of the force pass: the block form
         // made this pass slower (more instructions, measured with cachegrind), as
         // its gathers outweigh what the compiler vectorises here.
         for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
             let grad0 = x_ij * k.grad_factor(r, inv_r);
-            let grad = li * grad0;
+            let grad = corrected(grad0);
             let volj = volume[j];
             let v_ij = vi - vel[j];
             div += continuity_term(volj, v_ij, grad);
@@ -488,7 +497,7 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
                 .diffusion
                 .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
             if STRAIN {
-                g += velocity_gradient_term(volj, -v_ij, grad);
+                add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
             }
             if XSPH {
                 xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
@@ -497,13 +506,13 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
         if WALL == wall::ADAMI {
             // Dummy particles enter the continuity sum with the wall's velocity.
             for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
-                let grad = li * (x_iw * k.grad_factor(r, inv_r));
+                let grad = corrected(x_iw * k.grad_factor(r, inv_r));
                 let vol = boundary.mass[w] / boundary.rho[w];
                 div += continuity_term(vol, vi - boundary.vel[w], grad);
                 if STRAIN {
                     // A no-slip wall shears the fluid near it (free-slip: weight 0).
                     let v_wi = boundary.vel_ghost[w] - vi;
-                    g += velocity_gradient_term(vol * boundary.no_slip[w], v_wi, grad);
+                    add_velocity_gradient_term(&mut g, vol * boundary.no_slip[w], v_wi, grad);
                 }
             });
         }
@@ -532,8 +541,9 @@ pub fn rate_pass<K: Kernel, const STRAIN: bool, const XSPH: bool, const WALL: u8
 
 /// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris
 /// viscosity (when `VISC == MORRIS`), repulsive walls (Eqs. 40–42) and gravity.
-/// `sigma` holds `σ_i/ρ_i²` of every particle (see [`stress_over_rho2`]).
-pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
+/// `sigma` holds `σ_i/ρ_i²` of every particle (see [`stress_over_rho2`]); `KGC` as in
+/// [`rate_pass`].
+pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -585,7 +595,8 @@ pub fn force_pass<K: Kernel, const VISC: u8, const WALL: u8>(
                     let r2 = b.r2[q];
                     let inv_r = 1.0 / r2.sqrt();
                     let r = r2 * inv_r;
-                    let grad = li * (x_ij * k.grad_factor(r, inv_r));
+                    let grad0 = x_ij * k.grad_factor(r, inv_r);
+                    let grad = if KGC { li * grad0 } else { grad0 };
                     let v_ij = vi - Vec2::new(vx[q], vy[q]);
                     let mut t = stress_term(m[q], si, [s0[q], s1[q], s2_j[q]], grad);
                     t += s.artificial.term(
@@ -728,14 +739,20 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
         .for_each(|(p, &r)| *p = eos.pressure(r));
 }
 
-/// The volume `m_i/ρ_i` of every particle, once per evaluation rather than once per pair.
-pub fn update_volume(fluid: &Fluid, volume: &mut Vec<f64>) {
+/// The pressure of every particle, from the equation of state, and its volume `m_i/ρ_i`
+/// (once per evaluation rather than once per pair), in one parallel loop.
+pub fn update_pressure_and_volume(eos: &Eos, fluid: &mut Fluid, volume: &mut Vec<f64>) {
     volume.resize(fluid.len(), 0.0);
     let (m, rho) = (&fluid.mass, &fluid.rho);
-    volume
+    fluid
+        .pressure
         .par_iter_mut()
+        .zip(volume.par_iter_mut())
         .enumerate()
-        .for_each(|(i, v)| *v = m[i] / rho[i]);
+        .for_each(|(i, (p, v))| {
+            *p = eos.pressure(rho[i]);
+            *v = m[i] / rho[i];
+        });
 }
 
 /// `σ_i/ρ_i²` of every particle, from its pressure and viscous stress (Eq. 35).

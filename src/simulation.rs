@@ -7,13 +7,13 @@ use crate::case::{Case, DensityForm, Field, LoadedCase, ViscosityModel};
 use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
-use crate::diagnostics::{Diagnostics, check_state};
+use crate::diagnostics::{Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::math::Vec2;
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, Fluid, PermuteScratch};
+use crate::particles::{Boundary, Fluid, PermuteScratch, Rates};
 use crate::profile::{PhaseTimes, lap};
 use crate::scheme::{self, Neighbours, Scheme, visc, wall};
 use std::time::Instant;
@@ -90,6 +90,20 @@ macro_rules! with_kernel {
                 type $k = WendlandC2;
                 $body
             }
+        }
+    };
+}
+
+/// Calls `$body` with the constant `$c` equal to the run-time flag `$flag`: an option that
+/// changes a pair loop is compiled in or out of it, not tested in every pair.
+macro_rules! with_flag {
+    ($flag:expr, $c:ident, $body:expr) => {
+        if $flag {
+            const $c: bool = true;
+            $body
+        } else {
+            const $c: bool = false;
+            $body
         }
     };
 }
@@ -201,11 +215,17 @@ impl Simulation {
         self.boundary.permute(perm);
     }
 
-    /// Reorders the fluid by cell and rebuilds the cell index.
-    fn sort_fluid(&mut self) {
+    /// Reorders the fluid by cell and rebuilds the cell index (`rates`: see [`Rates`]).
+    fn sort_fluid(&mut self, rates: Rates) {
         self.fluid_index.sort(&self.grid, &self.fluid.pos);
-        self.fluid
-            .permute(self.fluid_index.perm(), &mut self.scratch);
+        let perm = self.fluid_index.perm();
+        self.fluid.permute(
+            perm,
+            &mut self.scratch,
+            &mut self.volume,
+            &mut self.sigma,
+            rates,
+        );
     }
 
     /// Evaluates all rates at the current positions, velocities and densities.
@@ -216,7 +236,8 @@ impl Simulation {
         if moved {
             self.sort_boundary();
         }
-        self.sort_fluid();
+        // Every rate is recomputed below before it is read.
+        self.sort_fluid(Rates::Stale);
         lap(&mut t, &mut self.phases.neighbour_search);
         with_kernel_and_wall!(self.scheme, K, W, self.evaluate_with::<K, W>())
     }
@@ -244,8 +265,7 @@ impl Simulation {
         }
         // Pressure first: the dummy particles' pressure, density and no-slip velocity are
         // extrapolated from the current fluid state before any pass reads them.
-        scheme::update_pressure(&s.eos, &mut self.fluid);
-        scheme::update_volume(&self.fluid, &mut self.volume);
+        scheme::update_pressure_and_volume(&s.eos, &mut self.fluid, &mut self.volume);
         lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
@@ -254,12 +274,21 @@ impl Simulation {
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
         let (f, vol, b) = (&mut self.fluid, &self.volume, &self.boundary);
-        match (strain, xsph) {
-            (true, true) => scheme::rate_pass::<K, true, true, WALL>(k, s, nb, f, vol, b),
-            (true, false) => scheme::rate_pass::<K, true, false, WALL>(k, s, nb, f, vol, b),
-            (false, true) => scheme::rate_pass::<K, false, true, WALL>(k, s, nb, f, vol, b),
-            (false, false) => scheme::rate_pass::<K, false, false, WALL>(k, s, nb, f, vol, b),
-        }
+        let kgc = !f.grad_corr.is_empty();
+        with_flag!(kgc, KGC, {
+            match (strain, xsph) {
+                (true, true) => scheme::rate_pass::<K, true, true, KGC, WALL>(k, s, nb, f, vol, b),
+                (true, false) => {
+                    scheme::rate_pass::<K, true, false, KGC, WALL>(k, s, nb, f, vol, b)
+                }
+                (false, true) => {
+                    scheme::rate_pass::<K, false, true, KGC, WALL>(k, s, nb, f, vol, b)
+                }
+                (false, false) => {
+                    scheme::rate_pass::<K, false, false, KGC, WALL>(k, s, nb, f, vol, b)
+                }
+            }
+        });
         scheme::update_stress(&self.fluid, &mut self.sigma);
         lap(&mut t, &mut self.phases.density_strain);
         match s.viscosity {
@@ -280,7 +309,9 @@ impl Simulation {
         let s = &self.scheme;
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
         let mut t = Instant::now();
-        scheme::force_pass::<K, VISC, WALL>(k, s, nb, f, sg, b);
+        with_flag!(!f.grad_corr.is_empty(), KGC, {
+            scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b)
+        });
         lap(&mut t, &mut self.phases.forces);
         if let Some(e) = &s.energy {
             scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, b);
@@ -363,27 +394,14 @@ impl Simulation {
         }
         // Keep the cell index true to the positions for whoever searches before the next
         // evaluation (probes).
-        self.sort_fluid();
+        self.sort_fluid(Rates::Reorder);
     }
 
     /// The time step the current rates allow.
     fn next_dt(&self) -> f64 {
-        use rayon::prelude::*;
-        let vmax = self
-            .fluid
-            .vel
-            .par_iter()
-            .map(|v| v.norm_squared())
-            .reduce(|| 0.0, f64::max)
-            .sqrt();
-        let amax = self
-            .fluid
-            .acc
-            .par_iter()
-            .map(|a| a.norm_squared())
-            .reduce(|| 0.0, f64::max)
-            .sqrt();
-        self.scheme.time_step(vmax, amax)
+        let scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
+        self.scheme
+            .time_step(scan.max_speed2.sqrt(), scan.max_acc2.sqrt())
     }
 
     /// Sets the temperature of walls whose temperature depends on time to its value now.
@@ -424,15 +442,23 @@ impl Simulation {
         self.reinitialise_density();
         self.shift_particles(dt);
         lap(&mut t, &mut self.phases.corrections);
-        self.remove_escaped()?;
-        check_state(
-            &self.fluid,
-            self.domain.0,
-            self.domain.1,
-            self.time,
-            self.step,
-        )?;
-        self.dt = self.next_dt();
+        // One pass over the fluid for the checks and the next time step; the passes that
+        // remove escaped particles and report a bad one run only when it finds one.
+        let mut scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
+        if scan.escaped {
+            self.remove_escaped()?;
+            scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
+        }
+        if scan.bad {
+            check_state(
+                &self.fluid,
+                self.domain.0,
+                self.domain.1,
+                self.time,
+                self.step,
+            )?;
+        }
+        self.dt = (self.scheme).time_step(scan.max_speed2.sqrt(), scan.max_acc2.sqrt());
         lap(&mut t, &mut self.phases.integration);
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(RunError::Diverged {
@@ -553,9 +579,15 @@ impl Simulation {
                 y: p.y,
             });
         }
-        self.fluid.permute(&keep, &mut self.scratch);
+        self.fluid.permute(
+            &keep,
+            &mut self.scratch,
+            &mut self.volume,
+            &mut self.sigma,
+            Rates::Reorder,
+        );
         // The cell index must not name removed particles.
-        self.sort_fluid();
+        self.sort_fluid(Rates::Reorder);
         Ok(())
     }
 

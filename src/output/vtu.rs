@@ -3,7 +3,7 @@
 //!
 //! vtkio builds the whole document in memory (the model, its base64 encoding and the XML
 //! text: about 1 KB a particle), which at 1 M particles is three times the solver's own
-//! memory. A frame here is a 60-byte-a-particle snapshot, written straight to the file
+//! memory. A frame here is a 56-byte-a-particle snapshot, written straight to the file
 //! through a buffer, in the format ParaView reads natively (`format="appended"`,
 //! `encoding="raw"`, UInt64 block headers). f32 keeps 7 significant digits, enough to
 //! look at a flow; the CSV outputs (time series, probes, bodies) stay in f64.
@@ -27,6 +27,9 @@ struct Array {
 enum Data {
     F32(Vec<f32>),
     I32(Vec<i32>),
+    /// The length of the 2D vectors of array `k` of the frame, computed while writing
+    /// (the speed: 4 bytes a particle not held in the snapshot).
+    NormOf(usize),
 }
 
 impl Array {
@@ -54,14 +57,23 @@ impl Array {
 
     fn type_name(&self) -> &'static str {
         match self.data {
-            Data::F32(_) => "Float32",
+            Data::F32(_) | Data::NormOf(_) => "Float32",
             Data::I32(_) => "Int32",
         }
     }
 
-    /// The raw little-endian block, z = 0 filled in for 2D vectors.
-    fn write(&self, out: &mut impl Write) -> std::io::Result<()> {
+    /// The raw little-endian block, z = 0 filled in for 2D vectors; `arrays` are the
+    /// frame's arrays, which a [`Data::NormOf`] reads.
+    fn write(&self, arrays: &[Array], out: &mut impl Write) -> std::io::Result<()> {
         match &self.data {
+            Data::NormOf(k) => {
+                if let Data::F32(v) = &arrays[*k].data {
+                    for p in v.chunks_exact(2) {
+                        let norm = (p[0] as f64).hypot(p[1] as f64) as f32;
+                        out.write_all(&norm.to_le_bytes())?;
+                    }
+                }
+            }
             Data::F32(v) => {
                 for p in v.chunks_exact(self.stored) {
                     for c in 0..self.written {
@@ -91,6 +103,7 @@ impl FluidFrame {
     /// Copies every per-particle field of `f`.
     pub fn new(f: &Fluid) -> Self {
         let mut arrays = vec![
+            // Array 0: the speed below is its length.
             Array::vectors("velocity", &f.vel),
             Array::scalars("pressure", f.pressure.iter().copied()),
             Array::scalars("density", f.rho.iter().copied()),
@@ -103,7 +116,12 @@ impl FluidFrame {
                 written: 3,
                 data: Data::F32(f.tau.iter().flatten().map(|&x| x as f32).collect()),
             },
-            Array::scalars("speed", f.vel.iter().map(|v| v.norm())),
+            Array {
+                name: "speed",
+                stored: 1,
+                written: 1,
+                data: Data::NormOf(0),
+            },
             Array {
                 name: "id",
                 stored: 1,
@@ -180,10 +198,10 @@ impl FluidFrame {
         out.write_all(xml.as_bytes())?;
         for a in &self.arrays {
             out.write_all(&a.bytes(n).to_le_bytes())?;
-            a.write(&mut out)?;
+            a.write(&self.arrays, &mut out)?;
         }
         out.write_all(&self.points.bytes(n).to_le_bytes())?;
-        self.points.write(&mut out)?;
+        self.points.write(&[], &mut out)?;
         // One vertex cell per particle.
         out.write_all(&cell_bytes.to_le_bytes())?;
         for i in 0..n as i32 {
@@ -244,6 +262,9 @@ mod tests {
         assert_eq!(p, [10.0, 20.0]);
         let rho = block(&bytes, start, offset_of(&xml, "Name=\"density\""));
         assert_eq!(rho, [1000.0, 1001.0]);
+        // The speed is written from the velocity (5^½ and 4).
+        let speed = block(&bytes, start, offset_of(&xml, "Name=\"speed\""));
+        assert_eq!(speed, [5f32.sqrt(), 4.0]);
         let pts = block(&bytes, start, offset_of(&xml, "<Points>"));
         assert_eq!(pts, [0.5, 1.5, 0.0, 2.0, 3.0, 0.0]);
         // Cells: connectivity 0, 1; offsets 1, 2; types VTK_VERTEX; then the closing tags.
