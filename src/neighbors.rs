@@ -9,6 +9,7 @@
 //! the pair loops never test for periodicity. At most 6 ranges (3 rows × 2 pieces).
 
 use crate::math::Vec2;
+use rayon::prelude::*;
 use std::ops::Range;
 
 /// One axis of the grid.
@@ -202,6 +203,7 @@ impl CellGrid {
 #[derive(Debug, Clone, Default)]
 pub struct CellIndex {
     starts: Vec<u32>,
+    cells: Vec<u32>,
     perm: Vec<u32>,
 }
 
@@ -210,26 +212,29 @@ impl CellIndex {
     /// particles in cell order, and records the cell starts for that order. Stable, so the
     /// result depends on positions only. Reuses its buffers (no allocation once warmed up).
     ///
-    /// A counting sort with no per-cell cursor and no per-particle cell array (on a 1 M
-    /// particle dam break the grid covers the whole domain, 3 M cells, and each array over
-    /// the cells is 12 MB): `starts[c + 1]` first counts the particles of cell `c`, the
-    /// prefix sum makes it the end of cell `c`, and placing the particles in reverse order,
-    /// each at `--starts[c + 1]`, leaves it at the start of cell `c`, with the order within
-    /// a cell that of the particles.
+    /// A counting sort with no per-cell cursor (on a 1 M particle dam break the grid
+    /// covers the whole domain, 3 M cells, and each array over the cells is 12 MB): the
+    /// cells of the particles are found in parallel, `starts[c + 1]` then counts the
+    /// particles of cell `c`, the prefix sum makes it the end of cell `c`, and placing the
+    /// particles in reverse order, each at `--starts[c + 1]`, leaves it at the start of
+    /// cell `c`, with the order within a cell that of the particles.
     pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> &[u32] {
         let ncell = grid.cell_count();
         self.starts.clear();
         self.starts.resize(ncell + 2, 0);
-        for &p in pos {
-            self.starts[grid.cell(p) + 1] += 1;
+        self.cells.clear();
+        self.cells
+            .par_extend(pos.par_iter().map(|&p| grid.cell(p) as u32));
+        for &c in &self.cells {
+            self.starts[c as usize + 1] += 1;
         }
         for c in 1..=ncell {
             self.starts[c + 1] += self.starts[c];
         }
         self.perm.clear();
         self.perm.resize(pos.len(), 0);
-        for (i, &p) in pos.iter().enumerate().rev() {
-            let slot = &mut self.starts[grid.cell(p) + 1];
+        for (i, &c) in self.cells.iter().enumerate().rev() {
+            let slot = &mut self.starts[c as usize + 1];
             *slot -= 1;
             self.perm[*slot as usize] = i as u32;
         }

@@ -131,9 +131,9 @@ impl Fluid {
     /// scratch, plus the fields of the options that are on (energy: three f64; the
     /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
     pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
-        // Fields, stress and volume buffers, the cell permutation, the reorder's own
+        // Fields, stress and volume buffers, the cell and permutation indices, the reorder's own
         // scratch (u32 and vector; scalars and tensors go through the stress and volume).
-        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + 4 + (4 + 16);
+        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + (4 + 16);
         always
             + usize::from(energy) * 24
             + usize::from(gradient_correction) * 64
