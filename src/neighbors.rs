@@ -238,7 +238,7 @@ impl CellIndex {
             *slot -= 1;
             self.perm[*slot as usize] = i as u32;
         }
-        self.starts[ncell + 1] = pos.len() as u32;
+        debug_assert_eq!(self.starts[ncell + 1] as usize, pos.len());
         &self.perm
     }
 

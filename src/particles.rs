@@ -2,7 +2,8 @@
 //!
 //! Fluid particles are kept sorted by neighbour-grid cell (see [`crate::neighbors`]), so the
 //! neighbours of a particle are a few contiguous index ranges; [`Fluid::permute`] applies a
-//! new order to every field at once. `id` keeps each particle's original number across reorders.
+//! new order to the state (and, unless they are about to be recomputed, to the rates) at
+//! once. `id` keeps each particle's original number across reorders.
 
 use crate::math::{Mat2, Vec2};
 

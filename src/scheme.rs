@@ -4,7 +4,7 @@
 //! Every pass is a gather: particle `i` reads its neighbours and writes only its own
 //! entries, so each is a plain rayon `par_iter` with no locks and a result independent of
 //! the thread count. The pair loops are generic over the kernel and over the few options
-//! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`), so each combination is
+//! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`, `KGC`, `WALL`), so each combination is
 //! compiled once and no option is tested per pair.
 
 use crate::boundary::{Adami2012Sums, BoundaryModel, MonaghanKos1999};

@@ -70,6 +70,8 @@ pub struct Simulation {
     fluid_index: CellIndex,
     boundary_index: CellIndex,
     scratch: PermuteScratch,
+    /// `σ_i/ρ_i²` and `m_i/ρ_i`, rebuilt by every evaluation; between evaluations they are
+    /// the reorder's scratch and hold nothing meaningful.
     sigma: Vec<[f64; 3]>,
     volume: Vec<f64>,
     reinit_buffer: Vec<f64>,
@@ -458,7 +460,8 @@ impl Simulation {
                 self.step,
             )?;
         }
-        self.dt = (self.scheme).time_step(scan.max_speed2.sqrt(), scan.max_acc2.sqrt());
+        let (vmax, amax) = (scan.max_speed2.sqrt(), scan.max_acc2.sqrt());
+        self.dt = self.scheme.time_step(vmax, amax);
         lap(&mut t, &mut self.phases.integration);
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(RunError::Diverged {

@@ -67,11 +67,13 @@ impl Array {
     fn write(&self, arrays: &[Array], out: &mut impl Write) -> std::io::Result<()> {
         match &self.data {
             Data::NormOf(k) => {
-                if let Data::F32(v) = &arrays[*k].data {
-                    for p in v.chunks_exact(2) {
-                        let norm = (p[0] as f64).hypot(p[1] as f64) as f32;
-                        out.write_all(&norm.to_le_bytes())?;
-                    }
+                // From the f32 components: within one f32 ulp of the rounded f64 speed.
+                let Data::F32(v) = &arrays[*k].data else {
+                    unreachable!("the speed is the length of an f32 vector array")
+                };
+                for p in v.chunks_exact(2) {
+                    let norm = (p[0] as f64).hypot(p[1] as f64) as f32;
+                    out.write_all(&norm.to_le_bytes())?;
                 }
             }
             Data::F32(v) => {
