@@ -246,6 +246,18 @@ impl CellIndex {
     pub fn perm(&self) -> &[u32] {
         &self.perm
     }
+
+    /// The permutation of the last sort, and the particles' cells buffer, which the sort
+    /// no longer needs, lent as u32 scratch (for the reorder of the particles' ids).
+    pub fn perm_and_scratch(&mut self) -> (&[u32], &mut Vec<u32>) {
+        (&self.perm, &mut self.cells)
+    }
+
+    /// The cells buffer lent as u32 scratch (see [`CellIndex::perm_and_scratch`]); the
+    /// next sort refills it.
+    pub fn scratch(&mut self) -> &mut Vec<u32> {
+        &mut self.cells
+    }
 }
 
 #[cfg(test)]

@@ -77,18 +77,22 @@ impl Fluid {
     /// Reorders the fields so that new index `k` holds old particle `perm[k]`: the state
     /// always, the rates of the last evaluation (acceleration, density and temperature
     /// rates, XSPH correction, viscous stress, pressure) only with [`Rates::Reorder`].
-    /// `scratch` is reused between calls so no step allocates; `scalars` and `tensors` are
-    /// scratch of those types (the simulation lends its per-evaluation volume and stress
-    /// buffers, which the next evaluation rebuilds: 32 bytes a particle not held twice).
+    /// `scratch` is reused between calls so no step allocates; `lent` are scratch buffers
+    /// of other types that their owners do not need meanwhile (36 bytes a particle not
+    /// held twice).
     pub fn permute(
         &mut self,
         perm: &[u32],
         scratch: &mut PermuteScratch,
-        scalars: &mut Vec<f64>,
-        tensors: &mut Vec<[f64; 3]>,
+        lent: Lent<'_>,
         rates: Rates,
     ) {
-        permute_field(&mut self.id, perm, &mut scratch.u32s);
+        let Lent {
+            u32s,
+            scalars,
+            tensors,
+        } = lent;
+        permute_field(&mut self.id, perm, u32s);
         permute_field(&mut self.pos, perm, &mut scratch.vecs);
         permute_field(&mut self.vel, perm, &mut scratch.vecs);
         permute_field(&mut self.vel_half, perm, &mut scratch.vecs);
@@ -132,9 +136,9 @@ impl Fluid {
     /// scratch, plus the fields of the options that are on (energy: three f64; the
     /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
     pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
-        // Fields, stress and volume buffers, the cell and permutation indices, the reorder's own
-        // scratch (u32 and vector; scalars and tensors go through the stress and volume).
-        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + (4 + 16);
+        // Fields, stress and volume buffers, the cell and permutation indices, the reorder's
+        // own vector scratch (u32s, scalars and tensors are lent), the neighbour masks.
+        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 16 + 12;
         always
             + usize::from(energy) * 24
             + usize::from(gradient_correction) * 64
@@ -148,13 +152,24 @@ pub fn correction(grad_corr: &[Mat2], i: usize) -> Mat2 {
     grad_corr.get(i).copied().unwrap_or_else(Mat2::identity)
 }
 
-/// Reusable buffers for [`Fluid::permute`] (the scalar and tensor scratch are lent by
-/// the caller).
+/// Reusable buffers for [`Fluid::permute`] (the u32, scalar and tensor scratch are lent by
+/// the caller: see [`Lent`]).
 #[derive(Debug, Default)]
 pub struct PermuteScratch {
-    u32s: Vec<u32>,
     vecs: Vec<Vec2>,
     mats: Vec<Mat2>,
+}
+
+/// Scratch that [`Fluid::permute`] borrows from buffers whose contents are dead meanwhile:
+/// the simulation lends the cell index's per-particle cells (refilled by the next sort) and
+/// its per-evaluation volume and stress buffers (rebuilt by the next evaluation).
+pub struct Lent<'a> {
+    /// u32 scratch.
+    pub u32s: &'a mut Vec<u32>,
+    /// f64 scratch.
+    pub scalars: &'a mut Vec<f64>,
+    /// `[f64; 3]` scratch.
+    pub tensors: &'a mut Vec<[f64; 3]>,
 }
 
 /// What [`Fluid::permute`] does with the rates of the last evaluation.

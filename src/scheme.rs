@@ -30,6 +30,7 @@ use crate::math::{Mat2, Vec2};
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, correction};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// `VISC` values of [`force_pass`].
 pub mod visc {
@@ -243,12 +244,42 @@ fn for_each_within(
     pos: &[Vec2],
     p: Vec2,
     support2: f64,
-    mut f: impl FnMut(usize, Vec2, f64, f64, f64),
+    f: impl FnMut(usize, Vec2, f64, f64, f64),
 ) {
+    let mut unused = [0; 3];
+    let _ = for_each_within_recording::<false>(ranges, pos, p, support2, &mut unused, f);
+}
+
+/// The hits of a particle's neighbour ranges as bit masks, one `u32` per range (bit `q`:
+/// candidate `range.start + q` is within the support), recorded by the rate pass and
+/// replayed by the force pass of the same evaluation, which then does not screen the
+/// candidates again (the screening was a fifth of the step, measured with perf). 12 bytes a
+/// particle.
+pub type RowMasks = [u32; 3];
+
+/// [`for_each_within`], recording the hits in `masks` when `RECORD`; false when they do
+/// not fit (more than three ranges, on a periodic grid, or more than 32 candidates in one).
+#[inline(always)]
+fn for_each_within_recording<const RECORD: bool>(
+    ranges: crate::neighbors::NeighbourRanges,
+    pos: &[Vec2],
+    p: Vec2,
+    support2: f64,
+    masks: &mut RowMasks,
+    mut f: impl FnMut(usize, Vec2, f64, f64, f64),
+) -> bool {
     let mut hits = [0u32; CHUNK];
     let mut hit_r2 = [0.0f64; CHUNK];
-    for (range, shift) in ranges {
+    let mut fits = true;
+    if RECORD {
+        *masks = [0; 3];
+    }
+    for (k, (range, shift)) in ranges.into_iter().enumerate() {
         let xp = p + shift;
+        if RECORD && (k >= 3 || range.len() > 32) {
+            fits = false;
+        }
+        let mut mask = 0u32;
         let mut start = range.start;
         while start < range.end {
             let end = (start + CHUNK).min(range.end);
@@ -259,7 +290,11 @@ fn for_each_within(
                 let r2 = dx * dx + dy * dy;
                 hits[n] = j as u32;
                 hit_r2[n] = r2;
-                n += usize::from((r2 < support2) & (r2 > 0.0));
+                let hit = (r2 < support2) & (r2 > 0.0);
+                n += usize::from(hit);
+                if RECORD {
+                    mask |= u32::from(hit) << ((j - range.start) & 31);
+                }
             }
             for (&j, &r2) in hits[..n].iter().zip(&hit_r2[..n]) {
                 let j = j as usize;
@@ -269,7 +304,11 @@ fn for_each_within(
             }
             start = end;
         }
+        if RECORD && k < 3 {
+            masks[k] = mask;
+        }
     }
+    fits
 }
 
 /// The neighbours of one particle within the support, a block of up to [`CHUNK`] at a time,
@@ -335,6 +374,39 @@ fn for_each_block(
                 b.n += usize::from((r2 < support2) & (r2 > 0.0));
             }
             start = end;
+        }
+    }
+    if b.n > 0 {
+        f(b);
+    }
+}
+
+/// [`for_each_block`] for the hits recorded in `masks` (valid ones): the same neighbours,
+/// `x_ij` and `r²` in the same order, without screening the candidates.
+#[inline(always)]
+fn for_each_block_masked(
+    ranges: crate::neighbors::NeighbourRanges,
+    masks: [u32; 3],
+    pos: &[Vec2],
+    p: Vec2,
+    b: &mut Block,
+    mut f: impl FnMut(&Block),
+) {
+    b.n = 0;
+    for ((range, shift), mut m) in ranges.into_iter().zip(masks) {
+        let xp = p + shift;
+        while m != 0 {
+            let j = range.start + m.trailing_zeros() as usize;
+            m &= m - 1;
+            let q = pos[j];
+            let (dx, dy) = (xp.x - q.x, xp.y - q.y);
+            let n = b.n.min(CHUNK - 1);
+            (b.j[n], b.x[n], b.y[n], b.r2[n]) = (j as u32, dx, dy, dx * dx + dy * dy);
+            b.n = n + 1;
+            if b.n == CHUNK {
+                f(b);
+                b.n = 0;
+            }
         }
     }
     if b.n > 0 {
@@ -461,9 +533,14 @@ pub fn rate_pass<
     fluid: &mut Fluid,
     volume: &[f64],
     boundary: &Boundary,
-) {
+    masks: &mut Vec<RowMasks>,
+) -> bool {
     let s2 = k.support() * k.support();
     let continuity = s.density == DensityForm::Continuity;
+    // Set when a particle's hits do not fit its masks (rare; none on a bounded grid at
+    // normal compression): the force pass then screens again.
+    let overflow = AtomicBool::new(false);
+    masks.resize(fluid.len(), [0; 3]);
     let Fluid {
         pos,
         vel,
@@ -477,7 +554,7 @@ pub fn rate_pass<
     } = fluid;
     let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
     // The rates of particle i: dρ/dt, the XSPH correction and τ.
-    let rates = |i: usize| -> (f64, Vec2, [f64; 3]) {
+    let rates = |i: usize, mask: &mut RowMasks| -> (f64, Vec2, [f64; 3]) {
         let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
         let corrected = |g: Vec2| if KGC { li * g } else { g };
         let mut div = 0.0;
@@ -487,22 +564,30 @@ pub fn rate_pass<
         // A closure per pair, not the block form of the force pass: the block form
         // made this pass slower (more instructions, measured with cachegrind), as
         // its gathers outweigh what the compiler vectorises here.
-        for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, _, r, inv_r| {
-            let grad0 = x_ij * k.grad_factor(r, inv_r);
-            let grad = corrected(grad0);
-            let volj = volume[j];
-            let v_ij = vi - vel[j];
-            div += continuity_term(volj, v_ij, grad);
-            diff += s
-                .diffusion
-                .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
-            if STRAIN {
-                add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
-            }
-            if XSPH {
-                xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
-            }
-        });
+        let ranges = nb.grid.neighbour_ranges(nb.fluid, pos[i]);
+        let fits = for_each_within_recording::<true>(
+            ranges,
+            pos,
+            pos[i],
+            s2,
+            mask,
+            |j, x_ij, _, r, inv_r| {
+                let grad0 = x_ij * k.grad_factor(r, inv_r);
+                let grad = corrected(grad0);
+                let volj = volume[j];
+                let v_ij = vi - vel[j];
+                div += continuity_term(volj, v_ij, grad);
+                diff += s
+                    .diffusion
+                    .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
+                if STRAIN {
+                    add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
+                }
+                if XSPH {
+                    xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
+                }
+            },
+        );
         if WALL == wall::ADAMI {
             // Dummy particles enter the continuity sum with the wall's velocity.
             for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
@@ -522,21 +607,25 @@ pub fn rate_pass<
         } else {
             [0.0; 3]
         };
+        if !fits {
+            overflow.store(true, Ordering::Relaxed);
+        }
         (drho_i, s.xsph_epsilon * xs, tau_i)
     };
     // The XSPH corrections are stored only when XSPH is on.
     if XSPH {
         drho.par_iter_mut()
             .zip(xsph.par_iter_mut())
-            .zip(tau.par_iter_mut())
+            .zip(tau.par_iter_mut().zip(masks.par_iter_mut()))
             .enumerate()
-            .for_each(|(i, ((d, x), t))| (*d, *x, *t) = rates(i));
+            .for_each(|(i, ((d, x), (t, m)))| (*d, *x, *t) = rates(i, m));
     } else {
         drho.par_iter_mut()
-            .zip(tau.par_iter_mut())
+            .zip(tau.par_iter_mut().zip(masks.par_iter_mut()))
             .enumerate()
-            .for_each(|(i, (d, t))| (*d, _, *t) = rates(i));
+            .for_each(|(i, (d, (t, m)))| (*d, _, *t) = rates(i, m));
     }
+    !overflow.into_inner()
 }
 
 /// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris
@@ -550,6 +639,7 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
     fluid: &mut Fluid,
     sigma: &[[f64; 3]],
     boundary: &Boundary,
+    masks: Option<&[RowMasks]>,
 ) {
     let s2 = k.support() * k.support();
     let h = k.h();
@@ -581,7 +671,7 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
             let PairScratch { block, a: arrays } = sc;
             let [vx, vy, rho_j, m, s0, s1, s2_j, ax, ay, ..] = arrays;
             let ranges = nb.grid.neighbour_ranges(nb.fluid, xi);
-            for_each_block(ranges, pos, xi, s2, block, |b| {
+            let pairs = |b: &Block| {
                 let n = b.n;
                 assert!(n <= CHUNK);
                 for q in 0..n {
@@ -618,7 +708,11 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
                     a.x += ax[q];
                     a.y += ay[q];
                 }
-            });
+            };
+            match masks {
+                Some(m) => for_each_block_masked(ranges, m[i], pos, xi, block, pairs),
+                None => for_each_block(ranges, pos, xi, s2, block, pairs),
+            }
             for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, xi) {
                 let xi = xi + shift;
                 let fi = FluidPoint { x: xi, ..fi };

@@ -13,7 +13,7 @@ use crate::integrator::{final_kick, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::math::Vec2;
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, Fluid, PermuteScratch, Rates};
+use crate::particles::{Boundary, Fluid, Lent, PermuteScratch, Rates};
 use crate::profile::{PhaseTimes, lap};
 use crate::scheme::{self, Neighbours, Scheme, visc, wall};
 use std::time::Instant;
@@ -74,6 +74,10 @@ pub struct Simulation {
     /// the reorder's scratch and hold nothing meaningful.
     sigma: Vec<[f64; 3]>,
     volume: Vec<f64>,
+    /// The rate pass's neighbours as bit masks, replayed by the force pass (see
+    /// [`scheme::RowMasks`]), and whether every particle's fitted.
+    masks: Vec<scheme::RowMasks>,
+    masks_valid: bool,
     reinit_buffer: Vec<f64>,
     shift_buffer: Vec<Vec2>,
     /// Wall time per phase since the start.
@@ -202,6 +206,8 @@ impl Simulation {
             scratch: PermuteScratch::default(),
             sigma: Vec::new(),
             volume: Vec::new(),
+            masks: Vec::new(),
+            masks_valid: false,
             reinit_buffer: Vec::new(),
             shift_buffer: Vec::new(),
             phases: PhaseTimes::default(),
@@ -220,14 +226,13 @@ impl Simulation {
     /// Reorders the fluid by cell and rebuilds the cell index (`rates`: see [`Rates`]).
     fn sort_fluid(&mut self, rates: Rates) {
         self.fluid_index.sort(&self.grid, &self.fluid.pos);
-        let perm = self.fluid_index.perm();
-        self.fluid.permute(
-            perm,
-            &mut self.scratch,
-            &mut self.volume,
-            &mut self.sigma,
-            rates,
-        );
+        let (perm, u32s) = self.fluid_index.perm_and_scratch();
+        let lent = Lent {
+            u32s,
+            scalars: &mut self.volume,
+            tensors: &mut self.sigma,
+        };
+        self.fluid.permute(perm, &mut self.scratch, lent, rates);
     }
 
     /// Evaluates all rates at the current positions, velocities and densities.
@@ -275,19 +280,26 @@ impl Simulation {
         }
         let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
         let xsph = s.xsph_epsilon > 0.0;
-        let (f, vol, b) = (&mut self.fluid, &self.volume, &self.boundary);
+        let (f, vol, b, m) = (
+            &mut self.fluid,
+            &self.volume,
+            &self.boundary,
+            &mut self.masks,
+        );
         let kgc = !f.grad_corr.is_empty();
-        with_flag!(kgc, KGC, {
+        self.masks_valid = with_flag!(kgc, KGC, {
             match (strain, xsph) {
-                (true, true) => scheme::rate_pass::<K, true, true, KGC, WALL>(k, s, nb, f, vol, b),
+                (true, true) => {
+                    scheme::rate_pass::<K, true, true, KGC, WALL>(k, s, nb, f, vol, b, m)
+                }
                 (true, false) => {
-                    scheme::rate_pass::<K, true, false, KGC, WALL>(k, s, nb, f, vol, b)
+                    scheme::rate_pass::<K, true, false, KGC, WALL>(k, s, nb, f, vol, b, m)
                 }
                 (false, true) => {
-                    scheme::rate_pass::<K, false, true, KGC, WALL>(k, s, nb, f, vol, b)
+                    scheme::rate_pass::<K, false, true, KGC, WALL>(k, s, nb, f, vol, b, m)
                 }
                 (false, false) => {
-                    scheme::rate_pass::<K, false, false, KGC, WALL>(k, s, nb, f, vol, b)
+                    scheme::rate_pass::<K, false, false, KGC, WALL>(k, s, nb, f, vol, b, m)
                 }
             }
         });
@@ -310,9 +322,11 @@ impl Simulation {
         };
         let s = &self.scheme;
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
+        // The rate pass's hits, when they all fitted their masks.
+        let masks = self.masks_valid.then_some(&self.masks[..]);
         let mut t = Instant::now();
         with_flag!(!f.grad_corr.is_empty(), KGC, {
-            scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b)
+            scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b, masks)
         });
         lap(&mut t, &mut self.phases.forces);
         if let Some(e) = &s.energy {
@@ -582,13 +596,13 @@ impl Simulation {
                 y: p.y,
             });
         }
-        self.fluid.permute(
-            &keep,
-            &mut self.scratch,
-            &mut self.volume,
-            &mut self.sigma,
-            Rates::Reorder,
-        );
+        let lent = Lent {
+            u32s: self.fluid_index.scratch(),
+            scalars: &mut self.volume,
+            tensors: &mut self.sigma,
+        };
+        self.fluid
+            .permute(&keep, &mut self.scratch, lent, Rates::Reorder);
         // The cell index must not name removed particles.
         self.sort_fluid(Rates::Reorder);
         Ok(())

@@ -97,3 +97,64 @@ fn hydrostatic_tank_pressure_walls_and_mass() {
         "dp/dy = {gradient} Pa/m"
     );
 }
+
+/// A particle that leaves the domain is removed and counted, and the particles left keep
+/// their own state through the reorder that removes it (every field shrinks with them).
+#[test]
+fn an_escaped_particle_is_removed_and_the_rest_keep_their_state() {
+    let loaded = common::load("hydrostatic", &[]);
+    let mut sim = sphfsi::Simulation::new(&loaded).expect("case builds");
+    let n0 = sim.fluid.len();
+    // Throw the particle with id 0 far above the domain's top (but finite).
+    let k = sim.fluid.id.iter().position(|&id| id == 0).unwrap();
+    sim.fluid.pos[k].y = 1.0e6;
+    // The state of another particle, by id, before the step.
+    let probe = n0 as u32 / 2;
+    let before = |s: &sphfsi::Simulation| {
+        let k = s.fluid.id.iter().position(|&id| id == probe).unwrap();
+        (s.fluid.pos[k], s.fluid.rho[k], s.fluid.mass[k])
+    };
+    let (x0, rho0, m0) = before(&sim);
+    sim.advance(f64::INFINITY)
+        .expect("one lost particle is not a blow-up");
+    assert_eq!(sim.lost, 1);
+    assert_eq!(sim.fluid.len(), n0 - 1);
+    assert!(!sim.fluid.id.contains(&0), "the escaped particle is gone");
+    let f = &sim.fluid;
+    for len in [
+        f.pos.len(),
+        f.vel.len(),
+        f.vel_half.len(),
+        f.rho.len(),
+        f.rho_half.len(),
+    ] {
+        assert_eq!(len, n0 - 1);
+    }
+    for len in [
+        f.mass.len(),
+        f.pressure.len(),
+        f.acc.len(),
+        f.drho.len(),
+        f.tau.len(),
+    ] {
+        assert_eq!(len, n0 - 1);
+    }
+    let (x1, rho1, m1) = before(&sim);
+    assert_eq!(m1, m0, "the probe keeps its own mass");
+    // Particles stand dx apart: a probe given another particle's state would jump by at
+    // least dx, where one step moves it by a few 1e-3 dx (this one is next to a wall).
+    assert!(
+        (x1 - x0).norm() < 0.1 * sim.scheme.dx,
+        "the probe moved from {x0:?} to {x1:?} in one step"
+    );
+    assert!(
+        (rho1 - rho0).abs() < 1e-2 * rho0,
+        "density {rho0} -> {rho1}"
+    );
+    // The next steps run on the reordered state.
+    for _ in 0..5 {
+        sim.advance(f64::INFINITY)
+            .expect("still water does not diverge");
+    }
+    assert_eq!(sim.fluid.len(), n0 - 1);
+}
