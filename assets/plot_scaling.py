@@ -3,7 +3,7 @@ particles, on 1 and 2 threads, before and after the latest round of work.
 
     python3 assets/plot_scaling.py [assets/benchmark_dam_break.csv] [assets/scaling.png]
 
-The CSV is the best of three `cargo bench` runs (see its header lines).
+The CSV is the best of several `cargo bench` runs (see its header lines).
 """
 import csv
 import sys
@@ -33,7 +33,7 @@ ax.set_xscale("log")
 ax.set_ylim(0, None)
 ax.set_xlabel("fluid particles")
 ax.set_ylabel("ns per fluid particle-step")
-ax.set_title("Dam break, cargo bench (best of three)")
+ax.set_title("Dam break, cargo bench (best of six)")
 ax.legend(fontsize=8)
 ax.grid(True, which="both", alpha=0.3)
 fig.tight_layout()
