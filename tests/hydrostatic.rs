@@ -127,10 +127,6 @@ fn an_escaped_particle_is_removed_and_the_rest_keep_their_state() {
         f.vel_half.len(),
         f.rho.len(),
         f.rho_half.len(),
-    ] {
-        assert_eq!(len, n0 - 1);
-    }
-    for len in [
         f.mass.len(),
         f.pressure.len(),
         f.acc.len(),
