@@ -115,21 +115,13 @@ impl StepScan {
     /// Scans `fluid` against the domain `[min, max]`. The reduction (max, or) is exact in
     /// any order, so the result does not depend on the thread count.
     pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
-        let (pos, vel, acc, rho, temp) =
-            (&fluid.pos, &fluid.vel, &fluid.acc, &fluid.rho, &fluid.temp);
         (0..fluid.len())
             .into_par_iter()
-            .map(|i| {
-                let (x, v, r) = (pos[i], vel[i], rho[i]);
-                let finite_x = x.x.is_finite() && x.y.is_finite();
-                StepScan {
-                    max_speed2: v.norm_squared(),
-                    max_acc2: acc[i].norm_squared(),
-                    escaped: finite_x && (x.x < min.x || x.y < min.y || x.x > max.x || x.y > max.y),
-                    bad: !(finite_x && v.x.is_finite() && v.y.is_finite() && r.is_finite())
-                        || r <= 0.0
-                        || temp.get(i).is_some_and(|t| !t.is_finite()),
-                }
+            .map(|i| StepScan {
+                max_speed2: fluid.vel[i].norm_squared(),
+                max_acc2: fluid.acc[i].norm_squared(),
+                escaped: escaped(fluid.pos[i], min, max),
+                bad: is_bad(fluid, i),
             })
             .reduce(StepScan::default, |a, b| StepScan {
                 max_speed2: a.max_speed2.max(b.max_speed2),
@@ -140,6 +132,23 @@ impl StepScan {
     }
 }
 
+/// A finite position outside the domain `[min, max]`: a particle that left it (a non-finite
+/// one is [`is_bad`]).
+#[inline]
+pub fn escaped(x: Vec2, min: Vec2, max: Vec2) -> bool {
+    x.x.is_finite() && x.y.is_finite() && (x.x < min.x || x.y < min.y || x.x > max.x || x.y > max.y)
+}
+
+/// Particle `i` has a non-finite position, velocity, density or temperature, or a
+/// density ≤ 0.
+#[inline]
+fn is_bad(fluid: &Fluid, i: usize) -> bool {
+    let (x, v, r) = (fluid.pos[i], fluid.vel[i], fluid.rho[i]);
+    !(x.x.is_finite() && x.y.is_finite() && v.x.is_finite() && v.y.is_finite() && r.is_finite())
+        || r <= 0.0
+        || fluid.temp.get(i).is_some_and(|t| !t.is_finite())
+}
+
 /// The first particle (in storage order) whose state is not finite or that left the domain.
 pub fn check_state(
     fluid: &Fluid,
@@ -148,16 +157,9 @@ pub fn check_state(
     time: f64,
     step: u64,
 ) -> Result<(), RunError> {
-    let bad = (0..fluid.len()).into_par_iter().position_first(|i| {
-        let (x, v, r) = (fluid.pos[i], fluid.vel[i], fluid.rho[i]);
-        !(x.x.is_finite() && x.y.is_finite() && v.x.is_finite() && v.y.is_finite() && r.is_finite())
-            || x.x < min.x
-            || x.y < min.y
-            || x.x > max.x
-            || x.y > max.y
-            || r <= 0.0
-            || fluid.temp.get(i).is_some_and(|t| !t.is_finite())
-    });
+    let bad = (0..fluid.len())
+        .into_par_iter()
+        .position_first(|i| is_bad(fluid, i) || escaped(fluid.pos[i], min, max));
     match bad {
         None => Ok(()),
         Some(i) => {

@@ -242,11 +242,6 @@ impl CellIndex {
         &self.perm
     }
 
-    /// The permutation of the last [`CellIndex::sort`].
-    pub fn perm(&self) -> &[u32] {
-        &self.perm
-    }
-
     /// The permutation of the last sort, and the particles' cells buffer, which the sort
     /// no longer needs, lent as u32 scratch (for the reorder of the particles' ids).
     pub fn perm_and_scratch(&mut self) -> (&[u32], &mut Vec<u32>) {

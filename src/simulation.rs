@@ -7,7 +7,7 @@ use crate::case::{Case, DensityForm, Field, LoadedCase, ViscosityModel};
 use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
-use crate::diagnostics::{Diagnostics, StepScan, check_state};
+use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
@@ -559,11 +559,7 @@ impl Simulation {
     fn remove_escaped(&mut self) -> Result<(), RunError> {
         let (min, max) = self.domain;
         // Non-finite positions are left for `check_state`, which reports them as divergence.
-        let escaped = |p: &Vec2| {
-            p.x.is_finite()
-                && p.y.is_finite()
-                && (p.x < min.x || p.y < min.y || p.x > max.x || p.y > max.y)
-        };
+        let escaped = |p: &Vec2| diagnostics::escaped(*p, min, max);
         let Some(first) = self.fluid.pos.iter().position(escaped) else {
             return Ok(());
         };
