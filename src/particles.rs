@@ -107,8 +107,10 @@ impl Fluid {
             permute_field(&mut self.xsph, perm, &mut scratch.vecs);
             permute_field(&mut self.pressure, perm, scalars);
             permute_field(&mut self.drho, perm, scalars);
-            permute_field(&mut self.tau, perm, tensors);
             permute_field(&mut self.dtemp, perm, scalars);
+        }
+        if rates != Rates::Stale {
+            permute_field(&mut self.tau, perm, tensors);
         }
     }
 
@@ -181,6 +183,9 @@ pub enum Rates {
     /// Leave them in the old order: the reorder is the start of an evaluation, which
     /// overwrites every one of them before reading it (saves a third of the reorder).
     Stale,
+    /// As `Stale`, but reorder the viscous stress: the evaluation reads it before it
+    /// overwrites it (a lagged stress, see `Scheme::lagged_stress`).
+    StaleButStress,
 }
 
 /// Reorders one field; an empty field (an equation that is off) stays empty. In parallel

@@ -40,7 +40,17 @@ pub mod visc {
     pub const STRESS: u8 = 1;
     /// Morris et al. 1997 laminar term.
     pub const MORRIS: u8 = 2;
+    /// `FORCES` of [`rate_pass`](super::rate_pass) when the forces are not fused into it:
+    /// the rates alone, and [`force_pass`](super::force_pass) after it.
+    pub const APART: u8 = u8::MAX;
 }
+
+/// The viscous stress is lagged by one step (see [`Scheme::lagged_stress`]) only where the
+/// time step is at least this many times smaller than the viscous limit: the lag then
+/// shifts the viscous force by less than a tenth of the fastest viscous mode's time step
+/// (the stable step of a once-delayed explicit diffusion is about half the undelayed one,
+/// so this also keeps it far from that bound).
+pub const LAG_SAFE_RATIO: f64 = 10.0;
 
 /// The scheme of a case, with every option resolved.
 #[derive(Debug, Clone)]
@@ -89,6 +99,16 @@ pub struct Scheme {
     pub energy: Option<EnergyParams>,
     /// Particle shifting coefficient `A`, when on.
     pub shifting: Option<f64>,
+    /// The full stress tensor's viscous part `τ` enters the momentum equation from the
+    /// previous evaluation, so that one neighbour pass computes the rates and the forces
+    /// (as DualSPHysics does with its SPS stress). Chosen once, by [`Scheme::from_case`]:
+    /// on where the time step is at least [`LAG_SAFE_RATIO`] times below the viscous limit
+    /// (the dam break: 5 × 10⁵ times), so the lag is an error of order `dt ν/h²` on the
+    /// viscous force; otherwise (or with `scheme.exact_viscous_stress`) two passes, exact.
+    /// Dummy walls' no-slip shear uses the same lagged `τ_i`.
+    pub lagged_stress: bool,
+    /// The case asks for the exact (never lagged) viscous stress.
+    pub exact_stress: bool,
 }
 
 /// The energy equation's constants (Eqs. 31–33).
@@ -137,7 +157,7 @@ impl Scheme {
                 hydrostatic: Vec2::zeros(),
             },
         };
-        Self {
+        let mut scheme = Self {
             kernel: case.discretization.kernel,
             h,
             dx: case.discretization.dx,
@@ -159,6 +179,8 @@ impl Scheme {
                 h,
                 spacing: 0.5 * case.discretization.dx,
             },
+            lagged_stress: false,
+            exact_stress: s.exact_viscous_stress,
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
@@ -170,6 +192,38 @@ impl Scheme {
                 work: if e.mechanical_work { 1.0 } else { 0.0 },
                 diffusivity: e.conductivity / (rho0 * e.heat_capacity),
             }),
+        };
+        scheme.lagged_stress = scheme.stress_lag_is_safe();
+        scheme
+    }
+
+    /// Whether the viscous stress can be lagged by one step (see [`Self::lagged_stress`]):
+    /// the stress tensor with a viscosity and an acoustic step at rest at least
+    /// [`LAG_SAFE_RATIO`] times below the viscous one.
+    fn stress_lag_is_safe(&self) -> bool {
+        let acoustic = self.cfl * self.h / self.c0;
+        self.strain()
+            && !self.exact_stress
+            && acoustic * LAG_SAFE_RATIO <= self.viscous_step()
+    }
+
+    /// The velocity gradient and `τ` are computed: the stress tensor with a viscosity.
+    pub fn strain(&self) -> bool {
+        self.viscosity == ViscosityModel::StressTensor && self.mu > 0.0
+    }
+
+    /// One pass computes the rates and the forces: nothing of the forces waits for a rate
+    /// of the same evaluation (no `τ`, or a lagged one).
+    pub fn fused(&self) -> bool {
+        !self.strain() || self.lagged_stress
+    }
+
+    /// The viscous limit of the time step (∞ without viscosity).
+    fn viscous_step(&self) -> f64 {
+        if self.mu > 0.0 {
+            self.viscous_factor * self.h * self.h * self.rho0 / self.mu
+        } else {
+            f64::INFINITY
         }
     }
 
@@ -182,11 +236,7 @@ impl Scheme {
         } else {
             f64::INFINITY
         };
-        let viscous = if self.mu > 0.0 {
-            self.viscous_factor * self.h * self.h * self.rho0 / self.mu
-        } else {
-            f64::INFINITY
-        };
+        let viscous = self.viscous_step();
         // Conduction is a diffusion like viscosity: the same constant on the diffusivity.
         let thermal = match self.energy {
             Some(e) if e.diffusivity > 0.0 => self.viscous_factor * self.h * self.h / e.diffusivity,
@@ -247,7 +297,7 @@ fn for_each_within(
     f: impl FnMut(usize, Vec2, f64, f64, f64),
 ) {
     let mut unused = [0; 3];
-    let _ = for_each_within_recording::<false>(ranges, pos, p, support2, &mut unused, f);
+    let _ = for_each_within_recording(false, ranges, pos, p, support2, &mut unused, f);
 }
 
 /// The hits of a particle's neighbour ranges as bit masks, one `u32` per range (bit `q`:
@@ -257,10 +307,12 @@ fn for_each_within(
 /// particle.
 pub type RowMasks = [u32; 3];
 
-/// [`for_each_within`], recording the hits in `masks` when `RECORD`; false when they do
+/// [`for_each_within`], recording the hits in `masks` when `record` (a constant where it
+/// is called: the recording is compiled out of the loop without it); false when they do
 /// not fit (more than three ranges, on a periodic grid, or more than 32 candidates in one).
 #[inline(always)]
-fn for_each_within_recording<const RECORD: bool>(
+fn for_each_within_recording(
+    record: bool,
     ranges: crate::neighbors::NeighbourRanges,
     pos: &[Vec2],
     p: Vec2,
@@ -271,12 +323,12 @@ fn for_each_within_recording<const RECORD: bool>(
     let mut hits = [0u32; CHUNK];
     let mut hit_r2 = [0.0f64; CHUNK];
     let mut fits = true;
-    if RECORD {
+    if record {
         *masks = [0; 3];
     }
     for (k, (range, shift)) in ranges.into_iter().enumerate() {
         let xp = p + shift;
-        if RECORD && (k >= 3 || range.len() > 32) {
+        if record && (k >= 3 || range.len() > 32) {
             fits = false;
         }
         let mut mask = 0u32;
@@ -292,7 +344,7 @@ fn for_each_within_recording<const RECORD: bool>(
                 hit_r2[n] = r2;
                 let hit = (r2 < support2) & (r2 > 0.0);
                 n += usize::from(hit);
-                if RECORD {
+                if record {
                     mask |= u32::from(hit) << ((j - range.start) & 31);
                 }
             }
@@ -304,7 +356,7 @@ fn for_each_within_recording<const RECORD: bool>(
             }
             start = end;
         }
-        if RECORD && k < 3 {
+        if record && k < 3 {
             masks[k] = mask;
         }
     }
@@ -520,27 +572,40 @@ pub fn reinitialise_density<K: Kernel>(
 /// kernel-gradient correction `L_i` (off: the gradient is used as it is, not multiplied by
 /// an identity matrix in every pair).
 /// `volume` holds `m_j/ρ_j` of every particle (see [`update_pressure_and_volume`]).
+///
+/// With `FORCES` a viscosity form (`visc::NONE`, `STRESS` or `MORRIS`) the same pass also
+/// computes the acceleration, as [`force_pass`] would, from `sigma` (`σ_j/ρ_j²` of every
+/// particle, ready before the pass: see [`Scheme::fused`]); one screening and one walk of
+/// the neighbours instead of two. With `visc::APART` it records the neighbours in `masks`
+/// for the force pass, and returns whether they all fitted (else the force pass screens
+/// again).
+#[allow(clippy::too_many_arguments)]
 pub fn rate_pass<
     K: Kernel,
     const STRAIN: bool,
     const XSPH: bool,
     const KGC: bool,
     const WALL: u8,
+    const FORCES: u8,
 >(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &mut Fluid,
     volume: &[f64],
+    sigma: &[[f64; 3]],
     boundary: &Boundary,
     masks: &mut Vec<RowMasks>,
 ) -> bool {
     let s2 = k.support() * k.support();
+    let fused = FORCES != visc::APART;
     let continuity = s.density == DensityForm::Continuity;
     // Set when a particle's hits do not fit its masks (rare; none on a bounded grid at
     // normal compression): the force pass then screens again.
     let overflow = AtomicBool::new(false);
-    masks.resize(fluid.len(), [0; 3]);
+    if !fused {
+        masks.resize(fluid.len(), [0; 3]);
+    }
     let Fluid {
         pos,
         vel,
@@ -550,28 +615,33 @@ pub fn rate_pass<
         drho,
         xsph,
         tau,
+        acc,
         ..
     } = fluid;
     let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
-    // The rates of particle i: dρ/dt, the XSPH correction and τ.
-    let rates = |i: usize, mask: &mut RowMasks| -> (f64, Vec2, [f64; 3]) {
-        let (vi, rhoi, li) = (vel[i], rho[i], correction(grad_corr, i));
+    // The rates of particle i: dρ/dt, the XSPH correction, τ and (fused) the acceleration.
+    // `tau_i` is its τ from the last evaluation, read before it is overwritten.
+    let rates = |i: usize, tau_i: [f64; 3], mask: &mut RowMasks| {
+        let (xi, vi, rhoi, li) = (pos[i], vel[i], rho[i], correction(grad_corr, i));
         let corrected = |g: Vec2| if KGC { li * g } else { g };
         let mut div = 0.0;
         let mut diff = 0.0;
         let mut g = [0.0; 4];
         let mut xs = Vec2::zeros();
+        let mut a = s.gravity;
+        let si = if fused { sigma[i] } else { [0.0; 3] };
         // A closure per pair, not the block form of the force pass: the block form
         // made this pass slower (more instructions, measured with cachegrind), as
         // its gathers outweigh what the compiler vectorises here.
-        let ranges = nb.grid.neighbour_ranges(nb.fluid, pos[i]);
-        let fits = for_each_within_recording::<true>(
+        let ranges = nb.grid.neighbour_ranges(nb.fluid, xi);
+        let fits = for_each_within_recording(
+            !fused,
             ranges,
             pos,
-            pos[i],
+            xi,
             s2,
             mask,
-            |j, x_ij, _, r, inv_r| {
+            |j, x_ij, r2, r, inv_r| {
                 let grad0 = x_ij * k.grad_factor(r, inv_r);
                 let grad = corrected(grad0);
                 let volj = volume[j];
@@ -586,11 +656,27 @@ pub fn rate_pass<
                 if XSPH {
                     xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));
                 }
+                if fused {
+                    let (mj, rhoj) = (mass[j], rho[j]);
+                    a += pair_acceleration::<FORCES>(
+                        s,
+                        k.h(),
+                        mj,
+                        si,
+                        sigma[j],
+                        rhoi,
+                        rhoj,
+                        v_ij,
+                        x_ij,
+                        r2,
+                        grad,
+                    );
+                }
             },
         );
         if WALL == wall::ADAMI {
             // Dummy particles enter the continuity sum with the wall's velocity.
-            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
+            for_each_wall_neighbour(nb, &boundary.pos, xi, s2, |w, x_iw, _, r, inv_r| {
                 let grad = corrected(x_iw * k.grad_factor(r, inv_r));
                 let vol = boundary.mass[w] / boundary.rho[w];
                 div += continuity_term(vol, vi - boundary.vel[w], grad);
@@ -601,8 +687,19 @@ pub fn rate_pass<
                 }
             });
         }
+        if fused {
+            let fi = FluidPoint {
+                x: xi,
+                v: vi,
+                rho: rhoi,
+                l: li,
+                sigma: si,
+                tau: tau_i,
+            };
+            a = add_wall_acceleration::<K, FORCES, WALL>(k, s, nb, boundary, &fi, a);
+        }
         let drho_i = if continuity { rhoi * div + diff } else { 0.0 };
-        let tau_i = if STRAIN {
+        let tau_new = if STRAIN {
             viscous_stress(s.mu, &g)
         } else {
             [0.0; 3]
@@ -610,28 +707,99 @@ pub fn rate_pass<
         if !fits {
             overflow.store(true, Ordering::Relaxed);
         }
-        (drho_i, s.xsph_epsilon * xs, tau_i)
+        (drho_i, s.xsph_epsilon * xs, tau_new, a)
     };
-    // The XSPH corrections are stored only when XSPH is on.
-    if XSPH {
-        drho.par_iter_mut()
+    // Each branch zips the fields it writes: the XSPH corrections only when XSPH is on,
+    // the acceleration when fused, the masks when not.
+    match (XSPH, fused) {
+        (true, true) => drho
+            .par_iter_mut()
+            .zip(xsph.par_iter_mut())
+            .zip(tau.par_iter_mut().zip(acc.par_iter_mut()))
+            .enumerate()
+            .for_each(|(i, ((d, x), (t, a)))| (*d, *x, *t, *a) = rates(i, *t, &mut [0; 3])),
+        (false, true) => drho
+            .par_iter_mut()
+            .zip(tau.par_iter_mut().zip(acc.par_iter_mut()))
+            .enumerate()
+            .for_each(|(i, (d, (t, a)))| (*d, _, *t, *a) = rates(i, *t, &mut [0; 3])),
+        (true, false) => drho
+            .par_iter_mut()
             .zip(xsph.par_iter_mut())
             .zip(tau.par_iter_mut().zip(masks.par_iter_mut()))
             .enumerate()
-            .for_each(|(i, ((d, x), (t, m)))| (*d, *x, *t) = rates(i, m));
-    } else {
-        drho.par_iter_mut()
+            .for_each(|(i, ((d, x), (t, m)))| (*d, *x, *t, _) = rates(i, *t, m)),
+        (false, false) => drho
+            .par_iter_mut()
             .zip(tau.par_iter_mut().zip(masks.par_iter_mut()))
             .enumerate()
-            .for_each(|(i, (d, (t, m)))| (*d, _, *t) = rates(i, m));
+            .for_each(|(i, (d, (t, m)))| (*d, _, *t, _) = rates(i, *t, m)),
     }
     !overflow.into_inner()
 }
 
-/// Second pass: acceleration from the stress tensor (Eq. 29), artificial viscosity, Morris
-/// viscosity (when `VISC == MORRIS`), repulsive walls (Eqs. 40–42) and gravity.
-/// `sigma` holds `σ_i/ρ_i²` of every particle (see [`stress_over_rho2`]); `KGC` as in
-/// [`rate_pass`].
+/// The acceleration of fluid particle `i` due to fluid neighbour `j` (Eq. 29 with the
+/// stress tensor `σ/ρ²` of both, artificial viscosity, and the Morris term when
+/// `VISC == MORRIS`): the one pair term of [`force_pass`] and of the fused [`rate_pass`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn pair_acceleration<const VISC: u8>(
+    s: &Scheme,
+    h: f64,
+    m_j: f64,
+    s_i: [f64; 3],
+    s_j: [f64; 3],
+    rho_i: f64,
+    rho_j: f64,
+    v_ij: Vec2,
+    x_ij: Vec2,
+    r2: f64,
+    grad: Vec2,
+) -> Vec2 {
+    let mut t = stress_term(m_j, s_i, s_j, grad);
+    t += s
+        .artificial
+        .term(h, m_j, s.c0, 0.5 * (rho_i + rho_j), v_ij, x_ij, r2, grad);
+    if VISC == visc::MORRIS {
+        t += morris_term(s.mu, h, m_j, rho_i, rho_j, v_ij, x_ij, r2, grad);
+    }
+    t
+}
+
+/// `a` plus the acceleration of fluid particle `fi` due to every boundary particle near
+/// it: dummy particles (`WALL == ADAMI`) or repulsive ones (added to `a` one by one, so the
+/// sum is the same wherever it is called from).
+#[inline(always)]
+fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    fi: &FluidPoint,
+    mut a: Vec2,
+) -> Vec2 {
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, fi.x) {
+        let fi = FluidPoint {
+            x: fi.x + shift,
+            ..*fi
+        };
+        for kb in range {
+            if WALL == wall::ADAMI {
+                a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
+            } else {
+                a += s
+                    .wall
+                    .acceleration(fi.x - boundary.pos[kb], boundary.normal[kb]);
+            }
+        }
+    }
+    a
+}
+
+/// Second pass (when not fused into [`rate_pass`]): acceleration from the stress tensor
+/// (Eq. 29), artificial viscosity, Morris viscosity (when `VISC == MORRIS`), repulsive
+/// walls (Eqs. 40–42) and gravity. `sigma` holds `σ_i/ρ_i²` of every particle (see
+/// [`stress_over_rho2`]); `KGC` as in [`rate_pass`].
 pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
     k: K,
     s: &Scheme,
@@ -659,14 +827,6 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
         .for_each_init(PairScratch::new, |sc, (i, acc_i)| {
             let (xi, vi, rhoi, li, si) =
                 (pos[i], vel[i], rho[i], correction(grad_corr, i), sigma[i]);
-            let fi = FluidPoint {
-                x: xi,
-                v: vi,
-                rho: rhoi,
-                l: li,
-                sigma: si,
-                tau: tau[i],
-            };
             let mut a = s.gravity;
             let PairScratch { block, a: arrays } = sc;
             let [vx, vy, rho_j, m, s0, s1, s2_j, ax, ay, ..] = arrays;
@@ -688,20 +848,10 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
                     let grad0 = x_ij * k.grad_factor(r, inv_r);
                     let grad = if KGC { li * grad0 } else { grad0 };
                     let v_ij = vi - Vec2::new(vx[q], vy[q]);
-                    let mut t = stress_term(m[q], si, [s0[q], s1[q], s2_j[q]], grad);
-                    t += s.artificial.term(
-                        h,
-                        m[q],
-                        s.c0,
-                        0.5 * (rhoi + rho_j[q]),
-                        v_ij,
-                        x_ij,
-                        r2,
-                        grad,
+                    let s_j = [s0[q], s1[q], s2_j[q]];
+                    let t = pair_acceleration::<VISC>(
+                        s, h, m[q], si, s_j, rhoi, rho_j[q], v_ij, x_ij, r2, grad,
                     );
-                    if VISC == visc::MORRIS {
-                        t += morris_term(s.mu, h, m[q], rhoi, rho_j[q], v_ij, x_ij, r2, grad);
-                    }
                     (ax[q], ay[q]) = (t.x, t.y);
                 }
                 for q in 0..n {
@@ -713,33 +863,32 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
                 Some(m) => for_each_block_masked(ranges, m[i], pos, xi, block, pairs),
                 None => for_each_block(ranges, pos, xi, s2, block, pairs),
             }
-            for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, xi) {
-                let xi = xi + shift;
-                let fi = FluidPoint { x: xi, ..fi };
-                for kb in range {
-                    if WALL == wall::ADAMI {
-                        a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
-                    } else {
-                        a += s
-                            .wall
-                            .acceleration(xi - boundary.pos[kb], boundary.normal[kb]);
-                    }
-                }
-            }
-            *acc_i = a;
+            let fi = FluidPoint {
+                x: xi,
+                v: vi,
+                rho: rhoi,
+                l: li,
+                sigma: si,
+                tau: tau[i],
+            };
+            *acc_i = add_wall_acceleration::<K, VISC, WALL>(k, s, nb, boundary, &fi, a);
         });
 }
 
 /// Third pass (with `[energy]`): the temperature rate `dT_i/dt = (dE_i/dt)/C_v` from the
 /// mechanical work (Eq. 31) and Cleary–Monaghan conduction (Eq. 33). Dummy particles of a
 /// wall with a prescribed temperature conduct heat at that temperature (adiabatic walls:
-/// weight 0); they do work at the wall's velocity.
+/// weight 0); they do work at the wall's velocity. `sigma` is the stress the forces used,
+/// and `lagged_tau` the viscous stress of the dummy walls' no-slip shear when the forces
+/// did not use the fluid's own `tau` (the last evaluation's, when it is lagged).
+#[allow(clippy::too_many_arguments)]
 pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
     k: K,
     e: &EnergyParams,
     nb: Neighbours<'_>,
     fluid: &mut Fluid,
     sigma: &[[f64; 3]],
+    lagged_tau: Option<&[[f64; 3]]>,
     boundary: &Boundary,
 ) {
     let s2 = k.support() * k.support();
@@ -754,8 +903,9 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
         tau,
         ..
     } = fluid;
-    let (pos, vel, rho, mass, grad_corr, temp, tau) =
-        (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp, &*tau);
+    let (pos, vel, rho, mass, grad_corr, temp) =
+        (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp);
+    let tau = lagged_tau.unwrap_or(tau);
     dtemp.par_iter_mut().enumerate().for_each(|(i, dt_i)| {
         let (vi, rhoi, li, si, ti) = (vel[i], rho[i], correction(grad_corr, i), sigma[i], temp[i]);
         let (mut work, mut q) = (0.0, 0.0);
@@ -862,13 +1012,16 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
 /// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
-/// reaction is exact whichever wall model is chosen.
+/// reaction is exact whichever wall model is chosen. `sigma` and `tau` are the stress the
+/// forces used (see [`energy_pass`]).
+#[allow(clippy::too_many_arguments)]
 pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &Fluid,
     sigma: &[[f64; 3]],
+    tau: &[[f64; 3]],
     boundary: &Boundary,
     out: &mut Vec<Vec2>,
 ) {
@@ -890,7 +1043,7 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
                         rho: fluid.rho[i],
                         l: correction(&fluid.grad_corr, i),
                         sigma: sigma[i],
-                        tau: fluid.tau[i],
+                        tau: tau[i],
                     };
                     dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi)
                 } else {

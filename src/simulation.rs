@@ -78,6 +78,10 @@ pub struct Simulation {
     /// [`scheme::RowMasks`]), and whether every particle's fitted.
     masks: Vec<scheme::RowMasks>,
     masks_valid: bool,
+    /// With a lagged stress and dummy walls, the `τ` the forces of an evaluation used
+    /// (the last evaluation's), kept for the energy pass and the wall reactions after the
+    /// fused pass has overwritten `fluid.tau`; empty otherwise.
+    tau_used: Vec<[f64; 3]>,
     reinit_buffer: Vec<f64>,
     shift_buffer: Vec<Vec2>,
     /// Wall time per phase since the start.
@@ -208,6 +212,7 @@ impl Simulation {
             volume: Vec::new(),
             masks: Vec::new(),
             masks_valid: false,
+            tau_used: Vec::new(),
             reinit_buffer: Vec::new(),
             shift_buffer: Vec::new(),
             phases: PhaseTimes::default(),
@@ -243,8 +248,13 @@ impl Simulation {
         if moved {
             self.sort_boundary();
         }
-        // Every rate is recomputed below before it is read.
-        self.sort_fluid(Rates::Stale);
+        // Every rate is recomputed below before it is read, but a lagged τ, which is read
+        // first.
+        self.sort_fluid(if self.scheme.lagged_stress {
+            Rates::StaleButStress
+        } else {
+            Rates::Stale
+        });
         lap(&mut t, &mut self.phases.neighbour_search);
         with_kernel_and_wall!(self.scheme, K, W, self.evaluate_with::<K, W>())
     }
@@ -278,43 +288,64 @@ impl Simulation {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
             lap(&mut t, &mut self.phases.boundaries);
         }
-        let strain = s.viscosity == ViscosityModel::StressTensor && s.mu > 0.0;
-        let xsph = s.xsph_epsilon > 0.0;
-        let (f, vol, b, m) = (
+        let (strain, fused) = (s.strain(), s.fused());
+        let (xsph, kgc) = (s.xsph_epsilon > 0.0, !self.fluid.grad_corr.is_empty());
+        let visc_form = match s.viscosity {
+            ViscosityModel::Morris if s.mu > 0.0 => visc::MORRIS,
+            ViscosityModel::StressTensor => visc::STRESS,
+            _ => visc::NONE,
+        };
+        if fused {
+            // σ/ρ² from the pressure and the τ of the last evaluation (zero without the
+            // stress tensor), before the pass that reads it.
+            scheme::update_stress(&self.fluid, &mut self.sigma);
+            if s.lagged_stress && WALL == wall::ADAMI {
+                self.tau_used.clone_from(&self.fluid.tau);
+            }
+        }
+        let (f, vol, sg, b, m) = (
             &mut self.fluid,
             &self.volume,
+            &self.sigma,
             &self.boundary,
             &mut self.masks,
         );
-        let kgc = !f.grad_corr.is_empty();
-        self.masks_valid = with_flag!(kgc, KGC, {
-            match (strain, xsph) {
-                (true, true) => {
-                    scheme::rate_pass::<K, true, true, KGC, WALL>(k, s, nb, f, vol, b, m)
-                }
-                (true, false) => {
-                    scheme::rate_pass::<K, true, false, KGC, WALL>(k, s, nb, f, vol, b, m)
-                }
-                (false, true) => {
-                    scheme::rate_pass::<K, false, true, KGC, WALL>(k, s, nb, f, vol, b, m)
-                }
-                (false, false) => {
-                    scheme::rate_pass::<K, false, false, KGC, WALL>(k, s, nb, f, vol, b, m)
-                }
-            }
-        });
-        scheme::update_stress(&self.fluid, &mut self.sigma);
+        // The rate pass for `$strain` and `$forces`, with the XSPH and kernel-gradient
+        // correction flags made constants: only the combinations that can occur.
+        macro_rules! rate_pass {
+            ($strain:literal, $forces:expr) => {
+                with_flag!(xsph, XSPH, {
+                    with_flag!(kgc, KGC, {
+                        scheme::rate_pass::<K, $strain, XSPH, KGC, WALL, { $forces }>(
+                            k, s, nb, f, vol, sg, b, m,
+                        )
+                    })
+                })
+            };
+        }
+        let masks_valid = match (strain, fused, visc_form) {
+            (true, false, _) => rate_pass!(true, visc::APART),
+            (true, true, _) => rate_pass!(true, visc::STRESS),
+            (false, _, visc::MORRIS) => rate_pass!(false, visc::MORRIS),
+            (false, _, visc::STRESS) => rate_pass!(false, visc::STRESS),
+            (false, _, _) => rate_pass!(false, visc::NONE),
+        };
+        self.masks_valid = !fused && masks_valid;
+        if !fused {
+            scheme::update_stress(&self.fluid, &mut self.sigma);
+        }
         lap(&mut t, &mut self.phases.density_strain);
-        match s.viscosity {
-            ViscosityModel::Morris if s.mu > 0.0 => self.forces::<K, { visc::MORRIS }, WALL>(k),
-            ViscosityModel::StressTensor => self.forces::<K, { visc::STRESS }, WALL>(k),
-            _ => self.forces::<K, { visc::NONE }, WALL>(k),
+        match visc_form {
+            visc::MORRIS => self.forces::<K, { visc::MORRIS }, WALL>(k, fused),
+            visc::STRESS => self.forces::<K, { visc::STRESS }, WALL>(k, fused),
+            _ => self.forces::<K, { visc::NONE }, WALL>(k, fused),
         }
     }
 
-    /// The force pass, the energy pass and the reactions on the boundary particles, for
-    /// viscosity form `VISC` (the reactions use the very pair terms of the force pass).
-    fn forces<K: Kernel, const VISC: u8, const WALL: u8>(&mut self, k: K) {
+    /// The force pass (unless `fused` into the rate pass), the energy pass and the
+    /// reactions on the boundary particles, for viscosity form `VISC` (the reactions use
+    /// the very pair terms of the force pass).
+    fn forces<K: Kernel, const VISC: u8, const WALL: u8>(&mut self, k: K, fused: bool) {
         let nb = Neighbours {
             grid: &self.grid,
             fluid: &self.fluid_index,
@@ -325,12 +356,16 @@ impl Simulation {
         // The rate pass's hits, when they all fitted their masks.
         let masks = self.masks_valid.then_some(&self.masks[..]);
         let mut t = Instant::now();
-        with_flag!(!f.grad_corr.is_empty(), KGC, {
-            scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b, masks)
-        });
-        lap(&mut t, &mut self.phases.forces);
+        if !fused {
+            with_flag!(!f.grad_corr.is_empty(), KGC, {
+                scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b, masks)
+            });
+            lap(&mut t, &mut self.phases.forces);
+        }
+        // The viscous stress the forces used, when it is not the fluid's own.
+        let lagged_tau = (!self.tau_used.is_empty()).then_some(&self.tau_used[..]);
         if let Some(e) = &s.energy {
-            scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, b);
+            scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, lagged_tau, b);
             lap(&mut t, &mut self.phases.energy);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
@@ -340,6 +375,7 @@ impl Simulation {
                 nb,
                 &self.fluid,
                 &self.sigma,
+                lagged_tau.unwrap_or(&self.fluid.tau),
                 &self.boundary,
                 &mut self.reactions,
             );

@@ -406,6 +406,12 @@ pub struct SchemeSpec {
     /// distribution.
     #[serde(default)]
     pub shifting: Option<ShiftingSpec>,
+    /// `true`: the viscous stress of the momentum equation is always the one of the same
+    /// evaluation (two neighbour passes). By default (`false`) it is lagged by one step
+    /// where that is safe (repulsive walls, a time step ten times below the viscous
+    /// limit), which lets one pass compute the rates and the forces.
+    #[serde(default)]
+    pub exact_viscous_stress: bool,
 }
 
 /// Particle shifting.
