@@ -202,9 +202,7 @@ impl Scheme {
     /// [`LAG_SAFE_RATIO`] times below the viscous one.
     fn stress_lag_is_safe(&self) -> bool {
         let acoustic = self.cfl * self.h / self.c0;
-        self.strain()
-            && !self.exact_stress
-            && acoustic * LAG_SAFE_RATIO <= self.viscous_step()
+        self.strain() && !self.exact_stress && acoustic * LAG_SAFE_RATIO <= self.viscous_step()
     }
 
     /// The velocity gradient and `τ` are computed: the stress tensor with a viscosity.
@@ -618,7 +616,12 @@ pub fn rate_pass<
         acc,
         ..
     } = fluid;
-    let (pos, vel, rho, mass, grad_corr) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr);
+    // Every per-particle slice of the pair loop has the length of `pos`: the bounds check
+    // of `pos[j]` then covers the others (the compiler drops theirs).
+    let n = pos.len();
+    let (pos, vel, rho, mass) = (&pos[..], &vel[..n], &rho[..n], &mass[..n]);
+    let (volume, grad_corr) = (&volume[..n], &*grad_corr);
+    let sigma = if fused { &sigma[..n] } else { &[] };
     // The rates of particle i: dρ/dt, the XSPH correction, τ and (fused) the acceleration.
     // `tau_i` is its τ from the last evaluation, read before it is overwritten.
     let rates = |i: usize, tau_i: [f64; 3], mask: &mut RowMasks| {
@@ -696,7 +699,7 @@ pub fn rate_pass<
                 sigma: si,
                 tau: tau_i,
             };
-            a = add_wall_acceleration::<K, FORCES, WALL>(k, s, nb, boundary, &fi, a);
+            a = add_wall_acceleration::<K, FORCES, WALL, KGC>(k, s, nb, boundary, &fi, a);
         }
         let drho_i = if continuity { rhoi * div + diff } else { 0.0 };
         let tau_new = if STRAIN {
@@ -770,7 +773,7 @@ fn pair_acceleration<const VISC: u8>(
 /// it: dummy particles (`WALL == ADAMI`) or repulsive ones (added to `a` one by one, so the
 /// sum is the same wherever it is called from).
 #[inline(always)]
-fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8>(
+fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -785,7 +788,7 @@ fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8>(
         };
         for kb in range {
             if WALL == wall::ADAMI {
-                a += dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi);
+                a += dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi);
             } else {
                 a += s
                     .wall
@@ -871,7 +874,7 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
                 sigma: si,
                 tau: tau[i],
             };
-            *acc_i = add_wall_acceleration::<K, VISC, WALL>(k, s, nb, boundary, &fi, a);
+            *acc_i = add_wall_acceleration::<K, VISC, WALL, KGC>(k, s, nb, boundary, &fi, a);
         });
 }
 
@@ -882,7 +885,7 @@ pub fn force_pass<K: Kernel, const VISC: u8, const KGC: bool, const WALL: u8>(
 /// and `lagged_tau` the viscous stress of the dummy walls' no-slip shear when the forces
 /// did not use the fluid's own `tau` (the last evaluation's, when it is lagged).
 #[allow(clippy::too_many_arguments)]
-pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
+pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
     e: &EnergyParams,
     nb: Neighbours<'_>,
@@ -903,15 +906,15 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
         tau,
         ..
     } = fluid;
-    let (pos, vel, rho, mass, grad_corr, temp) =
-        (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp);
+    let (pos, vel, rho, mass, grad_corr, temp) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*temp);
     let tau = lagged_tau.unwrap_or(tau);
     dtemp.par_iter_mut().enumerate().for_each(|(i, dt_i)| {
         let (vi, rhoi, li, si, ti) = (vel[i], rho[i], correction(grad_corr, i), sigma[i], temp[i]);
+        let corrected = |g: Vec2| if KGC { li * g } else { g };
         let (mut work, mut q) = (0.0, 0.0);
         for_each_fluid_neighbour(nb, pos, i, s2, |j, x_ij, r2, r, inv_r| {
             let grad0 = x_ij * k.grad_factor(r, inv_r);
-            work += work_term(mass[j], si, sigma[j], vel[j] - vi, li * grad0);
+            work += work_term(mass[j], si, sigma[j], vel[j] - vi, corrected(grad0));
             q += conduction_term(
                 mass[j], rhoi, rho[j], e.k_pair, ti, temp[j], x_ij, r2, grad0, e.eta2,
             );
@@ -921,7 +924,7 @@ pub fn energy_pass<K: Kernel, const VISC: u8, const WALL: u8>(
                 let grad0 = x_iw * k.grad_factor(r, inv_r);
                 let (m_w, rho_w) = (boundary.mass[w], boundary.rho[w]);
                 let s_w = dummy_stress::<VISC>(boundary, w, tau[i]);
-                work += work_term(m_w, si, s_w, boundary.vel[w] - vi, li * grad0);
+                work += work_term(m_w, si, s_w, boundary.vel[w] - vi, corrected(grad0));
                 let m_t = m_w * boundary.thermal[w];
                 let t_w = boundary.temp_ghost[w];
                 q += conduction_term(m_t, rhoi, rho_w, e.k_pair, ti, t_w, x_iw, r2, grad0, e.eta2);
@@ -1015,7 +1018,7 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
 /// reaction is exact whichever wall model is chosen. `sigma` and `tau` are the stress the
 /// forces used (see [`energy_pass`]).
 #[allow(clippy::too_many_arguments)]
-pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
+pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -1045,7 +1048,7 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8>(
                         sigma: sigma[i],
                         tau: tau[i],
                     };
-                    dummy_pair_acceleration::<K, VISC>(k, s, boundary, kb, &fi)
+                    dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi)
                 } else {
                     s.wall.acceleration(x_ik, nk)
                 };
@@ -1092,7 +1095,7 @@ struct FluidPoint {
 /// (`VISC == STRESS`) or the Morris term with the wall's no-slip velocity
 /// (`VISC == MORRIS`)), artificial viscosity and the backstop.
 #[inline(always)]
-fn dummy_pair_acceleration<K: Kernel, const VISC: u8>(
+fn dummy_pair_acceleration<K: Kernel, const VISC: u8, const KGC: bool>(
     k: K,
     s: &Scheme,
     b: &Boundary,
@@ -1108,7 +1111,8 @@ fn dummy_pair_acceleration<K: Kernel, const VISC: u8>(
     }
     let r = r2.sqrt();
     let inv_r = 1.0 / r;
-    let grad = li * (x_iw * k.grad_factor(r, inv_r));
+    let grad0 = x_iw * k.grad_factor(r, inv_r);
+    let grad = if KGC { li * grad0 } else { grad0 };
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);

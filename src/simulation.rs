@@ -355,9 +355,10 @@ impl Simulation {
         let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
         // The rate pass's hits, when they all fitted their masks.
         let masks = self.masks_valid.then_some(&self.masks[..]);
+        let kgc = !f.grad_corr.is_empty();
         let mut t = Instant::now();
         if !fused {
-            with_flag!(!f.grad_corr.is_empty(), KGC, {
+            with_flag!(kgc, KGC, {
                 scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b, masks)
             });
             lap(&mut t, &mut self.phases.forces);
@@ -365,20 +366,17 @@ impl Simulation {
         // The viscous stress the forces used, when it is not the fluid's own.
         let lagged_tau = (!self.tau_used.is_empty()).then_some(&self.tau_used[..]);
         if let Some(e) = &s.energy {
-            scheme::energy_pass::<K, VISC, WALL>(k, e, nb, f, sg, lagged_tau, b);
+            with_flag!(kgc, KGC, {
+                scheme::energy_pass::<K, VISC, WALL, KGC>(k, e, nb, f, sg, lagged_tau, b)
+            });
             lap(&mut t, &mut self.phases.energy);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
-            scheme::boundary_reactions::<K, VISC, WALL>(
-                k,
-                s,
-                nb,
-                &self.fluid,
-                &self.sigma,
-                lagged_tau.unwrap_or(&self.fluid.tau),
-                &self.boundary,
-                &mut self.reactions,
-            );
+            let (f, tau) = (&self.fluid, lagged_tau.unwrap_or(&self.fluid.tau));
+            let out = &mut self.reactions;
+            with_flag!(kgc, KGC, {
+                scheme::boundary_reactions::<K, VISC, WALL, KGC>(k, s, nb, f, sg, tau, b, out)
+            });
             lap(&mut t, &mut self.phases.boundaries);
             self.coupling
                 .transmit_forces(&self.reactions, &self.boundary);
