@@ -9,8 +9,10 @@
 //!
 //! The scheme is time-reversible and symplectic for position-dependent forces (the pressure
 //! and wall forces, which set the stability limit); the velocity-dependent viscous terms use
-//! the predicted velocity, which keeps second order. See [`crate::scheme::Scheme::time_step`]
-//! for the step limits.
+//! the predicted velocity, which keeps second order, except a lagged viscous stress
+//! ([`crate::scheme::Scheme::lagged_stress`]: the last evaluation's, first order in `dt` on
+//! a term the step resolves 10 to 10⁶ times over). See
+//! [`crate::scheme::Scheme::time_step`] for the step limits.
 
 use crate::math::Vec2;
 use crate::particles::Fluid;

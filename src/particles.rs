@@ -76,7 +76,8 @@ impl Fluid {
 
     /// Reorders the fields so that new index `k` holds old particle `perm[k]`: the state
     /// always, the rates of the last evaluation (acceleration, density and temperature
-    /// rates, XSPH correction, viscous stress, pressure) only with [`Rates::Reorder`].
+    /// rates, XSPH correction, viscous stress, pressure) only with [`Rates::Reorder`] (the
+    /// viscous stress also with [`Rates::StaleButStress`]).
     /// `scratch` is reused between calls so no step allocates; `lent` are scratch buffers
     /// of other types that their owners do not need meanwhile (36 bytes a particle not
     /// held twice).
@@ -139,8 +140,10 @@ impl Fluid {
     /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
     pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
         // Fields, stress and volume buffers, the cell and permutation indices, the reorder's
-        // own vector scratch (u32s, scalars and tensors are lent), the neighbour masks.
-        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 16 + 12;
+        // own vector scratch (u32s, scalars and tensors are lent), and at most one of the
+        // neighbour masks (12 B, two-pass schemes) and the lagged stress kept for dummy
+        // walls (24 B).
+        let always = (4 + 4 * 16 + 6 * 8 + 24) + (24 + 8) + (4 + 4) + 16 + 24;
         always
             + usize::from(energy) * 24
             + usize::from(gradient_correction) * 64

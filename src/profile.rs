@@ -11,9 +11,11 @@ pub struct PhaseTimes {
     /// Sorting fluid and boundary particles by cell (the neighbour search).
     pub neighbour_search: f64,
     /// Summation density, EOS pressure, rate pass (continuity, velocity gradient, XSPH),
-    /// stress.
+    /// stress; and the forces when the rate pass computes them too (a fused scheme, see
+    /// `Scheme::fused`: the default one).
     pub density_strain: f64,
-    /// Force pass (momentum, viscosity, wall forces).
+    /// Force pass (momentum, viscosity, wall forces), when it is a pass of its own (two-pass
+    /// schemes: an exact viscous stress tensor).
     pub forces: f64,
     /// Energy pass (work and conduction).
     pub energy: f64,

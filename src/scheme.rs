@@ -4,8 +4,9 @@
 //! Every pass is a gather: particle `i` reads its neighbours and writes only its own
 //! entries, so each is a plain rayon `par_iter` with no locks and a result independent of
 //! the thread count. The pair loops are generic over the kernel and over the few options
-//! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`, `KGC`, `WALL`), so each combination is
-//! compiled once and no option is tested per pair.
+//! that change what a pair computes (`STRAIN`, `XSPH`, `VISC`, `KGC`, `WALL`, and `FORCES`:
+//! whether the rate pass computes the forces too), so each combination is compiled once
+//! and no option is tested per pair.
 
 use crate::boundary::{Adami2012Sums, BoundaryModel, MonaghanKos1999};
 use crate::case::{Case, DensityForm, ViscosityModel};
@@ -51,6 +52,10 @@ pub mod visc {
 /// (the stable step of a once-delayed explicit diffusion is about half the undelayed one,
 /// so this also keeps it far from that bound).
 pub const LAG_SAFE_RATIO: f64 = 10.0;
+
+/// The default `time.viscous_factor` (the case file's), the one [`LAG_SAFE_RATIO`] is
+/// measured against.
+const DEFAULT_VISCOUS_FACTOR: f64 = 0.125;
 
 /// The scheme of a case, with every option resolved.
 #[derive(Debug, Clone)]
@@ -103,9 +108,11 @@ pub struct Scheme {
     /// previous evaluation, so that one neighbour pass computes the rates and the forces
     /// (as DualSPHysics does with its SPS stress). Chosen once, by [`Scheme::from_case`]:
     /// on where the time step is at least [`LAG_SAFE_RATIO`] times below the viscous limit
-    /// (the dam break: 5 × 10⁵ times), so the lag is an error of order `dt ν/h²` on the
-    /// viscous force; otherwise (or with `scheme.exact_viscous_stress`) two passes, exact.
-    /// Dummy walls' no-slip shear uses the same lagged `τ_i`.
+    /// (the dam break at 20 k particles: 5 × 10⁵ times; at the paper's 1682, 1.4 × 10⁶),
+    /// so the lag is an error of order `dt ν/h²` on the viscous force; otherwise (or with
+    /// `scheme.exact_viscous_stress`) two passes, exact. Either wall model: dummy walls'
+    /// no-slip shear uses the same lagged `τ_i`. The lagged term is first order in `dt`
+    /// (the rest of the scheme second).
     pub lagged_stress: bool,
     /// The case asks for the exact (never lagged) viscous stress.
     pub exact_stress: bool,
@@ -202,7 +209,11 @@ impl Scheme {
     /// [`LAG_SAFE_RATIO`] times below the viscous one.
     fn stress_lag_is_safe(&self) -> bool {
         let acoustic = self.cfl * self.h / self.c0;
-        self.strain() && !self.exact_stress && acoustic * LAG_SAFE_RATIO <= self.viscous_step()
+        // Against the default viscous constant at most: a case that raises
+        // `time.viscous_factor` towards the explicit bound does not move the lag with it.
+        let viscous =
+            self.viscous_factor.min(DEFAULT_VISCOUS_FACTOR) * self.h * self.h * self.rho0 / self.mu;
+        self.strain() && !self.exact_stress && acoustic * LAG_SAFE_RATIO <= viscous
     }
 
     /// The velocity gradient and `τ` are computed: the stress tensor with a viscosity.
@@ -302,7 +313,7 @@ fn for_each_within(
 /// candidate `range.start + q` is within the support), recorded by the rate pass and
 /// replayed by the force pass of the same evaluation, which then does not screen the
 /// candidates again (the screening was a fifth of the step, measured with perf). 12 bytes a
-/// particle.
+/// particle; only when the force pass is a pass of its own (see [`Scheme::fused`]).
 pub type RowMasks = [u32; 3];
 
 /// [`for_each_within`], recording the hits in `masks` when `record` (a constant where it
@@ -697,7 +708,8 @@ pub fn rate_pass<
                 rho: rhoi,
                 l: li,
                 sigma: si,
-                tau: tau_i,
+                // Without the stress tensor τ is zero (and not reordered).
+                tau: if STRAIN { tau_i } else { [0.0; 3] },
             };
             a = add_wall_acceleration::<K, FORCES, WALL, KGC>(k, s, nb, boundary, &fi, a);
         }

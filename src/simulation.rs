@@ -75,7 +75,8 @@ pub struct Simulation {
     sigma: Vec<[f64; 3]>,
     volume: Vec<f64>,
     /// The rate pass's neighbours as bit masks, replayed by the force pass (see
-    /// [`scheme::RowMasks`]), and whether every particle's fitted.
+    /// [`scheme::RowMasks`]), and whether every particle's fitted; recorded only when the
+    /// force pass is a pass of its own (not [`Scheme::fused`]), else empty.
     masks: Vec<scheme::RowMasks>,
     masks_valid: bool,
     /// With a lagged stress and dummy walls, the `τ` the forces of an evaluation used
@@ -219,6 +220,11 @@ impl Simulation {
         };
         sim.sort_boundary();
         sim.evaluate();
+        if sim.scheme.lagged_stress {
+            // The first step's forces then see the viscous stress of the initial velocity
+            // field (Taylor–Green's), not zero.
+            sim.evaluate();
+        }
         sim.dt = sim.next_dt();
         Ok(sim)
     }
@@ -566,6 +572,9 @@ impl Simulation {
         for v in &mut self.fluid.vel {
             *v = Vec2::zeros();
         }
+        // A lagged viscous stress belongs to the damped settling flow, not to the fluid at
+        // rest that starts the run.
+        self.fluid.tau.iter_mut().for_each(|t| *t = [0.0; 3]);
         self.time = 0.0;
         self.step = 0;
         self.bodies_frozen = false;

@@ -43,6 +43,8 @@ fn the_lagged_viscous_stress_decays_the_vortex_as_the_exact_scheme_and_solution_
     let (t, nu) = (0.5, 0.01);
     let (lagged, dt) = decay(false, t);
     let (exact, _) = decay(true, t);
+    // Not the same path twice: the lag does change the result, if little.
+    assert_ne!(lagged, exact, "the lagged and the exact runs differ");
     let analytic = taylor_green_energy_ratio(t, 1.0, nu);
     let lost = 1.0 - exact;
     println!(

@@ -11,16 +11,16 @@ mod common;
 
 use sphfsi::math::Vec2;
 
-fn check(model: &str) {
-    let mut sim = common::settled(
-        "floating_box_still_water",
-        &[
-            &format!("boundary.model={model}"),
-            "discretization.dx=0.04",
-            // Packing needs dummy particles; the balance does not depend on it.
-            &format!("settling.packing={}", model == "adami"),
-        ],
-    );
+fn check(model: &str, extra: &[&str]) -> sphfsi::Simulation {
+    let mut overrides = vec![
+        format!("boundary.model={model}"),
+        "discretization.dx=0.04".to_string(),
+        // Packing needs dummy particles; the balance does not depend on it.
+        format!("settling.packing={}", model == "adami"),
+    ];
+    overrides.extend(extra.iter().map(|s| s.to_string()));
+    let o: Vec<&str> = overrides.iter().map(|s| s.as_str()).collect();
+    let mut sim = common::settled("floating_box_still_water", &o);
     sim.compute_reactions = true;
     let gravity = sim.scheme.gravity;
     let total = |s: &sphfsi::Simulation| {
@@ -63,14 +63,34 @@ fn check(model: &str) {
         worst_momentum < 1e-9,
         "{model}: momentum imbalance {worst_momentum:e} M g dt"
     );
+    sim
 }
 
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_adami() {
-    check("adami");
+    check("adami", &[]);
+}
+
+/// The same with a viscous stress that matters, lagged by one step: the tank's no-slip
+/// walls slide along themselves at 0.5 m/s through an oil-like fluid (ν = 1e-3 m²/s) and
+/// shear it, so the dummy walls' share of the viscous stress (`τ_i` of the fluid) is in the
+/// forces and the reactions, which must both use the lagged `τ` the forces used.
+#[test]
+fn fluid_momentum_balances_wall_and_body_reactions_with_the_lagged_viscous_stress() {
+    let sim = check(
+        "adami",
+        &[
+            "fluid.viscosity=1.0",
+            "walls.tank.conditions={no_slip=true, tangential_speed=0.5}",
+        ],
+    );
+    assert!(sim.scheme.lagged_stress, "the stress is lagged here");
+    let tau_max = sim.fluid.tau.iter().map(|t| t[2].abs()).fold(0.0, f64::max);
+    println!("largest shear stress {tau_max:.3e} Pa");
+    assert!(tau_max > 1.0, "the walls shear the fluid: {tau_max} Pa");
 }
 
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
-    check("monaghan_kos");
+    check("monaghan_kos", &[]);
 }

@@ -408,7 +408,7 @@ pub struct SchemeSpec {
     pub shifting: Option<ShiftingSpec>,
     /// `true`: the viscous stress of the momentum equation is always the one of the same
     /// evaluation (two neighbour passes). By default (`false`) it is lagged by one step
-    /// where that is safe (repulsive walls, a time step ten times below the viscous
+    /// where that is safe (an acoustic time step at least ten times below the viscous
     /// limit), which lets one pass compute the rates and the forces.
     #[serde(default)]
     pub exact_viscous_stress: bool,
