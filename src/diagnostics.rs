@@ -117,6 +117,7 @@ impl StepScan {
     pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
         (0..fluid.len())
             .into_par_iter()
+            .with_min_len(crate::particles::CHEAP_MIN_LEN)
             .map(|i| StepScan {
                 max_speed2: fluid.vel[i].norm_squared(),
                 max_acc2: fluid.acc[i].norm_squared(),

@@ -15,7 +15,7 @@
 //! [`crate::scheme::Scheme::time_step`] for the step limits.
 
 use crate::math::Vec2;
-use crate::particles::Fluid;
+use crate::particles::{CHEAP_MIN_LEN, Fluid};
 use rayon::prelude::*;
 
 /// Steps 1–3: first kick, drift, prediction. `kick_density` is false for summation density.
@@ -37,7 +37,8 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         .par_iter_mut()
         .zip(vel.par_iter_mut().zip(vel_half.par_iter_mut()))
         .zip(rho.par_iter_mut().zip(rho_half.par_iter_mut()))
-        .zip(acc.par_iter().zip(drho.par_iter()));
+        .zip(acc.par_iter().zip(drho.par_iter()))
+        .with_min_len(CHEAP_MIN_LEN);
     let step = |x: &mut Vec2,
                 (v, vh): (&mut Vec2, &mut Vec2),
                 (r, rh): (&mut f64, &mut f64),
@@ -57,6 +58,7 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
     } else {
         states
             .zip(xsph.par_iter())
+            .with_min_len(CHEAP_MIN_LEN)
             .for_each(|((((x, v), r), a), xs)| step(x, v, r, a, *xs));
     }
     // Temperature (empty without the energy equation) is kicked like density.
@@ -68,6 +70,7 @@ fn first_kick_scalar(q: &mut [f64], q_half: &mut [f64], dq: &[f64], half: f64) {
     q.par_iter_mut()
         .zip(q_half.par_iter_mut())
         .zip(dq.par_iter())
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|((r, rh), d)| {
             *rh = *r + half * d;
             *r = *rh + half * d;
@@ -79,6 +82,7 @@ fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
     q.par_iter_mut()
         .zip(q_half.par_iter())
         .zip(dq.par_iter())
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|((r, rh), d)| *r = *rh + half * d);
 }
 
@@ -98,6 +102,7 @@ pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         .zip(rho.par_iter_mut())
         .zip(vel_half.par_iter().zip(rho_half.par_iter()))
         .zip(acc.par_iter().zip(drho.par_iter()))
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|(((v, r), (vh, rh)), (a, d))| {
             *v = *vh + half * a;
             if kick_density {

@@ -223,8 +223,11 @@ impl CellIndex {
         self.starts.clear();
         self.starts.resize(ncell + 2, 0);
         self.cells.clear();
-        self.cells
-            .par_extend(pos.par_iter().map(|&p| grid.cell(p) as u32));
+        self.cells.par_extend(
+            pos.par_iter()
+                .with_min_len(crate::particles::CHEAP_MIN_LEN)
+                .map(|&p| grid.cell(p) as u32),
+        );
         for &c in &self.cells {
             self.starts[c as usize + 1] += 1;
         }

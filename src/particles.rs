@@ -151,6 +151,14 @@ impl Fluid {
     }
 }
 
+/// The fewest particles one rayon job of a cheap element-wise loop gets (a kick, a
+/// reorder, the pressures, the step's scan: a few ns a particle). Waking the second worker
+/// and joining it costs ~10 µs, more than such a loop over a small fluid: with 1682
+/// particles on two threads, the reorder's dozen loops took 16 % of the step against 5 %
+/// on one. Larger loops split as before. The pair passes (~0.5 µs a particle) need no such
+/// limit. The result of an element-wise loop does not depend on how it is split.
+pub const CHEAP_MIN_LEN: usize = 4096;
+
 /// `L_i` of particle `i`: the identity when the kernel-gradient correction is off.
 #[inline(always)]
 pub fn correction(grad_corr: &[Mat2], i: usize) -> Mat2 {
@@ -201,7 +209,11 @@ fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratc
     }
     scratch.clear();
     let old = &*field;
-    scratch.par_extend(perm.par_iter().map(|&p| old[p as usize]));
+    scratch.par_extend(
+        perm.par_iter()
+            .with_min_len(CHEAP_MIN_LEN)
+            .map(|&p| old[p as usize]),
+    );
     std::mem::swap(field, scratch);
 }
 

@@ -29,7 +29,7 @@ use crate::equations::summation::summation_term;
 use crate::kernel::{Kernel, KernelKind};
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, Fluid, correction};
+use crate::particles::{Boundary, CHEAP_MIN_LEN, Fluid, correction};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -995,6 +995,7 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
         .pressure
         .par_iter_mut()
         .zip(rho.par_iter())
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|(p, &r)| *p = eos.pressure(r));
 }
 
@@ -1008,6 +1009,7 @@ pub fn update_pressure_and_volume(eos: &Eos, fluid: &mut Fluid, volume: &mut Vec
         .par_iter_mut()
         .zip(volume.par_iter_mut())
         .enumerate()
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|(i, (p, v))| {
             *p = eos.pressure(rho[i]);
             *v = m[i] / rho[i];
@@ -1021,6 +1023,7 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
     sigma
         .par_iter_mut()
         .enumerate()
+        .with_min_len(CHEAP_MIN_LEN)
         .for_each(|(i, sg)| *sg = stress_over_rho2(p[i], tau[i], rho[i]));
 }
 
