@@ -114,8 +114,6 @@ pub struct Scheme {
     /// no-slip shear uses the same lagged `τ_i`. The lagged term is first order in `dt`
     /// (the rest of the scheme second).
     pub lagged_stress: bool,
-    /// The case asks for the exact (never lagged) viscous stress.
-    pub exact_stress: bool,
 }
 
 /// The energy equation's constants (Eqs. 31–33).
@@ -187,7 +185,6 @@ impl Scheme {
                 spacing: 0.5 * case.discretization.dx,
             },
             lagged_stress: false,
-            exact_stress: s.exact_viscous_stress,
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
@@ -200,7 +197,7 @@ impl Scheme {
                 diffusivity: e.conductivity / (rho0 * e.heat_capacity),
             }),
         };
-        scheme.lagged_stress = scheme.stress_lag_is_safe();
+        scheme.lagged_stress = !s.exact_viscous_stress && scheme.stress_lag_is_safe();
         scheme
     }
 
@@ -211,14 +208,23 @@ impl Scheme {
         let acoustic = self.cfl * self.h / self.c0;
         // Against the default viscous constant at most: a case that raises
         // `time.viscous_factor` towards the explicit bound does not move the lag with it.
-        let viscous =
-            self.viscous_factor.min(DEFAULT_VISCOUS_FACTOR) * self.h * self.h * self.rho0 / self.mu;
-        self.strain() && !self.exact_stress && acoustic * LAG_SAFE_RATIO <= viscous
+        let viscous = self.viscous_limit(self.viscous_factor.min(DEFAULT_VISCOUS_FACTOR));
+        self.strain() && acoustic * LAG_SAFE_RATIO <= viscous
     }
 
     /// The velocity gradient and `τ` are computed: the stress tensor with a viscosity.
     pub fn strain(&self) -> bool {
         self.viscosity == ViscosityModel::StressTensor && self.mu > 0.0
+    }
+
+    /// The viscous form of the momentum equation, a [`visc`] constant: Morris with a
+    /// viscosity, the stress tensor (τ is zero without a viscosity), or none.
+    pub fn visc_form(&self) -> u8 {
+        match self.viscosity {
+            ViscosityModel::Morris if self.mu > 0.0 => visc::MORRIS,
+            ViscosityModel::StressTensor => visc::STRESS,
+            _ => visc::NONE,
+        }
     }
 
     /// One pass computes the rates and the forces: nothing of the forces waits for a rate
@@ -227,10 +233,11 @@ impl Scheme {
         !self.strain() || self.lagged_stress
     }
 
-    /// The viscous limit of the time step (∞ without viscosity).
-    fn viscous_step(&self) -> f64 {
+    /// The viscous limit of the time step with the constant `factor`, `factor · h² ρ0/μ`
+    /// (∞ without viscosity).
+    fn viscous_limit(&self, factor: f64) -> f64 {
         if self.mu > 0.0 {
-            self.viscous_factor * self.h * self.h * self.rho0 / self.mu
+            factor * self.h * self.h * self.rho0 / self.mu
         } else {
             f64::INFINITY
         }
@@ -245,7 +252,7 @@ impl Scheme {
         } else {
             f64::INFINITY
         };
-        let viscous = self.viscous_step();
+        let viscous = self.viscous_limit(self.viscous_factor);
         // Conduction is a diffusion like viscosity: the same constant on the diffusivity.
         let thermal = match self.energy {
             Some(e) if e.diffusivity > 0.0 => self.viscous_factor * self.h * self.h / e.diffusivity,
@@ -1030,8 +1037,8 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
 /// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
-/// reaction is exact whichever wall model is chosen. `sigma` and `tau` are the stress the
-/// forces used (see [`energy_pass`]).
+/// reaction is exact whichever wall model is chosen. `sigma` and `lagged_tau` as in
+/// [`energy_pass`].
 #[allow(clippy::too_many_arguments)]
 pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
@@ -1039,10 +1046,11 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
     nb: Neighbours<'_>,
     fluid: &Fluid,
     sigma: &[[f64; 3]],
-    tau: &[[f64; 3]],
+    lagged_tau: Option<&[[f64; 3]]>,
     boundary: &Boundary,
     out: &mut Vec<Vec2>,
 ) {
+    let tau = lagged_tau.unwrap_or(&fluid.tau);
     out.resize(boundary.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(kb, r)| {
         let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);

@@ -3,7 +3,7 @@
 use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, Field, LoadedCase, ViscosityModel};
+use crate::case::{Case, DensityForm, Field, LoadedCase};
 use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
@@ -296,18 +296,19 @@ impl Simulation {
         }
         let (strain, fused) = (s.strain(), s.fused());
         let (xsph, kgc) = (s.xsph_epsilon > 0.0, !self.fluid.grad_corr.is_empty());
-        let visc_form = match s.viscosity {
-            ViscosityModel::Morris if s.mu > 0.0 => visc::MORRIS,
-            ViscosityModel::StressTensor => visc::STRESS,
-            _ => visc::NONE,
-        };
+        let visc_form = s.visc_form();
         if fused {
             // σ/ρ² from the pressure and the τ of the last evaluation (zero without the
             // stress tensor), before the pass that reads it.
             scheme::update_stress(&self.fluid, &mut self.sigma);
-            if s.lagged_stress && WALL == wall::ADAMI {
-                self.tau_used.clone_from(&self.fluid.tau);
-            }
+        }
+        // The τ the forces use, for the passes after them that read it (the energy pass and
+        // the reactions, on dummy walls), when the fused pass is about to overwrite it.
+        let reactions = self.compute_reactions || self.coupling.needs_reactions();
+        if s.lagged_stress && WALL == wall::ADAMI && (reactions || s.energy.is_some()) {
+            self.tau_used.clone_from(&self.fluid.tau);
+        } else {
+            self.tau_used.clear();
         }
         let (f, vol, sg, b, m) = (
             &mut self.fluid,
@@ -378,10 +379,11 @@ impl Simulation {
             lap(&mut t, &mut self.phases.energy);
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
-            let (f, tau) = (&self.fluid, lagged_tau.unwrap_or(&self.fluid.tau));
-            let out = &mut self.reactions;
+            let (f, out) = (&self.fluid, &mut self.reactions);
             with_flag!(kgc, KGC, {
-                scheme::boundary_reactions::<K, VISC, WALL, KGC>(k, s, nb, f, sg, tau, b, out)
+                scheme::boundary_reactions::<K, VISC, WALL, KGC>(
+                    k, s, nb, f, sg, lagged_tau, b, out,
+                )
             });
             lap(&mut t, &mut self.phases.boundaries);
             self.coupling
