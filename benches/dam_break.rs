@@ -12,7 +12,7 @@
 //!
 //! `BENCH_SIZES=0,1` picks sizes by index, `BENCH_THREADS=2` the thread counts and
 //! `BENCH_STEPS=n` overrides the step count and `BENCH_OUTPUT_EVERY=n` the output interval
-//! (0: no output), for profiling.
+//! (0: no output), for profiling; `BENCH_SET="key=value;..."` adds case overrides.
 
 use sphfsi::output::vtk::PvdSeries;
 use sphfsi::output::writer::FrameWriter;
@@ -61,7 +61,16 @@ fn child(size: usize) {
     let steps = env_or("BENCH_STEPS", steps);
     let output_every = env_or("BENCH_OUTPUT_EVERY", OUTPUT_EVERY);
     let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/dam_break.toml");
-    let loaded = Case::load(&case, &[format!("discretization.dx={dx}")]).expect("case loads");
+    let mut sets = vec![format!("discretization.dx={dx}")];
+    // `BENCH_SET="key=value;key=value"`: more overrides, e.g. scheme.precision="mixed".
+    if let Ok(more) = std::env::var("BENCH_SET") {
+        sets.extend(
+            more.split(';')
+                .filter(|s| !s.is_empty())
+                .map(str::to_string),
+        );
+    }
+    let loaded = Case::load(&case, &sets).expect("case loads");
     let mut sim = Simulation::new(&loaded).expect("case builds");
     let out = std::env::temp_dir().join(format!("sphfsi-bench-{}", std::process::id()));
     std::fs::create_dir_all(out.join("fluid")).expect("bench output folder");

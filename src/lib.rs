@@ -16,6 +16,7 @@ pub mod equations;
 pub mod error;
 pub mod integrator;
 pub mod kernel;
+pub mod lanes;
 pub mod math;
 pub mod neighbors;
 pub mod output;

@@ -1,7 +1,7 @@
 //! The `sphfsi` command line: run, check and list cases.
 
 use clap::{Parser, Subcommand};
-use sphfsi::case::Case;
+use sphfsi::case::{Case, Precision};
 use sphfsi::run::{Error, RunOptions, run};
 use sphfsi::{CaseError, RunError, Simulation};
 use std::path::{Path, PathBuf};
@@ -321,6 +321,19 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         sim.scheme.reinit,
         sim.scheme.kgc_every,
         sim.scheme.diffusion.coefficient
+    );
+    let s = &sim.scheme;
+    let precision = match (s.mixed, s.mixed_obstacle(c)) {
+        (true, _) => "mixed (fluid pair terms in f32 lanes, state in f64)".to_string(),
+        (false, Some(why)) if c.scheme.precision != Precision::Double => {
+            format!("double (mixed is not available with {why})")
+        }
+        _ => "double".to_string(),
+    };
+    println!(
+        "            one pass {}, lagged viscous stress {}, precision {precision}",
+        s.fused(),
+        s.lagged_stress
     );
     println!(
         "time        end {} s, output every {} s, first dt {:.3e} s, about {steps:.0} steps",

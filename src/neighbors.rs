@@ -177,6 +177,27 @@ impl CellGrid {
         out
     }
 
+    /// The index ranges of the cells `cxa - 1 ..= cxb + 1` of the rows `cy - 1 ..= cy + 1`:
+    /// the 3 × 3 blocks of every cell from `(cxa, cy)` to `(cxb, cy)`, merged row by row
+    /// into one contiguous range each. Non-periodic grids only (the interior cells have a
+    /// ring of cells around them, so no index leaves the grid).
+    #[inline(always)]
+    pub fn row_block_ranges(
+        &self,
+        index: &CellIndex,
+        cy: usize,
+        cxa: usize,
+        cxb: usize,
+    ) -> [std::ops::Range<usize>; 3] {
+        debug_assert!(!self.is_periodic() && cxa <= cxb);
+        let st = &index.starts[1..];
+        let nx = self.x.n;
+        std::array::from_fn(|k| {
+            let base = (cy + k - 1) * nx;
+            st[base + cxa - 1] as usize..st[base + cxb + 2] as usize
+        })
+    }
+
     /// Wraps `p` into the period on each periodic axis.
     #[inline(always)]
     pub fn wrap(&self, p: &mut Vec2) {

@@ -9,7 +9,7 @@
 //! and no option is tested per pair.
 
 use crate::boundary::{Adami2012Sums, BoundaryModel, MonaghanKos1999};
-use crate::case::{Case, DensityForm, ViscosityModel};
+use crate::case::{Case, DensityForm, Precision, ViscosityModel};
 use crate::corrections::ReinitMethod;
 use crate::corrections::kernel_gradient::{correction_matrix, moment_term};
 use crate::corrections::mls::MlsSums;
@@ -114,6 +114,9 @@ pub struct Scheme {
     /// no-slip shear uses the same lagged `τ_i`. The lagged term is first order in `dt`
     /// (the rest of the scheme second).
     pub lagged_stress: bool,
+    /// The fluid pair terms run in `f32` lanes ([`crate::lanes`]): `scheme.precision` is
+    /// `auto` or `mixed` and [`Scheme::mixed_obstacle`] finds nothing against it.
+    pub mixed: bool,
 }
 
 /// The energy equation's constants (Eqs. 31–33).
@@ -185,6 +188,7 @@ impl Scheme {
                 spacing: 0.5 * case.discretization.dx,
             },
             lagged_stress: false,
+            mixed: false,
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
@@ -198,7 +202,34 @@ impl Scheme {
             }),
         };
         scheme.lagged_stress = !s.exact_viscous_stress && scheme.stress_lag_is_safe();
+        scheme.mixed = s.precision != Precision::Double && scheme.mixed_obstacle(case).is_none();
         scheme
+    }
+
+    /// What keeps the mixed-precision pass ([`crate::lanes`]) from computing this scheme,
+    /// if anything: it is the one-pass scheme with continuity density, repulsive walls, no
+    /// XSPH, no kernel-gradient correction, no Morris term, on a bounded domain.
+    pub fn mixed_obstacle(&self, case: &Case) -> Option<&'static str> {
+        if self.density != DensityForm::Continuity {
+            Some("summation density (the mixed pass integrates the continuity equation)")
+        } else if self.xsph_epsilon > 0.0 {
+            Some("XSPH")
+        } else if self.kgc_every.is_some() {
+            Some("the kernel-gradient correction")
+        } else if self.wall_model != BoundaryModel::MonaghanKos {
+            Some("dummy-particle walls (boundary.model = \"adami\")")
+        } else if self.visc_form() == visc::MORRIS {
+            Some("Morris viscosity")
+        } else if !self.fused() {
+            Some(
+                "two viscous passes (scheme.exact_viscous_stress, or a time step within 10x \
+                 of the viscous limit, where the viscous stress is not lagged)",
+            )
+        } else if case.periodic.axes().iter().any(Option::is_some) {
+            Some("a periodic domain")
+        } else {
+            None
+        }
     }
 
     /// Whether the viscous stress can be lagged by one step (see [`Self::lagged_stress`]):
@@ -800,19 +831,38 @@ fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8, const KGC: b
     fi: &FluidPoint,
     mut a: Vec2,
 ) -> Vec2 {
+    if WALL != wall::ADAMI {
+        return add_repulsive_acceleration(s, nb, boundary, fi.x, a);
+    }
     for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, fi.x) {
         let fi = FluidPoint {
             x: fi.x + shift,
             ..*fi
         };
         for kb in range {
-            if WALL == wall::ADAMI {
-                a += dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi);
-            } else {
-                a += s
-                    .wall
-                    .acceleration(fi.x - boundary.pos[kb], boundary.normal[kb]);
-            }
+            a += dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi);
+        }
+    }
+    a
+}
+
+/// `a` plus the acceleration of a fluid particle at `x` due to every repulsive boundary
+/// particle near it (Eqs. 40–42), added one by one: the repulsive-wall sum of
+/// [`add_wall_acceleration`] and of the mixed-precision pass ([`crate::lanes`]).
+#[inline(always)]
+pub(crate) fn add_repulsive_acceleration(
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    x: Vec2,
+    mut a: Vec2,
+) -> Vec2 {
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, x) {
+        let x = x + shift;
+        for kb in range {
+            a += s
+                .wall
+                .acceleration(x - boundary.pos[kb], boundary.normal[kb]);
         }
     }
     a

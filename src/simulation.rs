@@ -3,7 +3,7 @@
 use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, Field, LoadedCase};
+use crate::case::{Case, DensityForm, Field, LoadedCase, Precision};
 use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
@@ -11,6 +11,7 @@ use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
+use crate::lanes;
 use crate::math::Vec2;
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, Lent, PermuteScratch, Rates};
@@ -150,6 +151,16 @@ impl Simulation {
     pub fn new(loaded: &LoadedCase) -> Result<Self, CaseError> {
         let case = loaded.case.clone();
         let scheme = Scheme::from_case(&case);
+        if case.scheme.precision == Precision::Mixed
+            && let Some(why) = scheme.mixed_obstacle(&case)
+        {
+            return Err(crate::case::invalid(
+                &loaded.source,
+                &loaded.origin,
+                "scheme.precision",
+                format!("\"mixed\" is not available with {why}: use \"double\""),
+            ));
+        }
         let InitialState {
             fluid,
             boundary,
@@ -331,6 +342,9 @@ impl Simulation {
             };
         }
         let masks_valid = match (strain, fused, visc_form) {
+            // The mixed pass is always fused (Scheme::mixed_obstacle).
+            _ if s.mixed && strain => lanes::rate_pass_mixed::<K, true>(k, s, nb, f, vol, sg, b),
+            _ if s.mixed => lanes::rate_pass_mixed::<K, false>(k, s, nb, f, vol, sg, b),
             (true, false, _) => rate_pass!(true, visc::APART),
             (true, true, _) => rate_pass!(true, visc::STRESS),
             (false, _, visc::MORRIS) => rate_pass!(false, visc::MORRIS),

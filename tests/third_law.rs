@@ -6,12 +6,25 @@
 //! `M g - Σ_k R_k` differ only by rounding in sums of ~10⁵ terms of size ≲ M g: far below
 //! 1e-9 M g. The momentum update of the leapfrog, `P_{n+1} - P_n = dt/2 (F_n + F_{n+1})`,
 //! holds to the same rounding.
+//!
+//! In mixed precision (the fluid pair terms in `f32`, `scheme.precision = "mixed"`) the
+//! two signs of a pair force are rounded apart at `f32`'s ε = 6·10⁻⁸ of the pair force.
+//! The largest pair forces are the pressure terms, `|a_ij| ~ (p/ρ²) m |∇W| ~ 100 g` at
+//! this resolution, and ~10 N pair roundings of random sign add up to
+//! `ε · 100 g · m · √(10 N)`, which over `M g = N m g` is `6·10⁻⁶ √(10/N)`: 5·10⁻⁷ M g for
+//! the N = 1210 fluid particles here (5.3·10⁻⁷ measured). The mixed test holds it to
+//! 10⁻⁵ M g, twenty times that estimate and five orders below the weight it balances.
 
 mod common;
 
 use sphfsi::math::Vec2;
 
 fn check(model: &str, extra: &[&str]) -> sphfsi::Simulation {
+    check_to(model, extra, 1e-9)
+}
+
+/// [`check`] with the imbalance bound `bound` (in M g, and in M g dt for the momentum).
+fn check_to(model: &str, extra: &[&str], bound: f64) -> sphfsi::Simulation {
     let mut overrides = vec![
         format!("boundary.model={model}"),
         "discretization.dx=0.04".to_string(),
@@ -56,11 +69,11 @@ fn check(model: &str, extra: &[&str]) -> sphfsi::Simulation {
         "{model}: |Σ m a - (M g - Σ R)| ≤ {worst_force:.2e} M g; momentum update error ≤ {worst_momentum:.2e} M g dt"
     );
     assert!(
-        worst_force < 1e-9,
+        worst_force < bound,
         "{model}: third-law imbalance {worst_force:e} M g"
     );
     assert!(
-        worst_momentum < 1e-9,
+        worst_momentum < bound,
         "{model}: momentum imbalance {worst_momentum:e} M g dt"
     );
     sim
@@ -92,5 +105,13 @@ fn fluid_momentum_balances_wall_and_body_reactions_with_the_lagged_viscous_stres
 
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
-    check("monaghan_kos", &[]);
+    let sim = check("monaghan_kos", &["scheme.precision=\"double\""]);
+    assert!(!sim.scheme.mixed);
+}
+
+/// The same in mixed precision, to the `f32` rounding bound of the module's notes.
+#[test]
+fn fluid_momentum_balances_wall_and_body_reactions_in_mixed_precision() {
+    let sim = check_to("monaghan_kos", &["scheme.precision=\"mixed\""], 1e-5);
+    assert!(sim.scheme.mixed, "the mixed pass runs");
 }

@@ -14,6 +14,7 @@ pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
 pub use build::{BodyGeometry, InitialState, WallGeometry};
 pub use field::{Field, FieldSpec};
 pub use overrides::apply_overrides;
+pub(crate) use validate::invalid;
 
 use crate::boundary::sampling::Side;
 use crate::corrections::ReinitMethod;
@@ -412,6 +413,26 @@ pub struct SchemeSpec {
     /// limit), which lets one pass compute the rates and the forces.
     #[serde(default)]
     pub exact_viscous_stress: bool,
+    /// `auto` (the default): `mixed` where the scheme allows it, else `double`.
+    /// `double`: every term in `f64`. `mixed`: the fluid pair terms of the one-pass scheme
+    /// in `f32`, eight particles at a time (see [`crate::lanes`]); the state, the walls
+    /// and the bodies stay `f64`.
+    #[serde(default)]
+    pub precision: Precision,
+}
+
+/// The floating-point precision of the fluid pair terms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    /// Mixed where the scheme allows it ([`crate::scheme::Scheme::mixed_obstacle`]).
+    #[default]
+    Auto,
+    /// `f64` throughout.
+    Double,
+    /// `f32` pair terms in eight-wide lanes, `f64` state; an error where the scheme does
+    /// not allow it.
+    Mixed,
 }
 
 /// Particle shifting.

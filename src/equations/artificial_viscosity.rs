@@ -2,7 +2,7 @@
 //! `Π_ij = (-α c̄_ij μ_ij + β μ_ij²)/ρ̄_ij`, `μ_ij = h v_ij·x_ij / (r² + 0.01 h²)`, entering the
 //! momentum sum as `-m_j Π_ij ∇_i W_ij` (physics.md, Section 2.7).
 
-use crate::math::Vec2;
+use crate::math::{F8, V8, Vec2};
 
 /// Coefficients of the artificial viscosity.
 #[derive(Debug, Clone, Copy)]
@@ -35,5 +35,27 @@ impl Monaghan1992Viscosity {
         // Π = (-α c̄ μ + β μ²)/ρ̄ with μ = hv/d, over a single division.
         let pi = hv * (self.beta * hv - self.alpha * c_mean * d) / (d * d * rho_mean);
         -m_j * pi * grad_w
+    }
+
+    /// [`Self::term`] in eight `f32` lanes ([`crate::lanes`]): `h`, `c_mean` as splats.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn term_lanes(
+        &self,
+        h: F8,
+        m_j: F8,
+        c_mean: F8,
+        rho_mean: F8,
+        v_ij: V8,
+        x_ij: V8,
+        r2: F8,
+        grad_w: V8,
+    ) -> V8 {
+        let hv = h * v_ij.dot(x_ij).fast_min(F8::ZERO);
+        let d = F8::splat(0.01) * h * h + r2;
+        let num =
+            hv * (F8::splat(self.beta as f32) * hv - F8::splat(self.alpha as f32) * c_mean * d);
+        let pi = num / (d * d * rho_mean);
+        grad_w.scale(-m_j * pi)
     }
 }

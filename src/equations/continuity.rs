@@ -1,11 +1,18 @@
 //! Mass conservation in continuity form (Eq. 26):
 //! `dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`.
 
-use crate::math::Vec2;
+use crate::math::{F8, V8, Vec2};
 
 /// One neighbour's contribution to `Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`; the sum is multiplied by
 /// `ρ_i` once per particle.
 #[inline(always)]
 pub fn continuity_term(volume_j: f64, v_ij: Vec2, grad_w: Vec2) -> f64 {
     volume_j * v_ij.dot(&grad_w)
+}
+
+/// [`continuity_term`] in eight `f32` lanes (one fluid particle `i` per lane, the same
+/// neighbour `j` in all), for the mixed-precision pair loop ([`crate::lanes`]).
+#[inline(always)]
+pub fn continuity_term_lanes(volume_j: F8, v_ij: V8, grad_w: V8) -> F8 {
+    volume_j * v_ij.dot(grad_w)
 }

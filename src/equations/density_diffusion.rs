@@ -7,7 +7,7 @@
 //!   difference between the two particles, so that a fluid at rest under gravity does not
 //!   diffuse (here linearised in `g z / c0²`, which is below the Mach-number error of WCSPH).
 
-use crate::math::Vec2;
+use crate::math::{F8, V8, Vec2};
 use serde::{Deserialize, Serialize};
 
 /// Which density-diffusion term.
@@ -58,5 +58,22 @@ impl DensityDiffusion {
         let drho = (rho_j - rho_i) + self.hydrostatic.dot(&x_ij);
         // x_ji·∇_iW = -x_ij·∇_iW ≥ 0
         self.coefficient * drho * (-x_ij.dot(&grad_w)) * inv_r2 * volume_j
+    }
+
+    /// [`Self::term`] in eight `f32` lanes ([`crate::lanes`]), with the densities as
+    /// `ρ - ρ0` (their difference keeps its digits in `f32`).
+    #[inline(always)]
+    pub fn term_lanes(
+        &self,
+        drho_i: F8,
+        drho_j: F8,
+        volume_j: F8,
+        x_ij: V8,
+        inv_r2: F8,
+        grad_w: V8,
+    ) -> F8 {
+        let hydro = V8::splat(self.hydrostatic.x as f32, self.hydrostatic.y as f32);
+        let drho = (drho_j - drho_i) + hydro.dot(x_ij);
+        F8::splat(self.coefficient as f32) * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
     }
 }

@@ -2,7 +2,7 @@
 //! `(∂v^α/∂x^β)_i = Σ_j (m_j/ρ_j)(v_j^α - v_i^α) ∂W_ij/∂x_i^β` (Eq. 20), then
 //! `ε̇^{αβ} = ∂v^α/∂x^β + ∂v^β/∂x^α - (2/3) δ^{αβ} ∇·v` (Liu & Liu 2003), `τ = μ ε̇`.
 
-use crate::math::Vec2;
+use crate::math::{F8, V8, Vec2};
 
 /// The velocity gradient `G^{αβ} = ∂v^α/∂x^β` as `[xx, xy, yx, yy]`: plain numbers, so
 /// that the sum over neighbours is four scalar additions (nalgebra's `Matrix2 +=` in
@@ -34,4 +34,14 @@ pub fn viscous_stress(mu: f64, g: &VelocityGradient) -> [f64; 3] {
         mu * (2.0 * yy - 2.0 / 3.0 * div),
         mu * (xy + yx),
     ]
+}
+
+/// [`add_velocity_gradient_term`] in eight `f32` lanes ([`crate::lanes`]).
+#[inline(always)]
+pub fn add_velocity_gradient_term_lanes(g: &mut [F8; 4], volume_j: F8, v_ji: V8, grad_w: V8) {
+    let (vx, vy) = (volume_j * v_ji.x, volume_j * v_ji.y);
+    g[0] = vx.mul_add(grad_w.x, g[0]);
+    g[1] = vx.mul_add(grad_w.y, g[1]);
+    g[2] = vy.mul_add(grad_w.x, g[2]);
+    g[3] = vy.mul_add(grad_w.y, g[3]);
 }

@@ -1,4 +1,5 @@
 use super::Kernel;
+use crate::math::F8;
 use std::f64::consts::PI;
 
 /// Monaghan's cubic B-spline (Monaghan & Lattanzio 1985), support `2h`,
@@ -48,6 +49,14 @@ impl Kernel for CubicSpline {
         let t1 = (1.0 - q).max(0.0);
         let t2 = (2.0 - q).max(0.0);
         self.sigma * self.inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) * inv_r
+    }
+    #[inline(always)]
+    fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
+        let q = r * F8::splat(self.inv_h as f32);
+        let t1 = (F8::ONE - q).fast_max(F8::ZERO);
+        let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
+        let poly = F8::splat(3.0) * t1 * t1 - F8::splat(0.75) * t2 * t2;
+        F8::splat((self.sigma * self.inv_h) as f32) * poly * inv_r
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {

@@ -3,6 +3,8 @@
 //! Each kernel is a small `Copy` value that knows its smoothing length, so the pair loops are
 //! generic over [`Kernel`] and monomorphised once per case: no dynamic dispatch per pair.
 
+use crate::math::F8;
+
 mod cubic_spline;
 mod wendland_c2;
 
@@ -27,6 +29,9 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     fn grad_factor(&self, r: f64, inv_r: f64) -> f64 {
         self.dw_dr(r) * inv_r
     }
+    /// [`Self::grad_factor`] in eight `f32` lanes, for the mixed-precision pair loop
+    /// ([`crate::lanes`]); `inv_r` is zero in the lanes out of reach, and so is the result.
+    fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8;
 }
 
 /// Which kernel a case uses (chosen once, from the case file).

@@ -1,4 +1,5 @@
 use super::Kernel;
+use crate::math::F8;
 use std::f64::consts::PI;
 
 /// Wendland C2 (Wendland 1995), support `2h`, 2D normalisation `α = 7 / (4 π h²)`:
@@ -43,6 +44,13 @@ impl Kernel for WendlandC2 {
         // dW/dr carries a factor q = r/h, so (dW/dr)/r needs no 1/r.
         let t = (1.0 - 0.5 * r * self.inv_h).max(0.0);
         -5.0 * self.alpha * self.inv_h * self.inv_h * t * t * t
+    }
+    #[inline(always)]
+    fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
+        // As the f64 form, no 1/r; `inv_r` only zeroes the lanes out of reach.
+        let t = (F8::ONE - F8::splat((0.5 * self.inv_h) as f32) * r).fast_max(F8::ZERO);
+        let c = (-5.0 * self.alpha * self.inv_h * self.inv_h) as f32;
+        F8::splat(c) * t * t * t * (inv_r.simd_gt(F8::ZERO) & F8::ONE)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {

@@ -1,0 +1,181 @@
+//! The fused rate pass in mixed precision (`scheme.precision = "mixed"`): the pair terms of
+//! eight fluid particles at a time, one per `f32` lane of an AVX register, summed in `f32`;
+//! everything else (the state, the integration, the walls, the rigid bodies) stays `f64`.
+//!
+//! The eight particles are eight consecutive ones in cell order, so they sit in one or two
+//! neighbouring cells and share their candidate neighbours: the 3 × 3 cell blocks of their
+//! cells, merged row by row into three contiguous index ranges. Each candidate `j` is read
+//! once, broadcast to the lanes, and its pair terms computed for all eight at once; a lane
+//! out of reach (`r ≥ 2h`, or `j` itself) gets `1/r = 0`, which zeroes every term of it (each
+//! is proportional to `∇W`), so there is no branch and no screening pass. This trades the
+//! scalar pass's screening and 21 scalar pair terms a particle for about 10 candidates
+//! a particle in eight-wide lanes.
+//!
+//! What `f32` costs: positions enter relative to the chunk's first particle (so `x_ij`
+//! keeps 24 bits of a 10 cm span), densities in the diffusion term as `ρ - ρ0` (so their
+//! difference keeps its digits), and the sums have a relative rounding error of about
+//! 10⁻⁶, three orders below the discretisation error the validation measures (the
+//! validation tests run the mixed pass where it applies and report the same numbers).
+//! DualSPHysics computes in single precision by default for the same reason.
+//!
+//! Each chunk of eight writes only its own particles and reads its neighbours in index
+//! order: the result is independent of the thread count, like every other pass.
+
+use crate::equations::continuity::continuity_term_lanes;
+use crate::equations::momentum::stress_term_lanes;
+use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
+use crate::kernel::Kernel;
+use crate::math::{F8, LANES, V8, Vec2, inv_sqrt};
+use crate::particles::{Boundary, Fluid};
+use crate::scheme::{Neighbours, Scheme, add_repulsive_acceleration};
+use rayon::prelude::*;
+
+/// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
+/// the last chunk repeat its last particle, and their results are dropped).
+#[inline(always)]
+fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
+    F8::from_array(std::array::from_fn(|l| f(i0 + l.min(len - 1))))
+}
+
+/// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
+/// diffusion, the velocity gradient and `τ` when `STRAIN`, the momentum equation with the
+/// lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity and repulsive walls) with
+/// the fluid pair terms in `f32` lanes. The scheme must be one [`Scheme::mixed`] allows.
+/// Returns false, as the fused [`crate::scheme::rate_pass`] does: it records no masks.
+pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+    volume: &[f64],
+    sigma: &[[f64; 3]],
+    boundary: &Boundary,
+) -> bool {
+    debug_assert!(s.mixed && !nb.grid.is_periodic());
+    let Fluid {
+        pos,
+        vel,
+        rho,
+        mass,
+        drho,
+        tau,
+        acc,
+        ..
+    } = fluid;
+    let n = pos.len();
+    let (pos, vel, rho, mass) = (&pos[..], &vel[..n], &rho[..n], &mass[..n]);
+    let (volume, sigma) = (&volume[..n], &sigma[..n]);
+    let rho0 = s.rho0;
+    let s2 = F8::splat((k.support() * k.support()) as f32);
+    let (h, c0, half) = (
+        F8::splat(k.h() as f32),
+        F8::splat(s.c0 as f32),
+        F8::splat(0.5),
+    );
+    let chunk = |c: usize, d: &mut [f64], t: &mut [[f64; 3]], a: &mut [Vec2]| {
+        let (i0, len) = (c * LANES, d.len());
+        // Positions relative to the chunk's first particle.
+        let o = pos[i0];
+        let xi = V8 {
+            x: gather(i0, len, |i| (pos[i].x - o.x) as f32),
+            y: gather(i0, len, |i| (pos[i].y - o.y) as f32),
+        };
+        let vi = V8 {
+            x: gather(i0, len, |i| vel[i].x as f32),
+            y: gather(i0, len, |i| vel[i].y as f32),
+        };
+        let rhoi = gather(i0, len, |i| rho[i] as f32);
+        let dri = gather(i0, len, |i| (rho[i] - rho0) as f32);
+        let si: [F8; 3] = std::array::from_fn(|q| gather(i0, len, |i| sigma[i][q] as f32));
+        let mut div = F8::ZERO;
+        let mut diff = F8::ZERO;
+        let mut g = [F8::ZERO; 4];
+        let mut acc = V8::splat(0.0, 0.0);
+        let cells: [(usize, usize); LANES] =
+            std::array::from_fn(|l| nb.grid.coords(pos[i0 + l.min(len - 1)]));
+        // The lanes are in cell order: those of one row of cells are a run, whose cells
+        // span the columns of its first and last lane (one run but at a row's end).
+        let mut l0 = 0;
+        while l0 < LANES {
+            let cy = cells[l0].1;
+            let l1 = (l0..LANES).find(|&l| cells[l].1 != cy).unwrap_or(LANES);
+            let active = F8::from_array(std::array::from_fn(|l| {
+                if (l0..l1).contains(&l) {
+                    f32::from_bits(u32::MAX)
+                } else {
+                    0.0
+                }
+            }));
+            for range in nb
+                .grid
+                .row_block_ranges(nb.fluid, cy, cells[l0].0, cells[l1 - 1].0)
+            {
+                // The candidates' fields as zipped sub-slices: their bounds are checked
+                // once a range, not at each candidate.
+                let r = range;
+                let candidates = (pos[r.clone()].iter().zip(&vel[r.clone()]))
+                    .zip(rho[r.clone()].iter().zip(&mass[r.clone()]))
+                    .zip(volume[r.clone()].iter().zip(&sigma[r]));
+                for (((&pj, &vj), (&rho_j, &m_j)), (&vol_j, &s_j)) in candidates {
+                    let xj = pj - o;
+                    let x_ij = xi - V8::splat(xj.x as f32, xj.y as f32);
+                    let r2 = x_ij.dot(x_ij);
+                    // 1/r, and zero out of reach: every pair term below is then zero.
+                    let reach = r2.simd_lt(s2) & r2.simd_gt(F8::ZERO) & active;
+                    let inv_r = reach & inv_sqrt(r2);
+                    let grad = x_ij.scale(k.grad_factor_lanes(r2 * inv_r, inv_r));
+                    let volj = F8::splat(vol_j as f32);
+                    let v_ij = vi - V8::splat(vj.x as f32, vj.y as f32);
+                    let rhoj = F8::splat(rho_j as f32);
+                    let drj = F8::splat((rho_j - rho0) as f32);
+                    div += continuity_term_lanes(volj, v_ij, grad);
+                    diff += s
+                        .diffusion
+                        .term_lanes(dri, drj, volj, x_ij, inv_r * inv_r, grad);
+                    if STRAIN {
+                        let v_ji = V8 {
+                            x: -v_ij.x,
+                            y: -v_ij.y,
+                        };
+                        add_velocity_gradient_term_lanes(&mut g, volj, v_ji, grad);
+                    }
+                    let mj = F8::splat(m_j as f32);
+                    let sj = s_j.map(|v| F8::splat(v as f32));
+                    acc += stress_term_lanes(mj, si, sj, grad);
+                    acc += s.artificial.term_lanes(
+                        h,
+                        mj,
+                        c0,
+                        half * (rhoi + rhoj),
+                        v_ij,
+                        x_ij,
+                        r2,
+                        grad,
+                    );
+                }
+            }
+            l0 = l1;
+        }
+        let (div, diff) = (div.to_array(), diff.to_array());
+        let (ax, ay) = (acc.x.to_array(), acc.y.to_array());
+        let g = g.map(|v| v.to_array());
+        for l in 0..len {
+            let i = i0 + l;
+            d[l] = rho[i] * f64::from(div[l]) + f64::from(diff[l]);
+            t[l] = if STRAIN {
+                viscous_stress(s.mu, &g.map(|c| f64::from(c[l])))
+            } else {
+                [0.0; 3]
+            };
+            let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
+            a[l] = add_repulsive_acceleration(s, nb, boundary, pos[i], pairs);
+        }
+    };
+    drho.par_chunks_mut(LANES)
+        .zip(tau.par_chunks_mut(LANES))
+        .zip(acc.par_chunks_mut(LANES))
+        .enumerate()
+        .for_each(|(c, ((d, t), a))| chunk(c, d, t, a));
+    // No masks recorded (the pass is fused: nothing replays them).
+    false
+}
