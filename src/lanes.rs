@@ -25,9 +25,9 @@ use crate::equations::continuity::continuity_term_lanes;
 use crate::equations::momentum::stress_term_lanes;
 use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
 use crate::kernel::Kernel;
-use crate::math::{F8, LANES, V8, Vec2, inv_sqrt};
+use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
 use crate::particles::{Boundary, Fluid};
-use crate::scheme::{Neighbours, Scheme, add_repulsive_acceleration};
+use crate::scheme::{Neighbours, Scheme, add_dummy_rates, add_wall_acceleration_uncorrected, wall};
 use rayon::prelude::*;
 
 /// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
@@ -38,11 +38,12 @@ fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
 }
 
 /// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
-/// diffusion, the velocity gradient and `τ` when `STRAIN`, the momentum equation with the
-/// lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity and repulsive walls) with
-/// the fluid pair terms in `f32` lanes. The scheme must be one [`Scheme::mixed`] allows.
+/// diffusion, the velocity gradient and `τ` when `STRAIN`, the momentum equation of form
+/// `VISC` with the lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity, and the
+/// walls of model `WALL`) with the fluid pair terms in `f32` lanes; the walls' terms are
+/// the `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows.
 /// Returns false, as the fused [`crate::scheme::rate_pass`] does: it records no masks.
-pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool>(
+pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL: u8>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -161,14 +162,34 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool>(
         let g = g.map(|v| v.to_array());
         for l in 0..len {
             let i = i0 + l;
-            d[l] = rho[i] * f64::from(div[l]) + f64::from(diff[l]);
+            let (xi, vi) = (pos[i], vel[i]);
+            let mut div = f64::from(div[l]);
+            let mut g = g.map(|c| f64::from(c[l]));
+            if WALL == wall::ADAMI {
+                add_dummy_rates::<K, STRAIN, false>(
+                    k,
+                    nb,
+                    boundary,
+                    xi,
+                    vi,
+                    Mat2::identity(),
+                    &mut div,
+                    &mut g,
+                );
+            }
+            let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
+            // The lagged τ_i (zero without the stress tensor), read before it is replaced.
+            let tau_i = if STRAIN { t[l] } else { [0.0; 3] };
+            let state = (xi, vi, rho[i]);
+            a[l] = add_wall_acceleration_uncorrected::<K, VISC, WALL>(
+                k, s, nb, boundary, state, sigma[i], tau_i, pairs,
+            );
+            d[l] = rho[i] * div + f64::from(diff[l]);
             t[l] = if STRAIN {
-                viscous_stress(s.mu, &g.map(|c| f64::from(c[l])))
+                viscous_stress(s.mu, &g)
             } else {
                 [0.0; 3]
             };
-            let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
-            a[l] = add_repulsive_acceleration(s, nb, boundary, pos[i], pairs);
         }
     };
     drho.par_chunks_mut(LANES)

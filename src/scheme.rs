@@ -207,8 +207,8 @@ impl Scheme {
     }
 
     /// What keeps the mixed-precision pass ([`crate::lanes`]) from computing this scheme,
-    /// if anything: it is the one-pass scheme with continuity density, repulsive walls, no
-    /// XSPH, no kernel-gradient correction, no Morris term, on a bounded domain.
+    /// if anything: it is the one-pass scheme with continuity density, no XSPH, no
+    /// kernel-gradient correction, no Morris term, on a bounded domain (either wall model).
     pub fn mixed_obstacle(&self, case: &Case) -> Option<&'static str> {
         if self.density != DensityForm::Continuity {
             Some("summation density (the mixed pass integrates the continuity equation)")
@@ -216,8 +216,6 @@ impl Scheme {
             Some("XSPH")
         } else if self.kgc_every.is_some() {
             Some("the kernel-gradient correction")
-        } else if self.wall_model != BoundaryModel::MonaghanKos {
-            Some("dummy-particle walls (boundary.model = \"adami\")")
         } else if self.visc_form() == visc::MORRIS {
             Some("Morris viscosity")
         } else if !self.fused() {
@@ -727,17 +725,7 @@ pub fn rate_pass<
             },
         );
         if WALL == wall::ADAMI {
-            // Dummy particles enter the continuity sum with the wall's velocity.
-            for_each_wall_neighbour(nb, &boundary.pos, xi, s2, |w, x_iw, _, r, inv_r| {
-                let grad = corrected(x_iw * k.grad_factor(r, inv_r));
-                let vol = boundary.mass[w] / boundary.rho[w];
-                div += continuity_term(vol, vi - boundary.vel[w], grad);
-                if STRAIN {
-                    // A no-slip wall shears the fluid near it (free-slip: weight 0).
-                    let v_wi = boundary.vel_ghost[w] - vi;
-                    add_velocity_gradient_term(&mut g, vol * boundary.no_slip[w], v_wi, grad);
-                }
-            });
+            add_dummy_rates::<K, STRAIN, KGC>(k, nb, boundary, xi, vi, li, &mut div, &mut g);
         }
         if fused {
             let fi = FluidPoint {
@@ -789,6 +777,61 @@ pub fn rate_pass<
             .for_each(|(i, (d, (t, m)))| (*d, _, *t, _) = rates(i, *t, m)),
     }
     !overflow.into_inner()
+}
+
+/// The dummy particles' share of the rates of a fluid particle at `xi` with velocity `vi`
+/// and kernel-gradient correction `li`: added to the continuity sum `div` (with the wall's
+/// velocity) and, when `STRAIN`, to the velocity gradient `g` (with the no-slip ghost
+/// velocity). The one wall loop of the rate pass and of the mixed pass ([`crate::lanes`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn add_dummy_rates<K: Kernel, const STRAIN: bool, const KGC: bool>(
+    k: K,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    xi: Vec2,
+    vi: Vec2,
+    li: Mat2,
+    div: &mut f64,
+    g: &mut [f64; 4],
+) {
+    let s2 = k.support() * k.support();
+    for_each_wall_neighbour(nb, &boundary.pos, xi, s2, |w, x_iw, _, r, inv_r| {
+        let grad0 = x_iw * k.grad_factor(r, inv_r);
+        let grad = if KGC { li * grad0 } else { grad0 };
+        let vol = boundary.mass[w] / boundary.rho[w];
+        *div += continuity_term(vol, vi - boundary.vel[w], grad);
+        if STRAIN {
+            // A no-slip wall shears the fluid near it (free-slip: weight 0).
+            let v_wi = boundary.vel_ghost[w] - vi;
+            add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
+        }
+    });
+}
+
+/// [`add_wall_acceleration`] for a fluid particle without kernel-gradient correction, from
+/// its fields: the wall forces of the mixed pass ([`crate::lanes`]), in `f64`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn add_wall_acceleration_uncorrected<K: Kernel, const VISC: u8, const WALL: u8>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    (x, v, rho): (Vec2, Vec2, f64),
+    sigma: [f64; 3],
+    tau: [f64; 3],
+    a: Vec2,
+) -> Vec2 {
+    let fi = FluidPoint {
+        x,
+        v,
+        rho,
+        l: Mat2::identity(),
+        sigma,
+        tau,
+    };
+    add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, a)
 }
 
 /// The acceleration of fluid particle `i` due to fluid neighbour `j` (Eq. 29 with the

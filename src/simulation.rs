@@ -343,8 +343,15 @@ impl Simulation {
         }
         let masks_valid = match (strain, fused, visc_form) {
             // The mixed pass is always fused (Scheme::mixed_obstacle).
-            _ if s.mixed && strain => lanes::rate_pass_mixed::<K, true>(k, s, nb, f, vol, sg, b),
-            _ if s.mixed => lanes::rate_pass_mixed::<K, false>(k, s, nb, f, vol, sg, b),
+            (true, _, _) if s.mixed => {
+                lanes::rate_pass_mixed::<K, true, { visc::STRESS }, WALL>(k, s, nb, f, vol, sg, b)
+            }
+            (false, _, visc::STRESS) if s.mixed => {
+                lanes::rate_pass_mixed::<K, false, { visc::STRESS }, WALL>(k, s, nb, f, vol, sg, b)
+            }
+            (false, _, _) if s.mixed => {
+                lanes::rate_pass_mixed::<K, false, { visc::NONE }, WALL>(k, s, nb, f, vol, sg, b)
+            }
             (true, false, _) => rate_pass!(true, visc::APART),
             (true, true, _) => rate_pass!(true, visc::STRESS),
             (false, _, visc::MORRIS) => rate_pass!(false, visc::MORRIS),
@@ -734,6 +741,13 @@ impl Simulation {
     /// Pressure from the current (full-step) density, for output.
     pub fn refresh_pressure(&mut self) {
         scheme::update_pressure(&self.scheme.eos, &mut self.fluid);
+    }
+
+    /// Evaluates every rate again at the current state (positions, velocities, densities,
+    /// and the lagged `τ` where the scheme lags it), replacing the last step's rates; the
+    /// time does not advance. For comparing schemes on one state.
+    pub fn refresh_rates(&mut self) {
+        self.evaluate();
     }
 
     /// The bodies' states (empty without bodies).

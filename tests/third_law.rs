@@ -19,8 +19,13 @@ mod common;
 
 use sphfsi::math::Vec2;
 
+/// In double precision, to the `f64` rounding bound.
 fn check(model: &str, extra: &[&str]) -> sphfsi::Simulation {
-    check_to(model, extra, 1e-9)
+    let mut extra = extra.to_vec();
+    extra.push("scheme.precision=\"double\"");
+    let sim = check_to(model, &extra, 1e-9);
+    assert!(!sim.scheme.mixed);
+    sim
 }
 
 /// [`check`] with the imbalance bound `bound` (in M g, and in M g dt for the momentum).
@@ -105,13 +110,14 @@ fn fluid_momentum_balances_wall_and_body_reactions_with_the_lagged_viscous_stres
 
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
-    let sim = check("monaghan_kos", &["scheme.precision=\"double\""]);
-    assert!(!sim.scheme.mixed);
+    check("monaghan_kos", &[]);
 }
 
-/// The same in mixed precision, to the `f32` rounding bound of the module's notes.
+/// Both wall models in mixed precision, to the `f32` rounding bound of the module's notes.
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_in_mixed_precision() {
-    let sim = check_to("monaghan_kos", &["scheme.precision=\"mixed\""], 1e-5);
-    assert!(sim.scheme.mixed, "the mixed pass runs");
+    for model in ["monaghan_kos", "adami"] {
+        let sim = check_to(model, &["scheme.precision=\"mixed\""], 1e-5);
+        assert!(sim.scheme.mixed, "the mixed pass runs");
+    }
 }

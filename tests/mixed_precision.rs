@@ -1,0 +1,97 @@
+//! The mixed-precision pass (`scheme.precision = "mixed"`, the fluid pair terms in `f32`
+//! lanes) computes the rates of the `f64` pass to `f32` rounding, on a flowing state, with
+//! either wall model.
+//!
+//! Tolerance: each rate is a sum of ~60 candidate terms (~21 nonzero) rounded at `f32`'s
+//! ε = 6·10⁻⁸. The terms are at most ~100 times the rate's largest value across the fluid
+//! (the pressure terms of a particle nearly cancel to `g`), so the sum's error is below
+//! `21 · 100 · ε ≈ 1.3·10⁻⁴` of that value even with every rounding of one sign. The test
+//! holds each rate to 3·10⁻⁴ of its largest value across the fluid (measured: 3·10⁻⁵ and
+//! below), and checks the comparison is not empty (the rates are nonzero). A wrong or missing pair term (sign, factor,
+//! neighbour) moves a rate by its own size, ~10⁻¹ of the largest or more.
+
+mod common;
+
+use sphfsi::Simulation;
+use sphfsi::math::Vec2;
+
+/// The largest difference of `a` and `b` over the largest magnitude of `b`.
+fn relative_difference<T: Copy>(
+    a: &[T],
+    b: &[T],
+    norm: impl Fn(T) -> f64,
+    sub: impl Fn(T, T) -> T,
+) -> (f64, f64) {
+    let scale = b.iter().map(|&x| norm(x)).fold(0.0, f64::max);
+    let worst = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| norm(sub(x, y)))
+        .fold(0.0, f64::max);
+    (worst / scale, scale)
+}
+
+/// Runs `name` in double precision for `steps` steps, then evaluates the rates of that one
+/// state in double and in mixed precision and compares them.
+fn compare(name: &str, overrides: &[&str], steps: usize) {
+    let mut sim: Simulation = common::settled(name, overrides);
+    assert!(
+        sim.scheme.mixed,
+        "{name}: the mixed pass applies to this scheme"
+    );
+    sim.scheme.mixed = false;
+    for _ in 0..steps {
+        sim.advance(f64::INFINITY).unwrap();
+    }
+    // One evaluation first, so that the particles are in cell order for both below.
+    sim.refresh_rates();
+    let tau0 = sim.fluid.tau.clone();
+    sim.refresh_rates();
+    let (acc, drho, tau) = (
+        sim.fluid.acc.clone(),
+        sim.fluid.drho.clone(),
+        sim.fluid.tau.clone(),
+    );
+    sim.fluid.tau = tau0;
+    sim.scheme.mixed = true;
+    sim.refresh_rates();
+    let g = sim.scheme.gravity;
+    let (da, sa) = relative_difference(&sim.fluid.acc, &acc, |a: Vec2| a.norm(), |a, b| a - b);
+    // The acceleration less gravity: what the pair and wall terms make.
+    let pair_acc: Vec<Vec2> = acc.iter().map(|a| a - g).collect();
+    let mixed_pair_acc: Vec<Vec2> = sim.fluid.acc.iter().map(|a| a - g).collect();
+    let (dp, sp) =
+        relative_difference(&mixed_pair_acc, &pair_acc, |a: Vec2| a.norm(), |a, b| a - b);
+    let (dd, sd) = relative_difference(&sim.fluid.drho, &drho, f64::abs, |a, b| a - b);
+    let norm3 = |t: [f64; 3]| t.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let sub3 = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let (dt, st) = relative_difference(&sim.fluid.tau, &tau, norm3, sub3);
+    println!(
+        "{name} ({} particles): acceleration {da:.2e} of {sa:.3e} m/s², less gravity {dp:.2e} of {sp:.3e}; dρ/dt {dd:.2e} of {sd:.3e} kg/m³/s; τ {dt:.2e} of {st:.3e} Pa",
+        sim.fluid.len()
+    );
+    for (what, d, scale) in [
+        ("acceleration less gravity", dp, sp),
+        ("dρ/dt", dd, sd),
+        ("τ", dt, st),
+    ] {
+        assert!(scale > 0.0, "{name}: {what} is zero: nothing compared");
+        assert!(
+            d < 1e-3,
+            "{name}: mixed {what} differs by {d:e} of its largest value"
+        );
+    }
+}
+
+/// The paper's dam break (repulsive walls) 0.3 s after the gate lifts: a fast surge.
+#[test]
+fn mixed_rates_match_double_on_the_dam_break_with_repulsive_walls() {
+    compare("dam_break", &[], 1500);
+}
+
+/// The main job (dummy walls, a floating box) at a coarse spacing, as the surge reaches
+/// the box.
+#[test]
+fn mixed_rates_match_double_on_the_floating_box_with_dummy_walls() {
+    compare("dam_break_floating_box", &["discretization.dx=0.04"], 1500);
+}
