@@ -200,3 +200,152 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
     // No masks recorded (the pass is fused: nothing replays them).
     false
 }
+
+#[cfg(test)]
+mod tests {
+    //! Each lane form against its `f64` form, on pairs spread over the support: to a few
+    //! `f32` roundings (ε = 6·10⁻⁸) of the term's size.
+    use super::*;
+    use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
+    use crate::equations::continuity::continuity_term;
+    use crate::equations::density_diffusion::{DensityDiffusion, DiffusionModel};
+    use crate::equations::momentum::stress_term;
+    use crate::equations::strain_rate::add_velocity_gradient_term;
+    use crate::kernel::{CubicSpline, WendlandC2};
+
+    const H: f64 = 0.013;
+
+    /// Eight pairs: `x_ij` inside the support at varied angles, and varied velocities.
+    fn pairs() -> [(Vec2, Vec2); LANES] {
+        std::array::from_fn(|l| {
+            let (r, a) = ((0.1 + 0.23 * l as f64) * H, 0.7 * l as f64);
+            let v = Vec2::new(0.3 - 0.1 * l as f64, -0.2 + 0.05 * l as f64);
+            (Vec2::new(r * a.cos(), r * a.sin()), v)
+        })
+    }
+
+    fn lanes(f: impl Fn(usize) -> f64) -> F8 {
+        F8::from_array(std::array::from_fn(|l| f(l) as f32))
+    }
+
+    fn close(lane: F8, exact: impl Fn(usize) -> f64, what: &str) {
+        let scale = (0..LANES).map(|l| exact(l).abs()).fold(0.0, f64::max);
+        assert!(scale > 0.0, "{what}: nothing compared");
+        for (l, &x) in lane.to_array().iter().enumerate() {
+            let err = (f64::from(x) - exact(l)).abs() / scale;
+            assert!(err < 1e-6, "{what}, lane {l}: {x} against {}", exact(l));
+        }
+    }
+
+    fn kernel_matches<K: Kernel>(k: K) {
+        let p = pairs();
+        let r = lanes(|l| p[l].0.norm());
+        let inv_r = lanes(|l| 1.0 / p[l].0.norm());
+        let gf = k.grad_factor_lanes(r, inv_r);
+        close(
+            gf,
+            |l| k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm()),
+            "∇W/r",
+        );
+        // Out of reach: 1/r = 0 gives 0.
+        let zero = k.grad_factor_lanes(F8::ZERO, F8::ZERO);
+        assert!(zero.to_array().iter().all(|&x| x == 0.0));
+    }
+
+    #[test]
+    fn inverse_square_root_is_within_two_ulp() {
+        let x = F8::from_array(std::array::from_fn(|l| 1e-6 * (1.0 + 3.7 * l as f32)));
+        for (y, x) in inv_sqrt(x).to_array().iter().zip(x.to_array()) {
+            let exact = 1.0 / f64::from(x).sqrt();
+            assert!((f64::from(*y) - exact).abs() < 2.4e-7 * exact, "1/√{x}: {y}");
+        }
+    }
+
+    #[test]
+    fn kernel_gradients_match() {
+        kernel_matches(CubicSpline::new(H));
+        kernel_matches(WendlandC2::new(H));
+    }
+
+    #[test]
+    fn pair_terms_match() {
+        let k = CubicSpline::new(H);
+        let p = pairs();
+        let grad = |l: usize| p[l].0 * k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm());
+        let gl = V8 {
+            x: lanes(|l| grad(l).x),
+            y: lanes(|l| grad(l).y),
+        };
+        let xl = V8 {
+            x: lanes(|l| p[l].0.x),
+            y: lanes(|l| p[l].0.y),
+        };
+        let vl = V8 {
+            x: lanes(|l| p[l].1.x),
+            y: lanes(|l| p[l].1.y),
+        };
+        let vol = 1.0e-4;
+        let c = continuity_term_lanes(F8::splat(vol as f32), vl, gl);
+        close(c, |l| continuity_term(vol, p[l].1, grad(l)), "continuity");
+
+        let d = DensityDiffusion::new(
+            DiffusionModel::Fourtakas,
+            0.1,
+            H,
+            62.6,
+            1000.0,
+            Vec2::new(0.0, -9.81),
+        );
+        let (rho_i, rho_j) = (|l: usize| 1000.0 + 0.01 * l as f64, 1000.5);
+        let inv_r2 = |l: usize| 1.0 / p[l].0.norm_squared();
+        let dl = d.term_lanes(
+            lanes(|l| rho_i(l) - 1000.0),
+            F8::splat(0.5),
+            F8::splat(vol as f32),
+            xl,
+            lanes(inv_r2),
+            gl,
+        );
+        let exact = |l: usize| d.term(rho_i(l), rho_j, vol, p[l].0, inv_r2(l), grad(l));
+        close(dl, exact, "density diffusion");
+
+        let mut g = [F8::ZERO; 4];
+        add_velocity_gradient_term_lanes(&mut g, F8::splat(vol as f32), vl, gl);
+        for (q, gq) in g.iter().enumerate() {
+            let exact = |l: usize| {
+                let mut e = [0.0; 4];
+                add_velocity_gradient_term(&mut e, vol, p[l].1, grad(l));
+                e[q]
+            };
+            close(*gq, exact, "velocity gradient");
+        }
+
+        let (m, si, sj) = (0.1, [-0.02, -0.021, 1e-6], [-0.019, -0.02, -2e-6]);
+        let splat3 = |s: [f64; 3]| s.map(|x| F8::splat(x as f32));
+        let st = stress_term_lanes(F8::splat(m as f32), splat3(si), splat3(sj), gl);
+        close(st.x, |l| stress_term(m, si, sj, grad(l)).x, "stress term x");
+        close(st.y, |l| stress_term(m, si, sj, grad(l)).y, "stress term y");
+
+        let av = Monaghan1992Viscosity {
+            alpha: 0.1,
+            beta: 0.2,
+        };
+        let r2 = lanes(|l| p[l].0.norm_squared());
+        let (h, c0, rho) = (F8::splat(H as f32), F8::splat(62.6), F8::splat(1000.0));
+        let a = av.term_lanes(h, F8::splat(m as f32), c0, rho, vl, xl, r2, gl);
+        let exact = |l: usize| {
+            av.term(
+                H,
+                m,
+                62.6,
+                1000.0,
+                p[l].1,
+                p[l].0,
+                p[l].0.norm_squared(),
+                grad(l),
+            )
+        };
+        close(a.x, |l| exact(l).x, "artificial viscosity x");
+        close(a.y, |l| exact(l).y, "artificial viscosity y");
+    }
+}
