@@ -257,7 +257,10 @@ mod tests {
         let x = F8::from_array(std::array::from_fn(|l| 1e-6 * (1.0 + 3.7 * l as f32)));
         for (y, x) in inv_sqrt(x).to_array().iter().zip(x.to_array()) {
             let exact = 1.0 / f64::from(x).sqrt();
-            assert!((f64::from(*y) - exact).abs() < 2.4e-7 * exact, "1/√{x}: {y}");
+            assert!(
+                (f64::from(*y) - exact).abs() < 2.4e-7 * exact,
+                "1/√{x}: {y}"
+            );
         }
     }
 
