@@ -2,21 +2,26 @@
 //! eight fluid particles at a time, one per `f32` lane of an AVX register, summed in `f32`;
 //! everything else (the state, the integration, the walls, the rigid bodies) stays `f64`.
 //!
-//! The eight particles are eight consecutive ones in cell order, so they sit in one or two
-//! neighbouring cells and share their candidate neighbours: the 3 × 3 cell blocks of their
-//! cells, merged row by row into three contiguous index ranges. Each candidate `j` is read
-//! once, broadcast to the lanes, and its pair terms computed for all eight at once; a lane
-//! out of reach (`r ≥ 2h`, or `j` itself) gets `1/r = 0`, which zeroes every term of it (each
-//! is proportional to `∇W`), so there is no branch and no screening pass. This trades the
-//! scalar pass's screening and 21 scalar pair terms a particle for about 10 candidates
-//! a particle in eight-wide lanes.
+//! The eight particles are eight consecutive ones in cell order, so they mostly sit in one
+//! or two neighbouring cells (a chunk that spans a row's end or a gap in a sparse row is
+//! split into runs of neighbouring cells) and share their candidate neighbours: the 3 × 3
+//! cell blocks of a run's cells, merged row by row into three contiguous index ranges. Each
+//! candidate `j` is read once, broadcast to the lanes, and its pair terms computed for all
+//! eight at once; a lane out of reach (`r ≥ 2h`, `j` itself, or another run's lane) gets
+//! `1/r = 0`, which zeroes every term of it (each is proportional to `∇W`), so there is no
+//! branch and no screening pass. This trades the scalar pass's screening and 21 scalar pair
+//! terms a particle for about 11 candidates a particle in eight-wide lanes.
 //!
-//! What `f32` costs: positions enter relative to the chunk's first particle (so `x_ij`
-//! keeps 24 bits of a 10 cm span), densities in the diffusion term as `ρ - ρ0` (so their
-//! difference keeps its digits), and the sums have a relative rounding error of about
-//! 10⁻⁶, three orders below the discretisation error the validation measures (the
-//! validation tests run the mixed pass where it applies and report the same numbers).
-//! DualSPHysics computes in single precision by default for the same reason.
+//! What `f32` costs: positions enter relative to the run's first particle (so `x_ij` keeps
+//! 24 bits over a few cells), densities in the diffusion term as `ρ - ρ0` (so their
+//! difference keeps its digits), and each rate has a rounding error of about 10⁻⁵ of the
+//! largest pair terms it sums (the pressure terms, which cancel to `g`), orders below the
+//! discretisation error the validation measures. The validation results move by their
+//! spread under rounding (the README lists them: 0.1 % in the dam break, 0.08 % of the
+//! height in the Archimedes drafts). The normal viscous stress enters as part of `σ/ρ²`,
+//! beside the pressure, so it carries the pressure's rounding: a flow whose viscous force
+//! is not far above `ε P/ρ² m |∇W|` (ε = 6·10⁻⁸) should run in `double`. DualSPHysics
+//! computes in single precision by default for the same reasons.
 //!
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
@@ -52,7 +57,12 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
     sigma: &[[f64; 3]],
     boundary: &Boundary,
 ) -> bool {
-    debug_assert!(s.mixed && !nb.grid.is_periodic());
+    // Bounded grids only: the merged ranges would leave a periodic one (a hard check,
+    // once a pass, as `Scheme::mixed` is a public field).
+    assert!(
+        s.mixed && !nb.grid.is_periodic(),
+        "the mixed pass needs a bounded grid"
+    );
     let Fluid {
         pos,
         vel,
@@ -75,12 +85,6 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
     );
     let chunk = |c: usize, d: &mut [f64], t: &mut [[f64; 3]], a: &mut [Vec2]| {
         let (i0, len) = (c * LANES, d.len());
-        // Positions relative to the chunk's first particle.
-        let o = pos[i0];
-        let xi = V8 {
-            x: gather(i0, len, |i| (pos[i].x - o.x) as f32),
-            y: gather(i0, len, |i| (pos[i].y - o.y) as f32),
-        };
         let vi = V8 {
             x: gather(i0, len, |i| vel[i].x as f32),
             y: gather(i0, len, |i| vel[i].y as f32),
@@ -94,12 +98,28 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         let mut acc = V8::splat(0.0, 0.0);
         let cells: [(usize, usize); LANES] =
             std::array::from_fn(|l| nb.grid.coords(pos[i0 + l.min(len - 1)]));
-        // The lanes are in cell order: those of one row of cells are a run, whose cells
-        // span the columns of its first and last lane (one run but at a row's end).
+        debug_assert!(
+            cells
+                .windows(2)
+                .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
+        );
+        // The lanes are in cell order. A run is a stretch of lanes in one row of cells with
+        // at most one empty column between two of them: its cells are a few neighbouring
+        // ones, which span the columns of its first and last lane (one run a chunk, but at a
+        // row's end or where a sparse row leaves a gap: spray, a free surface).
         let mut l0 = 0;
         while l0 < LANES {
             let cy = cells[l0].1;
-            let l1 = (l0..LANES).find(|&l| cells[l].1 != cy).unwrap_or(LANES);
+            let l1 = (l0 + 1..LANES)
+                .find(|&l| cells[l].1 != cy || cells[l].0 > cells[l - 1].0 + 2)
+                .unwrap_or(LANES);
+            // Positions relative to the run's first particle: `x_ij` keeps f32's 24 bits
+            // over the run's few cells, wherever the run is in the domain.
+            let o = pos[i0 + l0.min(len - 1)];
+            let xi = V8 {
+                x: gather(i0, len, |i| (pos[i].x - o.x) as f32),
+                y: gather(i0, len, |i| (pos[i].y - o.y) as f32),
+            };
             let active = F8::from_array(std::array::from_fn(|l| {
                 if (l0..l1).contains(&l) {
                     f32::from_bits(u32::MAX)

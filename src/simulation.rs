@@ -745,7 +745,9 @@ impl Simulation {
 
     /// Evaluates every rate again at the current state (positions, velocities, densities,
     /// and the lagged `τ` where the scheme lags it), replacing the last step's rates; the
-    /// time does not advance. For comparing schemes on one state.
+    /// time does not advance. For comparing schemes on one state. Like a step's evaluation,
+    /// it re-sorts the fluid by cell (particle indices may change; `Fluid::id` does not),
+    /// replaces the lagged `τ` with the new one, and recomputes the forces on the bodies.
     pub fn refresh_rates(&mut self) {
         self.evaluate();
     }

@@ -6,9 +6,12 @@
 //! ε = 6·10⁻⁸. The terms are at most ~100 times the rate's largest value across the fluid
 //! (the pressure terms of a particle nearly cancel to `g`), so the sum's error is below
 //! `21 · 100 · ε ≈ 1.3·10⁻⁴` of that value even with every rounding of one sign. The test
-//! holds each rate to 3·10⁻⁴ of its largest value across the fluid (measured: 3·10⁻⁵ and
-//! below), and checks the comparison is not empty (the rates are nonzero). A wrong or missing pair term (sign, factor,
-//! neighbour) moves a rate by its own size, ~10⁻¹ of the largest or more.
+//! holds each rate to 3·10⁻⁴ of its largest value across the fluid (measured: 2·10⁻⁵ and
+//! below), and checks the comparison is not empty (the rates are nonzero). Each term is
+//! caught: without the lanes' density diffusion dρ/dt differs by 4 to 11 times its largest
+//! value, without their artificial viscosity the acceleration by 0.2 to 0.7 of its
+//! largest, and a 1 % error in their continuity term moves dρ/dt by 4·10⁻² (all measured
+//! once by breaking the pass on purpose).
 
 mod common;
 
@@ -70,14 +73,16 @@ fn compare(name: &str, overrides: &[&str], steps: usize) {
         "{name} ({} particles): acceleration {da:.2e} of {sa:.3e} m/s², less gravity {dp:.2e} of {sp:.3e}; dρ/dt {dd:.2e} of {sd:.3e} kg/m³/s; τ {dt:.2e} of {st:.3e} Pa",
         sim.fluid.len()
     );
-    for (what, d, scale) in [
-        ("acceleration less gravity", dp, sp),
-        ("dρ/dt", dd, sd),
-        ("τ", dt, st),
-    ] {
+    let mut compared = vec![("acceleration less gravity", dp, sp), ("dρ/dt", dd, sd)];
+    if sim.scheme.strain() {
+        compared.push(("τ", dt, st));
+    } else {
+        assert!(st == 0.0 && sim.fluid.tau.iter().all(|t| *t == [0.0; 3]));
+    }
+    for (what, d, scale) in compared {
         assert!(scale > 0.0, "{name}: {what} is zero: nothing compared");
         assert!(
-            d < 1e-3,
+            d < 3e-4,
             "{name}: mixed {what} differs by {d:e} of its largest value"
         );
     }
@@ -94,4 +99,18 @@ fn mixed_rates_match_double_on_the_dam_break_with_repulsive_walls() {
 #[test]
 fn mixed_rates_match_double_on_the_floating_box_with_dummy_walls() {
     compare("dam_break_floating_box", &["discretization.dx=0.04"], 1500);
+}
+
+/// The other kernel and the other viscous form of the mixed pass: Wendland C2, inviscid
+/// (pressure and artificial viscosity; no velocity gradient, τ = 0).
+#[test]
+fn mixed_rates_match_double_with_the_wendland_kernel_and_no_viscosity() {
+    compare(
+        "dam_break",
+        &[
+            "discretization.kernel=\"wendland_c2\"",
+            "scheme.viscosity=\"none\"",
+        ],
+        1500,
+    );
 }

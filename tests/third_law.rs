@@ -114,6 +114,8 @@ fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
 }
 
 /// Both wall models in mixed precision, to the `f32` rounding bound of the module's notes.
+/// This checks that the pair and wall forces stay antisymmetric to rounding, not that they
+/// are right: `tests/mixed_precision.rs` compares them with the `f64` ones.
 #[test]
 fn fluid_momentum_balances_wall_and_body_reactions_in_mixed_precision() {
     for model in ["monaghan_kos", "adami"] {
