@@ -16,9 +16,9 @@
 //! 24 bits over a few cells), densities in the diffusion term as `ρ - ρ0` (so their
 //! difference keeps its digits), and each rate has a rounding error of about 10⁻⁵ of the
 //! largest pair terms it sums (the pressure terms, which cancel to `g`), orders below the
-//! discretisation error the validation measures. The validation results move by their
-//! spread under rounding (the README lists them: 0.1 % in the dam break, 0.08 % of the
-//! height in the Archimedes drafts). The normal viscous stress enters as part of `σ/ρ²`,
+//! discretisation error the validation measures. The dam break's validation numbers are
+//! the `f64` ones; the Archimedes drafts move by their spread under rounding, up to 0.18 %
+//! of the height (the README lists them). The normal viscous stress enters as part of `σ/ρ²`,
 //! beside the pressure, so it carries the pressure's rounding: a flow whose viscous force
 //! is not far above `ε P/ρ² m |∇W|` (ε = 6·10⁻⁸) should run in `double`. DualSPHysics
 //! computes in single precision by default for the same reasons.
