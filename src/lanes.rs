@@ -32,7 +32,7 @@ use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_st
 use crate::kernel::Kernel;
 use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
 use crate::particles::{Boundary, Fluid};
-use crate::scheme::{Neighbours, Scheme, add_dummy_rates, add_wall_acceleration_uncorrected, wall};
+use crate::scheme::{FluidPoint, Neighbours, Scheme, add_dummy_rates, add_wall_acceleration, wall};
 use rayon::prelude::*;
 
 /// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
@@ -47,7 +47,7 @@ fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
 /// `VISC` with the lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity, and the
 /// walls of model `WALL`) with the fluid pair terms in `f32` lanes; the walls' terms are
 /// the `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows.
-/// Returns false, as the fused [`crate::scheme::rate_pass`] does: it records no masks.
+/// It is always fused: it records no neighbour masks.
 pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL: u8>(
     k: K,
     s: &Scheme,
@@ -56,7 +56,7 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
     volume: &[f64],
     sigma: &[[f64; 3]],
     boundary: &Boundary,
-) -> bool {
+) {
     // Bounded grids only: the merged ranges would leave a periodic one (a hard check,
     // once a pass, as `Scheme::mixed` is a public field).
     assert!(
@@ -154,11 +154,7 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                         .diffusion
                         .term_lanes(dri, drj, volj, x_ij, inv_r * inv_r, grad);
                     if STRAIN {
-                        let v_ji = V8 {
-                            x: -v_ij.x,
-                            y: -v_ij.y,
-                        };
-                        add_velocity_gradient_term_lanes(&mut g, volj, v_ji, grad);
+                        add_velocity_gradient_term_lanes(&mut g, volj, -v_ij, grad);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));
@@ -198,12 +194,17 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                 );
             }
             let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
-            // The lagged τ_i (zero without the stress tensor), read before it is replaced.
-            let tau_i = if STRAIN { t[l] } else { [0.0; 3] };
-            let state = (xi, vi, rho[i]);
-            a[l] = add_wall_acceleration_uncorrected::<K, VISC, WALL>(
-                k, s, nb, boundary, state, sigma[i], tau_i, pairs,
-            );
+            let fi = FluidPoint {
+                x: xi,
+                v: vi,
+                rho: rho[i],
+                l: Mat2::identity(),
+                sigma: sigma[i],
+                // The lagged τ_i (zero without the stress tensor), read before it is
+                // replaced.
+                tau: if STRAIN { t[l] } else { [0.0; 3] },
+            };
+            a[l] = add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs);
             d[l] = rho[i] * div + f64::from(diff[l]);
             t[l] = if STRAIN {
                 viscous_stress(s.mu, &g)
@@ -217,8 +218,6 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         .zip(acc.par_chunks_mut(LANES))
         .enumerate()
         .for_each(|(c, ((d, t), a))| chunk(c, d, t, a));
-    // No masks recorded (the pass is fused: nothing replays them).
-    false
 }
 
 #[cfg(test)]

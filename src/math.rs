@@ -78,6 +78,17 @@ impl std::ops::Sub for V8 {
     }
 }
 
+impl std::ops::Neg for V8 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Self {
+            x: -self.x,
+            y: -self.y,
+        }
+    }
+}
+
 impl std::ops::AddAssign for V8 {
     #[inline(always)]
     fn add_assign(&mut self, o: Self) {

@@ -809,31 +809,6 @@ pub(crate) fn add_dummy_rates<K: Kernel, const STRAIN: bool, const KGC: bool>(
     });
 }
 
-/// [`add_wall_acceleration`] for a fluid particle without kernel-gradient correction, from
-/// its fields: the wall forces of the mixed pass ([`crate::lanes`]), in `f64`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(crate) fn add_wall_acceleration_uncorrected<K: Kernel, const VISC: u8, const WALL: u8>(
-    k: K,
-    s: &Scheme,
-    nb: Neighbours<'_>,
-    boundary: &Boundary,
-    (x, v, rho): (Vec2, Vec2, f64),
-    sigma: [f64; 3],
-    tau: [f64; 3],
-    a: Vec2,
-) -> Vec2 {
-    let fi = FluidPoint {
-        x,
-        v,
-        rho,
-        l: Mat2::identity(),
-        sigma,
-        tau,
-    };
-    add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, a)
-}
-
 /// The acceleration of fluid particle `i` due to fluid neighbour `j` (Eq. 29 with the
 /// stress tensor `σ/ρ²` of both, artificial viscosity, and the Morris term when
 /// `VISC == MORRIS`): the one pair term of [`force_pass`] and of the fused [`rate_pass`].
@@ -866,7 +841,7 @@ fn pair_acceleration<const VISC: u8>(
 /// it: dummy particles (`WALL == ADAMI`) or repulsive ones (added to `a` one by one, so the
 /// sum is the same wherever it is called from).
 #[inline(always)]
-fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
+pub(crate) fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -1193,17 +1168,17 @@ fn dummy_stress<const VISC: u8>(b: &Boundary, w: usize, tau_i: [f64; 3]) -> [f64
 
 /// What a wall pair term reads of the fluid particle.
 #[derive(Clone, Copy)]
-struct FluidPoint {
+pub(crate) struct FluidPoint {
     /// Position (its image nearest the wall particle, across a periodic seam).
-    x: Vec2,
-    v: Vec2,
-    rho: f64,
+    pub(crate) x: Vec2,
+    pub(crate) v: Vec2,
+    pub(crate) rho: f64,
     /// Kernel-gradient correction.
-    l: Mat2,
+    pub(crate) l: Mat2,
     /// `σ/ρ²`.
-    sigma: [f64; 3],
+    pub(crate) sigma: [f64; 3],
     /// Viscous stress.
-    tau: [f64; 3],
+    pub(crate) tau: [f64; 3],
 }
 
 /// Acceleration of fluid particle `i` due to dummy particle `w`: the momentum pair term

@@ -342,15 +342,22 @@ impl Simulation {
             };
         }
         let masks_valid = match (strain, fused, visc_form) {
-            // The mixed pass is always fused (Scheme::mixed_obstacle).
-            (true, _, _) if s.mixed => {
-                lanes::rate_pass_mixed::<K, true, { visc::STRESS }, WALL>(k, s, nb, f, vol, sg, b)
-            }
-            (false, _, visc::STRESS) if s.mixed => {
-                lanes::rate_pass_mixed::<K, false, { visc::STRESS }, WALL>(k, s, nb, f, vol, sg, b)
-            }
-            (false, _, _) if s.mixed => {
-                lanes::rate_pass_mixed::<K, false, { visc::NONE }, WALL>(k, s, nb, f, vol, sg, b)
+            // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
+            _ if s.mixed => {
+                match (strain, visc_form) {
+                    (true, _) => lanes::rate_pass_mixed::<K, true, { visc::STRESS }, WALL>(
+                        k, s, nb, f, vol, sg, b,
+                    ),
+                    (false, visc::STRESS) => {
+                        lanes::rate_pass_mixed::<K, false, { visc::STRESS }, WALL>(
+                            k, s, nb, f, vol, sg, b,
+                        )
+                    }
+                    _ => lanes::rate_pass_mixed::<K, false, { visc::NONE }, WALL>(
+                        k, s, nb, f, vol, sg, b,
+                    ),
+                }
+                false
             }
             (true, false, _) => rate_pass!(true, visc::APART),
             (true, true, _) => rate_pass!(true, visc::STRESS),
