@@ -866,9 +866,9 @@ pub(crate) fn add_wall_acceleration<K: Kernel, const VISC: u8, const WALL: u8, c
 
 /// `a` plus the acceleration of a fluid particle at `x` due to every repulsive boundary
 /// particle near it (Eqs. 40–42), added one by one: the repulsive-wall sum of
-/// [`add_wall_acceleration`] and of the mixed-precision pass ([`crate::lanes`]).
+/// [`add_wall_acceleration`] (so of the scalar and the mixed-precision passes alike).
 #[inline(always)]
-pub(crate) fn add_repulsive_acceleration(
+fn add_repulsive_acceleration(
     s: &Scheme,
     nb: Neighbours<'_>,
     boundary: &Boundary,
