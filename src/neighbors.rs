@@ -249,11 +249,24 @@ impl CellIndex {
                 .with_min_len(crate::particles::CHEAP_MIN_LEN)
                 .map(|&p| grid.cell(p) as u32),
         );
+        // The occupied cells are a small part of the grid (a dam break's tank and the air
+        // above it: 3 cells a particle at 20 k), so the prefix sum runs over the occupied
+        // span only, with its sum in a register (the in-place form carried it through
+        // memory: a store-to-load stall a cell, 78 % of the sort).
+        let (mut lo, mut hi) = (usize::MAX, 0);
         for &c in &self.cells {
-            self.starts[c as usize + 1] += 1;
+            let c = c as usize;
+            self.starts[c + 1] += 1;
+            lo = lo.min(c);
+            hi = hi.max(c);
         }
-        for c in 1..=ncell {
-            self.starts[c + 1] += self.starts[c];
+        if lo <= hi {
+            let mut sum = 0;
+            for s in &mut self.starts[lo + 1..=hi + 1] {
+                sum += *s;
+                *s = sum;
+            }
+            self.starts[hi + 2..].fill(sum);
         }
         self.perm.clear();
         self.perm.resize(pos.len(), 0);
