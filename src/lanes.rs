@@ -9,7 +9,7 @@
 //! candidate `j` is read once, broadcast to the lanes, and its pair terms computed for all
 //! eight at once; a lane out of reach (`r ≥ 2h`, `j` itself, or another run's lane) gets
 //! `1/r = 0`, which zeroes every term of it (each is proportional to `∇W`), so there is no
-//! branch and no screening pass. This trades the scalar pass's screening and 21 scalar pair
+//! per-lane branch and no screening pass (a candidate out of every lane's reach is skipped). This trades the scalar pass's screening and 21 scalar pair
 //! terms a particle for about 11 candidates a particle in eight-wide lanes.
 //!
 //! What `f32` costs: positions enter relative to the run's first particle (so `x_ij` keeps
@@ -107,6 +107,9 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         // at most one empty column between two of them: its cells are a few neighbouring
         // ones, which span the columns of its first and last lane (one run a chunk, but at a
         // row's end or where a sparse row leaves a gap: spray, a free surface).
+        // Whether any wall particle is in a lane's 3 × 3 block: most chunks are far from
+        // the walls, and skip their wall sums (which would add nothing) whole.
+        let mut walls_near = false;
         let mut l0 = 0;
         while l0 < LANES {
             let cy = cells[l0].1;
@@ -127,6 +130,11 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     0.0
                 }
             }));
+            walls_near |= nb
+                .grid
+                .row_block_ranges(nb.boundary, cy, cells[l0].0, cells[l1 - 1].0)
+                .iter()
+                .any(|r| !r.is_empty());
             for range in nb
                 .grid
                 .row_block_ranges(nb.fluid, cy, cells[l0].0, cells[l1 - 1].0)
@@ -143,6 +151,12 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     let r2 = x_ij.dot(x_ij);
                     // 1/r, and zero out of reach: every pair term below is then zero.
                     let reach = r2.simd_lt(s2) & r2.simd_gt(F8::ZERO) & active;
+                    // A candidate out of every lane's reach adds exact zeros: skipped. About
+                    // a quarter of the merged blocks' candidates are (the corners of the
+                    // blocks); the branch costs less than their arithmetic.
+                    if reach.none() {
+                        continue;
+                    }
                     let inv_r = reach & inv_sqrt(r2);
                     let grad = x_ij.scale(k.grad_factor_lanes(r2 * inv_r, inv_r));
                     let volj = F8::splat(vol_j as f32);
@@ -181,7 +195,7 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
             let (xi, vi) = (pos[i], vel[i]);
             let mut div = f64::from(div[l]);
             let mut g = g.map(|c| f64::from(c[l]));
-            if WALL == wall::ADAMI {
+            if WALL == wall::ADAMI && walls_near {
                 add_dummy_rates::<K, STRAIN, false>(
                     k,
                     nb,
@@ -204,7 +218,11 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                 // replaced.
                 tau: if STRAIN { t[l] } else { [0.0; 3] },
             };
-            a[l] = add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs);
+            a[l] = if walls_near {
+                add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs)
+            } else {
+                pairs
+            };
             d[l] = rho[i] * div + f64::from(diff[l]);
             t[l] = if STRAIN {
                 viscous_stress(s.mu, &g)
