@@ -114,15 +114,36 @@ pub struct StepScan {
 impl StepScan {
     /// Scans `fluid` against the domain `[min, max]`. The reduction (max, or) is exact in
     /// any order, so the result does not depend on the thread count.
+    ///
+    /// It runs every step, so it is written for speed: per block of particles, in a plain
+    /// loop without short-circuits (one `is_finite` test and branch a field cost 74
+    /// instructions a particle), a non-finite value found by [`zero_if_finite`].
     pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
-        (0..fluid.len())
+        let (pos, vel, acc, rho) = (&fluid.pos, &fluid.vel, &fluid.acc, &fluid.rho);
+        let n = pos.len();
+        let block = crate::particles::CHEAP_MIN_LEN;
+        (0..n.div_ceil(block))
             .into_par_iter()
-            .with_min_len(crate::particles::CHEAP_MIN_LEN)
-            .map(|i| StepScan {
-                max_speed2: fluid.vel[i].norm_squared(),
-                max_acc2: fluid.acc[i].norm_squared(),
-                escaped: escaped(fluid.pos[i], min, max),
-                bad: is_bad(fluid, i),
+            .map(|b| {
+                let r = b * block..((b + 1) * block).min(n);
+                let mut s = Self::default();
+                let (mut nonfinite, mut nonpositive) = (0.0, false);
+                for i in r.clone() {
+                    let (x, v, rho) = (pos[i], vel[i], rho[i]);
+                    s.max_speed2 = s.max_speed2.max(v.norm_squared());
+                    s.max_acc2 = s.max_acc2.max(acc[i].norm_squared());
+                    let x_nonfinite = zero_if_finite(x.x) + zero_if_finite(x.y);
+                    nonfinite += x_nonfinite
+                        + zero_if_finite(v.x)
+                        + zero_if_finite(v.y)
+                        + zero_if_finite(rho);
+                    nonpositive |= rho <= 0.0;
+                    s.escaped |= (x_nonfinite == 0.0)
+                        & ((x.x < min.x) | (x.y < min.y) | (x.x > max.x) | (x.y > max.y));
+                }
+                let temp = fluid.temp.get(r).unwrap_or_default();
+                s.bad = nonfinite != 0.0 || nonpositive || temp.iter().any(|t| !t.is_finite());
+                s
             })
             .reduce(StepScan::default, |a, b| StepScan {
                 max_speed2: a.max_speed2.max(b.max_speed2),
@@ -131,6 +152,14 @@ impl StepScan {
                 bad: a.bad | b.bad,
             })
     }
+}
+
+/// `q - q`: 0 for a finite `q`, NaN for ±∞ and NaN, so a sum of them is 0 exactly when
+/// every term is finite (one add a field, no branch).
+#[inline(always)]
+#[allow(clippy::eq_op)]
+fn zero_if_finite(q: f64) -> f64 {
+    q - q
 }
 
 /// A finite position outside the domain `[min, max]`: a particle that left it (a non-finite
@@ -192,5 +221,53 @@ pub fn check_state(
                 y: x.y,
             })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 10 000 particles (three blocks of the scan) at rest inside the unit square, but
+    /// for the one the test changes, at index 9000 (in the last block).
+    fn scan_with(change: impl Fn(&mut Fluid, usize)) -> StepScan {
+        let mut f = Fluid::default();
+        for i in 0..10_000 {
+            let x = Vec2::new((i % 100) as f64 / 100.0, (i / 100) as f64 / 100.0);
+            f.push(x, Vec2::new(0.1, 0.0), 1000.0, 1.0);
+        }
+        change(&mut f, 9000);
+        StepScan::of(&f, Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0))
+    }
+
+    #[test]
+    fn scan_finds_the_largest_speed_and_acceleration() {
+        let s = scan_with(|f, i| {
+            f.vel[i] = Vec2::new(3.0, 4.0);
+            f.acc[i] = Vec2::new(0.0, -2.0);
+        });
+        assert_eq!((s.max_speed2, s.max_acc2), (25.0, 4.0));
+        assert!(!s.escaped && !s.bad);
+    }
+
+    #[test]
+    fn scan_tells_escaped_from_bad() {
+        let s = scan_with(|f, i| f.pos[i].x = 1.5);
+        assert!(s.escaped && !s.bad, "finite and outside: {s:?}");
+        let s = scan_with(|f, i| f.pos[i].y = f64::INFINITY);
+        assert!(!s.escaped && s.bad, "an infinite position: {s:?}");
+        let s = scan_with(|f, i| f.pos[i].x = f64::NAN);
+        assert!(!s.escaped && s.bad, "a NaN position: {s:?}");
+        let s = scan_with(|f, i| f.vel[i].y = f64::NEG_INFINITY);
+        assert!(s.bad, "an infinite velocity: {s:?}");
+        let s = scan_with(|f, i| f.rho[i] = f64::NAN);
+        assert!(s.bad, "a NaN density: {s:?}");
+        let s = scan_with(|f, i| f.rho[i] = 0.0);
+        assert!(s.bad, "a zero density: {s:?}");
+        let s = scan_with(|f, i| {
+            f.set_temperature(vec![300.0; f.len()]);
+            f.temp[i] = f64::NAN;
+        });
+        assert!(s.bad, "a NaN temperature: {s:?}");
     }
 }
