@@ -207,13 +207,19 @@ fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratc
     if field.is_empty() {
         return;
     }
-    scratch.clear();
+    // A plain gather loop a block: `par_extend` went through rayon's collect consumer,
+    // ~12 instructions an element. The scratch is the field swapped out by the last call
+    // of its type, so it already has the length and `resize` writes nothing.
+    scratch.resize(perm.len(), field[0]);
     let old = &*field;
-    scratch.par_extend(
-        perm.par_iter()
-            .with_min_len(CHEAP_MIN_LEN)
-            .map(|&p| old[p as usize]),
-    );
+    scratch
+        .par_chunks_mut(CHEAP_MIN_LEN)
+        .zip(perm.par_chunks(CHEAP_MIN_LEN))
+        .for_each(|(out, perm)| {
+            for (o, &p) in out.iter_mut().zip(perm) {
+                *o = old[p as usize];
+            }
+        });
     std::mem::swap(field, scratch);
 }
 
