@@ -78,11 +78,9 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
     let (volume, sigma) = (&volume[..n], &sigma[..n]);
     let rho0 = s.rho0;
     let s2 = F8::splat((k.support() * k.support()) as f32);
-    let (h, c0, half) = (
-        F8::splat(k.h() as f32),
-        F8::splat(s.c0 as f32),
-        F8::splat(0.5),
-    );
+    let half = F8::splat(0.5);
+    // The terms' constants in lanes, once a pass.
+    let (diffusion, artificial) = (s.diffusion.lanes(), s.artificial.lanes(k.h(), s.c0));
     let chunk = |c: usize, d: &mut [f64], t: &mut [[f64; 3]], a: &mut [Vec2]| {
         let (i0, len) = (c * LANES, d.len());
         let vi = V8 {
@@ -164,25 +162,14 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
                     div += continuity_term_lanes(volj, v_ij, grad);
-                    diff += s
-                        .diffusion
-                        .term_lanes(dri, drj, volj, x_ij, inv_r * inv_r, grad);
+                    diff += diffusion.term(dri, drj, volj, x_ij, inv_r * inv_r, grad);
                     if STRAIN {
                         add_velocity_gradient_term_lanes(&mut g, volj, -v_ij, grad);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));
                     acc += stress_term_lanes(mj, si, sj, grad);
-                    acc += s.artificial.term_lanes(
-                        h,
-                        mj,
-                        c0,
-                        half * (rhoi + rhoj),
-                        v_ij,
-                        x_ij,
-                        r2,
-                        grad,
-                    );
+                    acc += artificial.term(mj, half * (rhoi + rhoj), v_ij, x_ij, r2, grad);
                 }
             }
             l0 = l1;
@@ -338,7 +325,7 @@ mod tests {
         );
         let (rho_i, rho_j) = (|l: usize| 1000.0 + 0.01 * l as f64, 1000.5);
         let inv_r2 = |l: usize| 1.0 / p[l].0.norm_squared();
-        let dl = d.term_lanes(
+        let dl = d.lanes().term(
             lanes(|l| rho_i(l) - 1000.0),
             F8::splat(0.5),
             F8::splat(vol as f32),
@@ -371,8 +358,9 @@ mod tests {
             beta: 0.2,
         };
         let r2 = lanes(|l| p[l].0.norm_squared());
-        let (h, c0, rho) = (F8::splat(H as f32), F8::splat(62.6), F8::splat(1000.0));
-        let a = av.term_lanes(h, F8::splat(m as f32), c0, rho, vl, xl, r2, gl);
+        let a = av
+            .lanes(H, 62.6)
+            .term(F8::splat(m as f32), F8::splat(1000.0), vl, xl, r2, gl);
         let exact = |l: usize| {
             av.term(
                 H,

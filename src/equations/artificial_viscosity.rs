@@ -37,24 +37,37 @@ impl Monaghan1992Viscosity {
         -m_j * pi * grad_w
     }
 
-    /// [`Self::term`] in eight `f32` lanes ([`crate::lanes`]): `h`, `c_mean` as splats.
+    /// The term's constants in `f32` lanes for the smoothing length `h` and the sound
+    /// speed `c` (the mean of a weakly compressible pair's), for [`ArtificialViscosityLanes::term`].
+    pub fn lanes(&self, h: f64, c: f64) -> ArtificialViscosityLanes {
+        ArtificialViscosityLanes {
+            h: F8::splat(h as f32),
+            eta2: F8::splat((0.01 * h * h) as f32),
+            alpha_c: F8::splat((self.alpha * c) as f32),
+            beta: F8::splat(self.beta as f32),
+        }
+    }
+}
+
+/// [`Monaghan1992Viscosity`] in eight `f32` lanes ([`crate::lanes`]), its constants
+/// broadcast once a pass.
+#[derive(Debug, Clone, Copy)]
+pub struct ArtificialViscosityLanes {
+    h: F8,
+    /// `0.01 h²`.
+    eta2: F8,
+    /// `α c̄`.
+    alpha_c: F8,
+    beta: F8,
+}
+
+impl ArtificialViscosityLanes {
+    /// [`Monaghan1992Viscosity::term`] in eight lanes.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn term_lanes(
-        &self,
-        h: F8,
-        m_j: F8,
-        c_mean: F8,
-        rho_mean: F8,
-        v_ij: V8,
-        x_ij: V8,
-        r2: F8,
-        grad_w: V8,
-    ) -> V8 {
-        let hv = h * v_ij.dot(x_ij).fast_min(F8::ZERO);
-        let d = F8::splat(0.01) * h * h + r2;
-        let num =
-            hv * (F8::splat(self.beta as f32) * hv - F8::splat(self.alpha as f32) * c_mean * d);
+    pub fn term(&self, m_j: F8, rho_mean: F8, v_ij: V8, x_ij: V8, r2: F8, grad_w: V8) -> V8 {
+        let hv = self.h * v_ij.dot(x_ij).fast_min(F8::ZERO);
+        let d = self.eta2 + r2;
+        let num = hv * (self.beta * hv - self.alpha_c * d);
         let pi = num / (d * d * rho_mean);
         grad_w.scale(-m_j * pi)
     }

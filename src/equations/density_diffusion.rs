@@ -60,10 +60,28 @@ impl DensityDiffusion {
         self.coefficient * drho * (-x_ij.dot(&grad_w)) * inv_r2 * volume_j
     }
 
-    /// [`Self::term`] in eight `f32` lanes ([`crate::lanes`]), with the densities as
-    /// `ρ - ρ0` (their difference keeps its digits in `f32`).
+    /// The term's constants in `f32` lanes, for [`DiffusionLanes::term`] (made once a pass).
+    pub fn lanes(&self) -> DiffusionLanes {
+        DiffusionLanes {
+            coefficient: F8::splat(self.coefficient as f32),
+            hydrostatic: V8::splat(self.hydrostatic.x as f32, self.hydrostatic.y as f32),
+        }
+    }
+}
+
+/// [`DensityDiffusion`] in eight `f32` lanes ([`crate::lanes`]): its constants broadcast once
+/// a pass (in the pair loop they were converted and broadcast at every candidate).
+#[derive(Debug, Clone, Copy)]
+pub struct DiffusionLanes {
+    coefficient: F8,
+    hydrostatic: V8,
+}
+
+impl DiffusionLanes {
+    /// [`DensityDiffusion::term`] in eight lanes, with the densities as `ρ - ρ0` (their
+    /// difference keeps its digits in `f32`).
     #[inline(always)]
-    pub fn term_lanes(
+    pub fn term(
         &self,
         drho_i: F8,
         drho_j: F8,
@@ -72,8 +90,7 @@ impl DensityDiffusion {
         inv_r2: F8,
         grad_w: V8,
     ) -> F8 {
-        let hydro = V8::splat(self.hydrostatic.x as f32, self.hydrostatic.y as f32);
-        let drho = (drho_j - drho_i) + hydro.dot(x_ij);
-        F8::splat(self.coefficient as f32) * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
+        let drho = (drho_j - drho_i) + self.hydrostatic.dot(x_ij);
+        self.coefficient * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
     }
 }

@@ -10,14 +10,19 @@ pub struct CubicSpline {
     h: f64,
     inv_h: f64,
     sigma: f64,
+    /// `1/h` and `σ/h` in `f32` lanes, for [`Kernel::grad_factor_lanes`] (made once here:
+    /// in the pair loop they were converted and broadcast at every candidate).
+    lanes: [F8; 2],
 }
 
 impl Kernel for CubicSpline {
     fn new(h: f64) -> Self {
+        let (inv_h, sigma) = (1.0 / h, 10.0 / (7.0 * PI * h * h));
         Self {
             h,
-            inv_h: 1.0 / h,
-            sigma: 10.0 / (7.0 * PI * h * h),
+            inv_h,
+            sigma,
+            lanes: [F8::splat(inv_h as f32), F8::splat((sigma * inv_h) as f32)],
         }
     }
     #[inline(always)]
@@ -52,11 +57,12 @@ impl Kernel for CubicSpline {
     }
     #[inline(always)]
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
-        let q = r * F8::splat(self.inv_h as f32);
+        let [inv_h, sigma_over_h] = self.lanes;
+        let q = r * inv_h;
         let t1 = (F8::ONE - q).fast_max(F8::ZERO);
         let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
         let poly = F8::splat(3.0) * t1 * t1 - F8::splat(0.75) * t2 * t2;
-        F8::splat((self.sigma * self.inv_h) as f32) * poly * inv_r
+        sigma_over_h * poly * inv_r
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {

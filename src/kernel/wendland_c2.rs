@@ -10,14 +10,22 @@ pub struct WendlandC2 {
     h: f64,
     inv_h: f64,
     alpha: f64,
+    /// `1/(2h)` and `-5 α/h²` in `f32` lanes, for [`Kernel::grad_factor_lanes`] (made once
+    /// here, not at every candidate of the pair loop).
+    lanes: [F8; 2],
 }
 
 impl Kernel for WendlandC2 {
     fn new(h: f64) -> Self {
+        let (inv_h, alpha) = (1.0 / h, 7.0 / (4.0 * PI * h * h));
         Self {
             h,
-            inv_h: 1.0 / h,
-            alpha: 7.0 / (4.0 * PI * h * h),
+            inv_h,
+            alpha,
+            lanes: [
+                F8::splat((0.5 * inv_h) as f32),
+                F8::splat((-5.0 * alpha * inv_h * inv_h) as f32),
+            ],
         }
     }
     #[inline(always)]
@@ -48,9 +56,9 @@ impl Kernel for WendlandC2 {
     #[inline(always)]
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
         // As the f64 form, no 1/r; `inv_r` only zeroes the lanes out of reach.
-        let t = (F8::ONE - F8::splat((0.5 * self.inv_h) as f32) * r).fast_max(F8::ZERO);
-        let c = (-5.0 * self.alpha * self.inv_h * self.inv_h) as f32;
-        F8::splat(c) * t * t * t * (inv_r.simd_gt(F8::ZERO) & F8::ONE)
+        let [half_inv_h, c] = self.lanes;
+        let t = (F8::ONE - half_inv_h * r).fast_max(F8::ZERO);
+        c * t * t * t * (inv_r.simd_gt(F8::ZERO) & F8::ONE)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
