@@ -66,6 +66,13 @@ impl Eos {
             } => {
                 let x = rho / rho0;
                 let xg = match whole_gamma {
+                    // γ = 7 (water, the default) inline: powi with a run-time exponent is a
+                    // library call with a loop. The same products in the same order as
+                    // its square-and-multiply, so the same bits.
+                    Some(7) => {
+                        let x2 = x * x;
+                        x * x2 * (x2 * x2)
+                    }
                     Some(n) => x.powi(n),
                     None => x.powf(gamma),
                 };
@@ -101,5 +108,53 @@ impl Eos {
                 rho0 * (1.0 + rho0 * g * depth / b).powf(1.0 / gamma)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Tait (Eq. 38): zero at ρ0, `B ((ρ/ρ0)^γ - 1)` with `B = c0² ρ0/γ`, and
+    /// `density` its inverse; γ = 7's inline product gives the bits of `powi(7)`.
+    #[test]
+    fn tait_matches_its_formula_and_inverts() {
+        let (rho0, c0) = (1000.0, 62.6);
+        for gamma in [7.0, 1.0, 7.5] {
+            let eos = Eos::new(EosKind::Tait, rho0, c0, gamma);
+            assert_eq!(eos.pressure(rho0), 0.0);
+            let b = c0 * c0 * rho0 / gamma;
+            for rho in [980.0, 999.9, 1000.3, 1013.7, 1050.0] {
+                let p = eos.pressure(rho);
+                let exact = b * ((rho / rho0).powf(gamma) - 1.0);
+                assert!(
+                    (p - exact).abs() <= 1e-12 * b,
+                    "γ = {gamma}, ρ = {rho}: {p} against {exact}"
+                );
+                if gamma == 7.0 {
+                    // A run-time exponent, as in the pass before (a constant one LLVM
+                    // expands in an order of its own).
+                    let n = std::hint::black_box(7);
+                    assert_eq!(
+                        p,
+                        b * ((rho / rho0).powi(n) - 1.0),
+                        "ρ = {rho}: not powi's bits"
+                    );
+                }
+                let back = eos.density(p);
+                assert!(
+                    (back - rho).abs() < 1e-9 * rho,
+                    "γ = {gamma}: ρ({p}) = {back}, not {rho}"
+                );
+            }
+        }
+    }
+
+    /// Morris (Eq. 37): `p = c² ρ`.
+    #[test]
+    fn morris_is_linear() {
+        let eos = Eos::new(EosKind::Morris, 1000.0, 0.1, 7.0);
+        assert!((eos.pressure(1000.0) - 10.0).abs() < 1e-12);
+        assert!((eos.density(eos.pressure(1003.0)) - 1003.0).abs() < 1e-9);
     }
 }
