@@ -1119,6 +1119,7 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
     out: &mut Vec<Vec2>,
 ) {
     let tau = lagged_tau.unwrap_or(&fluid.tau);
+    let s2 = k.support() * k.support();
     out.resize(boundary.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(kb, r)| {
         let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
@@ -1130,6 +1131,12 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
                 // fluid particle nearest `k` (the force pass sees the same pair).
                 let xi = fluid.pos[i] - shift;
                 let x_ik = xi - xk;
+                // On dummy walls, the kernel's cut-off first, before the fluid particle's
+                // fields are read (the pair term is zero beyond it): most candidates are
+                // out of reach. (A repulsive particle reaches up to sqrt(4h² + dx²).)
+                if WALL == wall::ADAMI && x_ik.norm_squared() >= s2 {
+                    continue;
+                }
                 let a = if WALL == wall::ADAMI {
                     let fi = FluidPoint {
                         x: xi,
