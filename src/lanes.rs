@@ -9,8 +9,9 @@
 //! candidate `j` is read once, broadcast to the lanes, and its pair terms computed for all
 //! eight at once; a lane out of reach (`r ≥ 2h`, `j` itself, or another run's lane) gets
 //! `1/r = 0`, which zeroes every term of it (each is proportional to `∇W`), so there is no
-//! per-lane branch and no screening pass (a candidate out of every lane's reach is skipped). This trades the scalar pass's screening and 21 scalar pair
-//! terms a particle for about 11 candidates a particle in eight-wide lanes.
+//! per-lane branch and no screening pass; a candidate out of every lane's reach is skipped
+//! whole. This trades the scalar pass's screening and 21 scalar pair terms a particle for
+//! about 8 candidates a particle (in reach of a lane) in eight-wide lanes.
 //!
 //! What `f32` costs: positions enter relative to the run's first particle (so `x_ij` keeps
 //! 24 bits over a few cells), densities in the diffusion term as `ρ - ρ0` (so their
@@ -105,8 +106,9 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         // at most one empty column between two of them: its cells are a few neighbouring
         // ones, which span the columns of its first and last lane (one run a chunk, but at a
         // row's end or where a sparse row leaves a gap: spray, a free surface).
-        // Whether any wall particle is in a lane's 3 × 3 block: most chunks are far from
-        // the walls, and skip their wall sums (which would add nothing) whole.
+        // Whether any wall particle is in the runs' merged blocks (which hold every lane's
+        // 3 × 3 block): most chunks are far from the walls, and skip their wall sums
+        // (which would add nothing) whole.
         let mut walls_near = false;
         let mut l0 = 0;
         while l0 < LANES {
@@ -149,27 +151,31 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     let r2 = x_ij.dot(x_ij);
                     // 1/r, and zero out of reach: every pair term below is then zero.
                     let reach = r2.simd_lt(s2) & r2.simd_gt(F8::ZERO) & active;
-                    // A candidate out of every lane's reach adds exact zeros: skipped. About
-                    // a quarter of the merged blocks' candidates are (the corners of the
+                    // A candidate out of every lane's reach adds exact zeros (for a finite
+                    // state: a non-finite one is caught by the step's scan): skipped. About a
+                    // quarter of the merged blocks' candidates are (the corners of the
                     // blocks); the branch costs less than their arithmetic.
                     if reach.none() {
                         continue;
                     }
                     let inv_r = reach & inv_sqrt(r2);
-                    let grad = x_ij.scale(k.grad_factor_lanes(r2 * inv_r, inv_r));
+                    // ∇W = F x_ij: F alone serves the continuity and diffusion terms.
+                    let f = k.grad_factor_lanes(r2 * inv_r, inv_r);
+                    let grad = x_ij.scale(f);
                     let volj = F8::splat(vol_j as f32);
                     let v_ij = vi - V8::splat(vj.x as f32, vj.y as f32);
                     let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
-                    div += continuity_term_lanes(volj, v_ij, grad);
-                    diff += diffusion.term(dri, drj, volj, x_ij, inv_r * inv_r, grad);
+                    let v_dot_x = v_ij.dot(x_ij);
+                    div += continuity_term_lanes(volj, v_dot_x, f);
+                    diff += diffusion.term(dri, drj, volj, x_ij, f);
                     if STRAIN {
                         add_velocity_gradient_term_lanes(&mut g, volj, -v_ij, grad);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));
                     acc += stress_term_lanes(mj, si, sj, grad);
-                    acc += artificial.term(mj, half * (rhoi + rhoj), v_ij, x_ij, r2, grad);
+                    acc += artificial.term(mj, half * (rhoi + rhoj), v_dot_x, r2, grad);
                 }
             }
             l0 = l1;
@@ -298,7 +304,9 @@ mod tests {
     fn pair_terms_match() {
         let k = CubicSpline::new(H);
         let p = pairs();
-        let grad = |l: usize| p[l].0 * k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm());
+        let factor = |l: usize| k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm());
+        let grad = |l: usize| p[l].0 * factor(l);
+        let fl = lanes(factor);
         let gl = V8 {
             x: lanes(|l| grad(l).x),
             y: lanes(|l| grad(l).y),
@@ -312,7 +320,8 @@ mod tests {
             y: lanes(|l| p[l].1.y),
         };
         let vol = 1.0e-4;
-        let c = continuity_term_lanes(F8::splat(vol as f32), vl, gl);
+        let v_dot_x = lanes(|l| p[l].1.dot(&p[l].0));
+        let c = continuity_term_lanes(F8::splat(vol as f32), v_dot_x, fl);
         close(c, |l| continuity_term(vol, p[l].1, grad(l)), "continuity");
 
         let d = DensityDiffusion::new(
@@ -330,8 +339,7 @@ mod tests {
             F8::splat(0.5),
             F8::splat(vol as f32),
             xl,
-            lanes(inv_r2),
-            gl,
+            fl,
         );
         let exact = |l: usize| d.term(rho_i(l), rho_j, vol, p[l].0, inv_r2(l), grad(l));
         close(dl, exact, "density diffusion");
@@ -360,7 +368,7 @@ mod tests {
         let r2 = lanes(|l| p[l].0.norm_squared());
         let a = av
             .lanes(H, 62.6)
-            .term(F8::splat(m as f32), F8::splat(1000.0), vl, xl, r2, gl);
+            .term(F8::splat(m as f32), F8::splat(1000.0), v_dot_x, r2, gl);
         let exact = |l: usize| {
             av.term(
                 H,

@@ -356,4 +356,52 @@ mod tests {
             }
         }
     }
+
+    /// The sort's cell starts equal the full prefix sum of the per-cell counts (the sort
+    /// sums over the occupied span only): for no particle, one, and a few in far apart
+    /// cells of a large grid, with the permutation stable.
+    #[test]
+    fn cell_starts_are_the_full_prefix_sum() {
+        let grid = CellGrid::new(
+            Vec2::new(0.0, 0.0),
+            Vec2::new(10.0, 10.0),
+            0.1,
+            [None, None],
+        );
+        let clouds: [&[(f64, f64)]; 4] = [
+            &[],
+            &[(5.0, 5.0)],
+            &[
+                (9.95, 9.95),
+                (0.01, 0.01),
+                (5.0, 0.02),
+                (0.01, 0.015),
+                (9.9, 0.1),
+            ],
+            &[(3.33, 7.77), (3.33, 7.77), (3.331, 7.771)],
+        ];
+        for cloud in clouds {
+            let pos: Vec<Vec2> = cloud.iter().map(|&(x, y)| Vec2::new(x, y)).collect();
+            let mut index = CellIndex::default();
+            let perm = index.sort(&grid, &pos).to_vec();
+            let n = grid.cell_count();
+            let mut counts = vec![0u32; n];
+            for p in &pos {
+                counts[grid.cell(*p)] += 1;
+            }
+            let mut end = 0;
+            for (c, &count) in counts.iter().enumerate() {
+                assert_eq!(index.starts[c + 1], end, "start of cell {c}");
+                end += count;
+                let cell: Vec<u32> = (index.starts[c + 1]..index.starts[c + 2])
+                    .map(|k| perm[k as usize])
+                    .collect();
+                let expected: Vec<u32> = (0..pos.len() as u32)
+                    .filter(|&i| grid.cell(pos[i as usize]) == c)
+                    .collect();
+                assert_eq!(cell, expected, "particles of cell {c}");
+            }
+            assert_eq!(index.starts[n + 1] as usize, pos.len());
+        }
+    }
 }

@@ -209,7 +209,8 @@ fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratc
     }
     // A plain gather loop a block: `par_extend` went through rayon's collect consumer,
     // ~12 instructions an element. The scratch is the field swapped out by the last call
-    // of its type, so it already has the length and `resize` writes nothing.
+    // of its type (or a lent buffer), so after the first step it has at least the length,
+    // and `resize` writes nothing (cutting it, after a removal, writes nothing either).
     scratch.resize(perm.len(), field[0]);
     let old = &*field;
     scratch

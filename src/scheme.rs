@@ -1127,7 +1127,8 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
         for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, xk) {
             for i in range {
                 // Both pair functions apply their own cut-offs, exactly as in the force
-                // pass, so every pair seen there is seen here. `xi` is the image of the
+                // pass (on dummy walls tested here first), so every pair seen there is
+                // seen here. `xi` is the image of the
                 // fluid particle nearest `k` (the force pass sees the same pair).
                 let xi = fluid.pos[i] - shift;
                 let x_ik = xi - xk;

@@ -38,7 +38,7 @@ impl Monaghan1992Viscosity {
     }
 
     /// The term's constants in `f32` lanes for the smoothing length `h` and the sound
-    /// speed `c` (the mean of a weakly compressible pair's), for [`ArtificialViscosityLanes::term`].
+    /// speed `c` (a weakly compressible pair's mean), for [`ArtificialViscosityLanes::term`].
     pub fn lanes(&self, h: f64, c: f64) -> ArtificialViscosityLanes {
         ArtificialViscosityLanes {
             h: F8::splat(h as f32),
@@ -62,10 +62,11 @@ pub struct ArtificialViscosityLanes {
 }
 
 impl ArtificialViscosityLanes {
-    /// [`Monaghan1992Viscosity::term`] in eight lanes.
+    /// [`Monaghan1992Viscosity::term`] in eight lanes, with `v_ij·x_ij` (`v_dot_x`) shared
+    /// with the continuity term.
     #[inline(always)]
-    pub fn term(&self, m_j: F8, rho_mean: F8, v_ij: V8, x_ij: V8, r2: F8, grad_w: V8) -> V8 {
-        let hv = self.h * v_ij.dot(x_ij).fast_min(F8::ZERO);
+    pub fn term(&self, m_j: F8, rho_mean: F8, v_dot_x: F8, r2: F8, grad_w: V8) -> V8 {
+        let hv = self.h * v_dot_x.fast_min(F8::ZERO);
         let d = self.eta2 + r2;
         let num = hv * (self.beta * hv - self.alpha_c * d);
         let pi = num / (d * d * rho_mean);

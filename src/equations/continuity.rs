@@ -1,7 +1,7 @@
 //! Mass conservation in continuity form (Eq. 26):
 //! `dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`.
 
-use crate::math::{F8, V8, Vec2};
+use crate::math::{F8, Vec2};
 
 /// One neighbour's contribution to `Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`; the sum is multiplied by
 /// `ρ_i` once per particle.
@@ -11,8 +11,10 @@ pub fn continuity_term(volume_j: f64, v_ij: Vec2, grad_w: Vec2) -> f64 {
 }
 
 /// [`continuity_term`] in eight `f32` lanes (one fluid particle `i` per lane, the same
-/// neighbour `j` in all), for the mixed-precision pair loop ([`crate::lanes`]).
+/// neighbour `j` in all), for the mixed-precision pair loop ([`crate::lanes`]), whose
+/// gradient is uncorrected, `∇W = F x_ij` (`grad_factor` = F): `v_ij·∇W = F v_ij·x_ij`,
+/// with `v_ij·x_ij` (`v_dot_x`) shared with the artificial viscosity.
 #[inline(always)]
-pub fn continuity_term_lanes(volume_j: F8, v_ij: V8, grad_w: V8) -> F8 {
-    volume_j * v_ij.dot(grad_w)
+pub fn continuity_term_lanes(volume_j: F8, v_dot_x: F8, grad_factor: F8) -> F8 {
+    volume_j * v_dot_x * grad_factor
 }

@@ -79,18 +79,11 @@ pub struct DiffusionLanes {
 
 impl DiffusionLanes {
     /// [`DensityDiffusion::term`] in eight lanes, with the densities as `ρ - ρ0` (their
-    /// difference keeps its digits in `f32`).
+    /// difference keeps its digits in `f32`), for the mixed pass's uncorrected gradient
+    /// `∇W = F x_ij` (`grad_factor` = F), where `x_ij·∇W / r² = F`.
     #[inline(always)]
-    pub fn term(
-        &self,
-        drho_i: F8,
-        drho_j: F8,
-        volume_j: F8,
-        x_ij: V8,
-        inv_r2: F8,
-        grad_w: V8,
-    ) -> F8 {
+    pub fn term(&self, drho_i: F8, drho_j: F8, volume_j: F8, x_ij: V8, grad_factor: F8) -> F8 {
         let drho = (drho_j - drho_i) + self.hydrostatic.dot(x_ij);
-        self.coefficient * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
+        self.coefficient * drho * (-grad_factor) * volume_j
     }
 }

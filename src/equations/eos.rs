@@ -116,7 +116,7 @@ mod tests {
     use super::*;
 
     /// Tait (Eq. 38): zero at ρ0, `B ((ρ/ρ0)^γ - 1)` with `B = c0² ρ0/γ`, and
-    /// `density` its inverse; γ = 7's inline product gives the bits of `powi(7)`.
+    /// `density` its inverse.
     #[test]
     fn tait_matches_its_formula_and_inverts() {
         let (rho0, c0) = (1000.0, 62.6);
@@ -131,22 +131,26 @@ mod tests {
                     (p - exact).abs() <= 1e-12 * b,
                     "γ = {gamma}, ρ = {rho}: {p} against {exact}"
                 );
-                if gamma == 7.0 {
-                    // A run-time exponent, as in the pass before (a constant one LLVM
-                    // expands in an order of its own).
-                    let n = std::hint::black_box(7);
-                    assert_eq!(
-                        p,
-                        b * ((rho / rho0).powi(n) - 1.0),
-                        "ρ = {rho}: not powi's bits"
-                    );
-                }
                 let back = eos.density(p);
                 assert!(
                     (back - rho).abs() < 1e-9 * rho,
                     "γ = {gamma}: ρ({p}) = {back}, not {rho}"
                 );
             }
+        }
+    }
+
+    /// γ = 7's inline product has the bits of `powi` with a run-time exponent (the pass
+    /// before; a constant one LLVM expands in an order of its own), over 2001 densities.
+    #[test]
+    fn tait_inline_power_has_the_bits_of_powi() {
+        let (rho0, c0) = (1000.0, 62.6);
+        let eos = Eos::new(EosKind::Tait, rho0, c0, 7.0);
+        let (b, n) = (c0 * c0 * rho0 / 7.0, std::hint::black_box(7));
+        for k in 0..=2000 {
+            let rho = 900.0 + 0.1 * k as f64;
+            let powi = b * ((rho / rho0).powi(n) - 1.0);
+            assert_eq!(eos.pressure(rho), powi, "ρ = {rho}");
         }
     }
 
