@@ -25,7 +25,7 @@ for threads, colour in (("1", "tab:blue"), ("2", "tab:orange")):
     ax.plot(n, [p[1] for p in pts], "o--", color=colour, alpha=0.5,
             label=f"{threads} thread{'s' if threads == '2' else ''}, before (94eb50a)")
     ax.plot(n, [p[2] for p in pts], "o-", color=colour,
-            label=f"{threads} thread{'s' if threads == '2' else ''}, after (2ed20f5)")
+            label=f"{threads} thread{'s' if threads == '2' else ''}, after (3b4c413)")
 # The throughput target: 6 M particle-steps/s on 2 threads.
 ax.axhline(1e9 / 6e6, color="grey", lw=0.8, ls=":")
 ax.text(2e3, 1e9 / 6e6 * 1.05, "target: 6 M particle-steps/s (2 threads)", fontsize=8, color="grey")
