@@ -115,9 +115,9 @@ impl StepScan {
     /// Scans `fluid` against the domain `[min, max]`. The reduction (max, or) is exact in
     /// any order, so the result does not depend on the thread count.
     ///
-    /// It runs every step, so it is written for speed: per block of particles, in a plain
-    /// loop without short-circuits (one `is_finite` test and branch a field cost 74
-    /// instructions a particle), a non-finite value found by [`zero_if_finite`].
+    /// It runs every step, so it is written for speed: per block of particles, a plain loop
+    /// over the tests [`state_is_bad`] and [`escaped`], which have no short-circuits (one
+    /// `is_finite` test and branch a field cost 74 instructions a particle).
     pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
         let (pos, vel, acc, rho) = (&fluid.pos, &fluid.vel, &fluid.acc, &fluid.rho);
         let n = pos.len();
@@ -127,22 +127,15 @@ impl StepScan {
             .map(|b| {
                 let r = b * block..((b + 1) * block).min(n);
                 let mut s = Self::default();
-                let (mut nonfinite, mut nonpositive) = (0.0, false);
                 for i in r.clone() {
-                    let (x, v, rho) = (pos[i], vel[i], rho[i]);
+                    let (x, v) = (pos[i], vel[i]);
                     s.max_speed2 = s.max_speed2.max(v.norm_squared());
                     s.max_acc2 = s.max_acc2.max(acc[i].norm_squared());
-                    let x_nonfinite = zero_if_finite(x.x) + zero_if_finite(x.y);
-                    nonfinite += x_nonfinite
-                        + zero_if_finite(v.x)
-                        + zero_if_finite(v.y)
-                        + zero_if_finite(rho);
-                    nonpositive |= rho <= 0.0;
-                    s.escaped |= (x_nonfinite == 0.0)
-                        & ((x.x < min.x) | (x.y < min.y) | (x.x > max.x) | (x.y > max.y));
+                    s.bad |= state_is_bad(x, v, rho[i]);
+                    s.escaped |= escaped(x, min, max);
                 }
                 let temp = fluid.temp.get(r).unwrap_or_default();
-                s.bad = nonfinite != 0.0 || nonpositive || temp.iter().any(|t| !t.is_finite());
+                s.bad |= temp.iter().any(|t| !t.is_finite());
                 s
             })
             .reduce(StepScan::default, |a, b| StepScan {
@@ -163,19 +156,29 @@ fn zero_if_finite(q: f64) -> f64 {
 }
 
 /// A finite position outside the domain `[min, max]`: a particle that left it (a non-finite
-/// one is [`is_bad`]).
-#[inline]
+/// one is [`is_bad`]). Without short-circuits, for the step's scan.
+#[inline(always)]
 pub fn escaped(x: Vec2, min: Vec2, max: Vec2) -> bool {
-    x.x.is_finite() && x.y.is_finite() && (x.x < min.x || x.y < min.y || x.x > max.x || x.y > max.y)
+    let finite = zero_if_finite(x.x) + zero_if_finite(x.y) == 0.0;
+    finite & ((x.x < min.x) | (x.y < min.y) | (x.x > max.x) | (x.y > max.y))
+}
+
+/// A non-finite position, velocity or density, or a density ≤ 0, without short-circuits.
+#[inline(always)]
+fn state_is_bad(x: Vec2, v: Vec2, rho: f64) -> bool {
+    let sum = zero_if_finite(x.x)
+        + zero_if_finite(x.y)
+        + zero_if_finite(v.x)
+        + zero_if_finite(v.y)
+        + zero_if_finite(rho);
+    (sum != 0.0) | (rho <= 0.0)
 }
 
 /// Particle `i` has a non-finite position, velocity, density or temperature, or a
-/// density ≤ 0.
+/// density ≤ 0: the test of the step's scan, for one particle.
 #[inline]
 fn is_bad(fluid: &Fluid, i: usize) -> bool {
-    let (x, v, r) = (fluid.pos[i], fluid.vel[i], fluid.rho[i]);
-    !(x.x.is_finite() && x.y.is_finite() && v.x.is_finite() && v.y.is_finite() && r.is_finite())
-        || r <= 0.0
+    state_is_bad(fluid.pos[i], fluid.vel[i], fluid.rho[i])
         || fluid.temp.get(i).is_some_and(|t| !t.is_finite())
 }
 
