@@ -188,30 +188,30 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
             let (xi, vi) = (pos[i], vel[i]);
             let mut div = f64::from(div[l]);
             let mut g = g.map(|c| f64::from(c[l]));
-            if WALL == wall::ADAMI && walls_near {
-                add_dummy_rates::<K, STRAIN, false>(
-                    k,
-                    nb,
-                    boundary,
-                    xi,
-                    vi,
-                    Mat2::identity(),
-                    &mut div,
-                    &mut g,
-                );
-            }
             let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
-            let fi = FluidPoint {
-                x: xi,
-                v: vi,
-                rho: rho[i],
-                l: Mat2::identity(),
-                sigma: sigma[i],
-                // The lagged τ_i (zero without the stress tensor), read before it is
-                // replaced.
-                tau: if STRAIN { t[l] } else { [0.0; 3] },
-            };
             a[l] = if walls_near {
+                if WALL == wall::ADAMI {
+                    add_dummy_rates::<K, STRAIN, false>(
+                        k,
+                        nb,
+                        boundary,
+                        xi,
+                        vi,
+                        Mat2::identity(),
+                        &mut div,
+                        &mut g,
+                    );
+                }
+                let fi = FluidPoint {
+                    x: xi,
+                    v: vi,
+                    rho: rho[i],
+                    l: Mat2::identity(),
+                    sigma: sigma[i],
+                    // The lagged τ_i (zero without the stress tensor), read before it is
+                    // replaced.
+                    tau: if STRAIN { t[l] } else { [0.0; 3] },
+                };
                 add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs)
             } else {
                 pairs
