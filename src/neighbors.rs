@@ -9,6 +9,7 @@
 //! the pair loops never test for periodicity. At most 6 ranges (3 rows × 2 pieces).
 
 use crate::math::Vec2;
+use crate::particles::CHEAP_MIN_LEN;
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -231,7 +232,8 @@ pub struct CellIndex {
 impl CellIndex {
     /// Sorts `pos` by cell: returns the permutation (new index → old index) that puts the
     /// particles in cell order, and records the cell starts for that order. Stable, so the
-    /// result depends on positions only. Reuses its buffers (no allocation once warmed up).
+    /// result depends on positions only (not on the thread count). Reuses its buffers (no
+    /// allocation once warmed up).
     ///
     /// A counting sort with no per-cell cursor (on a 1 M particle dam break the grid
     /// covers the whole domain, 3 M cells, and each array over the cells is 12 MB): the
@@ -239,43 +241,61 @@ impl CellIndex {
     /// particles of cell `c`, the prefix sum makes it the end of cell `c`, and placing the
     /// particles in reverse order, each at `--starts[c + 1]`, leaves it at the start of
     /// cell `c`, with the order within a cell that of the particles.
+    ///
+    /// The counts and the placement run in two parts at once on two or more threads: the
+    /// cells below the cell of the middle particle, and the rest. Each part owns its
+    /// cells' slots of `starts` and its stretch of the permutation (the particles of the
+    /// cells below it come first), so the parts write nothing in common; each scans all
+    /// the particles but skips, with one vectorised test, a block with none of its cells
+    /// (the particles are still almost in cell order, so nearly every block of the other
+    /// part's half).
     pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> &[u32] {
+        let two = rayon::current_num_threads() > 1 && pos.len() >= 2 * CHEAP_MIN_LEN;
+        self.sort_in_parts(grid, pos, two)
+    }
+
+    /// [`CellIndex::sort`] in two parts (`two`) or one: the same result.
+    fn sort_in_parts(&mut self, grid: &CellGrid, pos: &[Vec2], two: bool) -> &[u32] {
+        let n = pos.len();
         let ncell = grid.cell_count();
-        self.starts.clear();
+        // A plain loop a block (rayon's collect costs ~12 instructions an element); the
+        // resize writes nothing when the buffer already has this length (it comes back
+        // from the reorder of the particles' ids with it).
+        self.cells.resize(n, 0);
+        self.cells
+            .par_chunks_mut(CHEAP_MIN_LEN)
+            .zip(pos.par_chunks(CHEAP_MIN_LEN))
+            .for_each(|(cells, pos)| {
+                for (c, &p) in cells.iter_mut().zip(pos) {
+                    *c = grid.cell(p) as u32;
+                }
+            });
+        // Slot `c + 1` of `starts` belongs to cell `c`, for the cells 0..=ncell (cell
+        // `ncell` is empty: its slot ends up holding `n`); slot 0 is always 0.
         self.starts.resize(ncell + 2, 0);
-        self.cells.clear();
-        self.cells.par_extend(
-            pos.par_iter()
-                .with_min_len(crate::particles::CHEAP_MIN_LEN)
-                .map(|&p| grid.cell(p) as u32),
-        );
-        // The occupied cells are a small part of the grid (a dam break's tank and the air
-        // above it: 3 cells a particle at 20 k), so the prefix sum runs over the occupied
-        // span only, with its sum in a register (the in-place form carried it through
-        // memory: a store-to-load stall a cell, 78 % of the sort).
-        let (mut lo, mut hi) = (usize::MAX, 0);
-        for &c in &self.cells {
-            let c = c as usize;
-            self.starts[c + 1] += 1;
-            lo = lo.min(c);
-            hi = hi.max(c);
+        self.starts[0] = 0;
+        self.perm.resize(n, 0);
+        let cells = &self.cells[..];
+        let slots = &mut self.starts[1..];
+        if !two || n == 0 {
+            let count = count_part(cells, 0, slots);
+            place_part(cells, 0, 0, count, slots, &mut self.perm);
+        } else {
+            // The cell of the middle particle splits the cells (and so the particles)
+            // about in half.
+            let mid = cells[n / 2] as usize;
+            let (low, high) = slots.split_at_mut(mid);
+            let (n_low, n_high) = rayon::join(
+                || count_part(cells, 0, low),
+                || count_part(cells, mid, high),
+            );
+            let (perm_low, perm_high) = self.perm.split_at_mut(n_low.0);
+            rayon::join(
+                || place_part(cells, 0, 0, n_low, low, perm_low),
+                || place_part(cells, mid, n_low.0, n_high, high, perm_high),
+            );
         }
-        if lo <= hi {
-            let mut sum = 0;
-            for s in &mut self.starts[lo + 1..=hi + 1] {
-                sum += *s;
-                *s = sum;
-            }
-            self.starts[hi + 2..].fill(sum);
-        }
-        self.perm.clear();
-        self.perm.resize(pos.len(), 0);
-        for (i, &c) in self.cells.iter().enumerate().rev() {
-            let slot = &mut self.starts[c as usize + 1];
-            *slot -= 1;
-            self.perm[*slot as usize] = i as u32;
-        }
-        debug_assert_eq!(self.starts[ncell + 1] as usize, pos.len());
+        debug_assert_eq!(self.starts[ncell + 1] as usize, n);
         &self.perm
     }
 
@@ -289,6 +309,103 @@ impl CellIndex {
     /// next sort refills it.
     pub fn scratch(&mut self) -> &mut Vec<u32> {
         &mut self.cells
+    }
+}
+
+/// Particles a block of [`count_part`]'s and [`place_part`]'s scans: a block with none of
+/// the part's cells is skipped after one vectorised test.
+const SCAN_BLOCK: usize = 64;
+
+/// Whether any of `cells` is in `lo..hi`.
+#[inline(always)]
+fn any_in(cells: &[u32], lo: u32, hi: u32) -> bool {
+    // Wrapping: `c - lo < hi - lo` is `lo <= c < hi` in one unsigned test, which
+    // vectorises as a minimum over the block.
+    let width = hi.wrapping_sub(lo);
+    cells
+        .iter()
+        .map(|&c| c.wrapping_sub(lo))
+        .min()
+        .is_some_and(|m| m < width)
+}
+
+/// The part of the counting sort of the cells `first..first + slots.len()`: fills `slots`
+/// (slot `k` for cell `first + k`) with the number of particles in each, and returns how
+/// many particles the part holds and its lowest and highest occupied cell (relative to
+/// `first`; `lo > hi` when it holds none).
+fn count_part(cells: &[u32], first: usize, slots: &mut [u32]) -> (usize, usize, usize) {
+    slots.fill(0);
+    let (lo_cell, hi_cell) = (first as u32, (first + slots.len()) as u32);
+    let (mut count, mut lo, mut hi) = (0, usize::MAX, 0);
+    for chunk in cells.chunks(SCAN_BLOCK) {
+        if !any_in(chunk, lo_cell, hi_cell) {
+            continue;
+        }
+        // Most stretches of particles share a cell (the last sort's order): a run of one
+        // cell at a time. Where each particle added to its cell's count, the particles of
+        // one cell formed a chain of dependent stores and loads through that count.
+        for run in chunk.chunk_by(|a, b| a == b) {
+            let k = (run[0] as usize).wrapping_sub(first);
+            if k < slots.len() {
+                slots[k] += run.len() as u32;
+                count += run.len();
+                lo = lo.min(k);
+                hi = hi.max(k);
+            }
+        }
+    }
+    (count, lo, hi)
+}
+
+/// The rest of the part's sort: the prefix sum of `slots` from `base` (the particles of
+/// the cells below the part), then the placement of the part's particles, the last run
+/// first, each at the end of what is left of its cell, into `perm` (the permutation's
+/// entries `base..base + perm.len()`). `counted` is [`count_part`]'s result.
+fn place_part(
+    cells: &[u32],
+    first: usize,
+    base: usize,
+    counted: (usize, usize, usize),
+    slots: &mut [u32],
+    perm: &mut [u32],
+) {
+    let (count, lo, hi) = counted;
+    let base32 = base as u32;
+    if lo > hi {
+        slots.fill(base32);
+        return;
+    }
+    // The occupied cells are a small part of the grid (a dam break's tank and the air
+    // above it: 3 cells a particle at 20 k), so the prefix sum runs over the occupied
+    // span only, with its sum in a register.
+    slots[..lo].fill(base32);
+    let mut sum = base32;
+    for s in &mut slots[lo..=hi] {
+        sum += *s;
+        *s = sum;
+    }
+    slots[hi + 1..].fill(sum);
+    debug_assert_eq!(sum as usize, base + count);
+    let (lo_cell, hi_cell) = (first as u32, (first + slots.len()) as u32);
+    let mut end = cells.len();
+    for chunk in cells.rchunks(SCAN_BLOCK) {
+        let start = end - chunk.len();
+        if any_in(chunk, lo_cell, hi_cell) {
+            let mut run_end = end;
+            for run in chunk.chunk_by(|a, b| a == b).rev() {
+                let run_start = run_end - run.len();
+                let k = (run[0] as usize).wrapping_sub(first);
+                if k < slots.len() {
+                    slots[k] -= run.len() as u32;
+                    let at = (slots[k] - base32) as usize;
+                    for (j, p) in perm[at..at + run.len()].iter_mut().enumerate() {
+                        *p = (run_start + j) as u32;
+                    }
+                }
+                run_end = run_start;
+            }
+        }
+        end = start;
     }
 }
 
@@ -354,6 +471,52 @@ mod tests {
                     assert!((f.1 - b.1).norm() < 1e-12);
                 }
             }
+        }
+    }
+
+    /// The sort in two parts gives the one-part sort's permutation and cell starts, which
+    /// are the stable order by cell: for a scrambled cloud, the same cloud almost in cell
+    /// order (sorted, then a few particles moved to far cells, as between two steps), and
+    /// clouds whose middle particle is in the first or the last occupied cell.
+    #[test]
+    fn two_part_sort_equals_one_part_sort() {
+        let grid = CellGrid::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 0.05, [None, None]);
+        let mut seed = 987654321u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let scrambled: Vec<Vec2> = (0..3000).map(|_| Vec2::new(rnd(), rnd())).collect();
+        let mut index = CellIndex::default();
+        let perm = index.sort_in_parts(&grid, &scrambled, false).to_vec();
+        let mut nearly: Vec<Vec2> = perm.iter().map(|&k| scrambled[k as usize]).collect();
+        for k in (0..nearly.len()).step_by(97) {
+            nearly[k] = Vec2::new(rnd(), rnd());
+        }
+        let mut corner = |x: f64, y: f64| -> Vec<Vec2> {
+            (0..500)
+                .map(|k| {
+                    if k < 300 {
+                        Vec2::new(x, y)
+                    } else {
+                        Vec2::new(0.5 + 0.4 * rnd(), 0.5 + 0.4 * rnd())
+                    }
+                })
+                .collect()
+        };
+        for cloud in [scrambled, nearly, corner(0.01, 0.01), corner(0.99, 0.99)] {
+            let mut one = CellIndex::default();
+            let mut two = CellIndex::default();
+            let p1 = one.sort_in_parts(&grid, &cloud, false).to_vec();
+            let p2 = two.sort_in_parts(&grid, &cloud, true).to_vec();
+            assert_eq!(p1, p2);
+            assert_eq!(one.starts, two.starts);
+            // The stable order by cell.
+            let mut expected: Vec<u32> = (0..cloud.len() as u32).collect();
+            expected.sort_by_key(|&i| grid.cell(cloud[i as usize]));
+            assert_eq!(p1, expected);
         }
     }
 
