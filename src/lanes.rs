@@ -27,7 +27,7 @@
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
 
-use crate::equations::continuity::continuity_term_lanes;
+use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term_lanes};
 use crate::equations::momentum::stress_term_lanes;
 use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
 use crate::kernel::Kernel;
@@ -167,10 +167,13 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
                     let v_dot_x = v_ij.dot(x_ij);
-                    div += continuity_term_lanes(volj, v_dot_x, f);
                     diff += diffusion.term(dri, drj, volj, x_ij, f);
                     if STRAIN {
+                        // The continuity sum is then -tr G, after the loop: one sum (and
+                        // one register of the sixteen) fewer.
                         add_velocity_gradient_term_lanes(&mut g, volj, -v_ij, grad);
+                    } else {
+                        div += continuity_term_lanes(volj, v_dot_x, f);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));
@@ -179,6 +182,9 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                 }
             }
             l0 = l1;
+        }
+        if STRAIN {
+            div = continuity_sum_from_velocity_gradient(&g);
         }
         let (div, diff) = (div.to_array(), diff.to_array());
         let (ax, ay) = (acc.x.to_array(), acc.y.to_array());

@@ -18,3 +18,12 @@ pub fn continuity_term(volume_j: f64, v_ij: Vec2, grad_w: Vec2) -> f64 {
 pub fn continuity_term_lanes(volume_j: F8, v_dot_x: F8, grad_factor: F8) -> F8 {
     volume_j * v_dot_x * grad_factor
 }
+
+/// Eq. 26's sum `Σ_j V_j v_ij · ∇W_ij` from the velocity gradient of the same pass,
+/// `G = Σ_j V_j (v_j - v_i) ⊗ ∇W_ij` (Eq. 20, `[xx, xy, yx, yy]`), summed with the same
+/// volumes and gradients: it is `-tr G`, so a pass that sums `G` needs no sum of its own
+/// for the continuity equation (the same number but for rounding).
+#[inline(always)]
+pub fn continuity_sum_from_velocity_gradient(g: &[F8; 4]) -> F8 {
+    -(g[0] + g[3])
+}
