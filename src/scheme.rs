@@ -29,7 +29,7 @@ use crate::equations::summation::summation_term;
 use crate::kernel::{Kernel, KernelKind};
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, CHEAP_MIN_LEN, Fluid, correction};
+use crate::particles::{Boundary, CHEAP_MIN_LEN, Fluid, OwnerKind, correction};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -1106,7 +1106,9 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
 /// reaction is exact whichever wall model is chosen. `sigma` and `lagged_tau` as in
-/// [`energy_pass`].
+/// [`energy_pass`]. With `bodies_only`, the particles of fixed walls get zero: the
+/// coupling reads only the bodies' reactions, and the walls' particles are most of the
+/// boundary (the main job's tank: ~90 %).
 #[allow(clippy::too_many_arguments)]
 pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,
@@ -1116,12 +1118,17 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
     sigma: &[[f64; 3]],
     lagged_tau: Option<&[[f64; 3]]>,
     boundary: &Boundary,
+    bodies_only: bool,
     out: &mut Vec<Vec2>,
 ) {
     let tau = lagged_tau.unwrap_or(&fluid.tau);
     let s2 = k.support() * k.support();
     out.resize(boundary.len(), Vec2::zeros());
     out.par_iter_mut().enumerate().for_each(|(kb, r)| {
+        if bodies_only && boundary.owners[boundary.owner[kb] as usize].kind != OwnerKind::Body {
+            *r = Vec2::zeros();
+            return;
+        }
         let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
         let mut sum = Vec2::zeros();
         for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, xk) {

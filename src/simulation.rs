@@ -56,8 +56,9 @@ pub struct Simulation {
     pub domain: (Vec2, Vec2),
     /// x of the leftmost wall (m).
     pub left_wall_x: f64,
-    /// The fluid's force on each boundary particle (N/m), when computed (bodies present, or
-    /// `compute_reactions` set).
+    /// The fluid's force on each boundary particle (N/m), when computed: on every one with
+    /// `compute_reactions` set; otherwise, with bodies present, on the bodies' particles
+    /// only (zero on the fixed walls').
     pub reactions: Vec<Vec2>,
     /// Compute `reactions` every step even without bodies.
     pub compute_reactions: bool,
@@ -408,9 +409,19 @@ impl Simulation {
         }
         if self.compute_reactions || self.coupling.needs_reactions() {
             let (f, out) = (&self.fluid, &mut self.reactions);
+            // Without `compute_reactions`, only the coupling reads them: the bodies'.
+            let bodies_only = !self.compute_reactions;
             with_flag!(kgc, KGC, {
                 scheme::boundary_reactions::<K, VISC, WALL, KGC>(
-                    k, s, nb, f, sg, lagged_tau, b, out,
+                    k,
+                    s,
+                    nb,
+                    f,
+                    sg,
+                    lagged_tau,
+                    b,
+                    bodies_only,
+                    out,
                 )
             });
             lap(&mut t, &mut self.phases.boundaries);

@@ -123,3 +123,52 @@ fn fluid_momentum_balances_wall_and_body_reactions_in_mixed_precision() {
         assert!(sim.scheme.mixed, "the mixed pass runs");
     }
 }
+
+/// Without `compute_reactions` the reactions are computed on the bodies' particles only
+/// (the coupling reads no others): those are the same bits as when every reaction is
+/// computed, and the fixed walls' are zero. Both wall models; the two runs start from the
+/// same settled state (the build and settling are deterministic).
+#[test]
+fn bodies_only_reactions_equal_the_bodies_share_of_all_reactions() {
+    use sphfsi::particles::OwnerKind;
+    for model in ["monaghan_kos", "adami"] {
+        let o = [
+            format!("boundary.model={model}"),
+            "discretization.dx=0.04".to_string(),
+            format!("settling.packing={}", model == "adami"),
+        ];
+        let o: Vec<&str> = o.iter().map(|s| s.as_str()).collect();
+        let mut all = common::settled("floating_box_still_water", &o);
+        let mut bodies = common::settled("floating_box_still_water", &o);
+        all.compute_reactions = true;
+        for _ in 0..20 {
+            all.advance(f64::INFINITY).unwrap();
+            bodies.advance(f64::INFINITY).unwrap();
+        }
+        let b = &all.boundary;
+        let is_body = |k: usize| b.owners[b.owner[k] as usize].kind == OwnerKind::Body;
+        let (mut on_bodies, mut on_walls) = (0, 0);
+        for k in 0..b.len() {
+            if is_body(k) {
+                assert_eq!(
+                    all.reactions[k], bodies.reactions[k],
+                    "{model}: body particle {k}"
+                );
+                on_bodies += (all.reactions[k].norm() > 0.0) as usize;
+            } else {
+                assert_eq!(
+                    bodies.reactions[k],
+                    Vec2::zeros(),
+                    "{model}: wall particle {k}"
+                );
+                on_walls += (all.reactions[k].norm() > 0.0) as usize;
+            }
+        }
+        println!("{model}: {on_bodies} body and {on_walls} wall particles with a reaction");
+        assert!(
+            on_bodies > 0 && on_walls > 0,
+            "{model}: both have reactions"
+        );
+        assert_eq!(all.fluid.pos, bodies.fluid.pos, "{model}: the same flow");
+    }
+}
