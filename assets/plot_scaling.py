@@ -15,7 +15,11 @@ import matplotlib.pyplot as plt
 
 src = sys.argv[1] if len(sys.argv) > 1 else "assets/benchmark_dam_break.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "assets/scaling.png"
-rows = list(csv.DictReader(line for line in open(src) if not line.startswith("#")))
+lines = open(src).read().splitlines()
+rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
+# "# labels: <before>; <after>" names the two runs (commits) the CSV compares.
+labels = next((l.split(":", 1)[1] for l in lines if l.startswith("# labels:")), "before; after")
+before, after = (x.strip() for x in labels.split(";"))
 
 fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
 for threads, colour in (("1", "tab:blue"), ("2", "tab:orange")):
@@ -23,9 +27,9 @@ for threads, colour in (("1", "tab:blue"), ("2", "tab:orange")):
                  for r in rows if r["threads"] == threads)
     n = [p[0] for p in pts]
     ax.plot(n, [p[1] for p in pts], "o--", color=colour, alpha=0.5,
-            label=f"{threads} thread{'s' if threads == '2' else ''}, before (94eb50a)")
+            label=f"{threads} thread{'s' if threads == '2' else ''}, {before}")
     ax.plot(n, [p[2] for p in pts], "o-", color=colour,
-            label=f"{threads} thread{'s' if threads == '2' else ''}, after (3b4c413)")
+            label=f"{threads} thread{'s' if threads == '2' else ''}, {after}")
 # The throughput target: 6 M particle-steps/s on 2 threads.
 ax.axhline(1e9 / 6e6, color="grey", lw=0.8, ls=":")
 ax.text(2e3, 1e9 / 6e6 * 1.05, "target: 6 M particle-steps/s (2 threads)", fontsize=8, color="grey")
