@@ -3,7 +3,8 @@ particles, on 1 and 2 threads, before and after the latest round of work.
 
     python3 assets/plot_scaling.py [assets/benchmark_dam_break.csv] [assets/scaling.png]
 
-The CSV is the best of several `cargo bench` runs (see its header lines).
+The CSV holds the best of several interleaved runs of the benchmark (see its header
+lines, which say how they were run, and name the two commits on a "# labels:" line).
 """
 import csv
 import sys
@@ -15,11 +16,13 @@ import matplotlib.pyplot as plt
 
 src = sys.argv[1] if len(sys.argv) > 1 else "assets/benchmark_dam_break.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "assets/scaling.png"
-lines = open(src).read().splitlines()
+with open(src) as f:
+    lines = f.read().splitlines()
 rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
 # "# labels: <before>; <after>" names the two runs (commits) the CSV compares.
-labels = next((l.split(":", 1)[1] for l in lines if l.startswith("# labels:")), "before; after")
-before, after = (x.strip() for x in labels.split(";"))
+labels = next((line.split(":", 1)[1] for line in lines if line.startswith("# labels:")),
+              "before; after")
+before, after = (x.strip() for x in (labels.split(";") + ["after"])[:2])
 
 fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
 for threads, colour in (("1", "tab:blue"), ("2", "tab:orange")):

@@ -221,7 +221,10 @@ impl CellGrid {
 }
 
 /// Where each cell's particles start in a cell-sorted array: cell `c` holds
-/// `starts[c + 1]..starts[c + 2]` (see [`CellIndex::sort`] for the leading slot).
+/// `starts[c + 1]..starts[c + 2]`. Slot 0 is always 0 and slot `c + 1` belongs to cell `c`
+/// during the sort (it counts the cell's particles, then the prefix sum makes it the end
+/// of the cell, then the placement brings it down to the start); the last slot, of a
+/// cell past the grid's last, ends up holding the number of particles.
 #[derive(Debug, Clone, Default)]
 pub struct CellIndex {
     starts: Vec<u32>,
@@ -274,6 +277,8 @@ impl CellIndex {
         // `ncell` is empty: its slot ends up holding `n`); slot 0 is always 0.
         self.starts.resize(ncell + 2, 0);
         self.starts[0] = 0;
+        // The parts' cell bounds are u32s (as the cells are).
+        debug_assert!(ncell < u32::MAX as usize);
         self.perm.resize(n, 0);
         let cells = &self.cells[..];
         let slots = &mut self.starts[1..];
@@ -476,11 +481,20 @@ mod tests {
 
     /// The sort in two parts gives the one-part sort's permutation and cell starts, which
     /// are the stable order by cell: for a scrambled cloud, the same cloud almost in cell
-    /// order (sorted, then a few particles moved to far cells, as between two steps), and
-    /// clouds whose middle particle is in the first or the last occupied cell.
+    /// order (sorted, then a few particles moved to far cells, as between two steps),
+    /// clouds whose middle particle is in the first or the last occupied cell, no particle
+    /// and one, and on a periodic grid (where the first and last cells are occupied) with
+    /// particles at the seams. Each index is reused from cloud to cloud, larger to
+    /// smaller, so stale counts or permutation entries would show.
     #[test]
     fn two_part_sort_equals_one_part_sort() {
-        let grid = CellGrid::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 0.05, [None, None]);
+        let bounded = CellGrid::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 0.05, [None, None]);
+        let periodic = CellGrid::new(
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            0.05,
+            [Some((0.0, 1.0)), Some((0.0, 1.0))],
+        );
         let mut seed = 987654321u64;
         let mut rnd = || {
             seed = seed
@@ -490,7 +504,7 @@ mod tests {
         };
         let scrambled: Vec<Vec2> = (0..3000).map(|_| Vec2::new(rnd(), rnd())).collect();
         let mut index = CellIndex::default();
-        let perm = index.sort_in_parts(&grid, &scrambled, false).to_vec();
+        let perm = index.sort_in_parts(&bounded, &scrambled, false).to_vec();
         let mut nearly: Vec<Vec2> = perm.iter().map(|&k| scrambled[k as usize]).collect();
         for k in (0..nearly.len()).step_by(97) {
             nearly[k] = Vec2::new(rnd(), rnd());
@@ -506,17 +520,51 @@ mod tests {
                 })
                 .collect()
         };
-        for cloud in [scrambled, nearly, corner(0.01, 0.01), corner(0.99, 0.99)] {
-            let mut one = CellIndex::default();
-            let mut two = CellIndex::default();
-            let p1 = one.sort_in_parts(&grid, &cloud, false).to_vec();
-            let p2 = two.sort_in_parts(&grid, &cloud, true).to_vec();
+        let (low, high) = (corner(0.01, 0.01), corner(0.99, 0.99));
+        // At the seams of the periodic grid: its first and last cells, both axes.
+        let seams: Vec<Vec2> = (0..400)
+            .map(|k| {
+                let e = 1e-3 * (k % 7) as f64;
+                match k % 4 {
+                    0 => Vec2::new(e, 0.5),
+                    1 => Vec2::new(1.0 - e - 1e-9, 0.5),
+                    2 => Vec2::new(0.3, e),
+                    _ => Vec2::new(0.7, 1.0 - e - 1e-9),
+                }
+            })
+            .collect();
+        let scrambled_copy = scrambled.clone();
+        let clouds = [
+            (&bounded, scrambled),
+            (&bounded, nearly),
+            (&bounded, low),
+            (&bounded, high),
+            (&bounded, vec![Vec2::new(0.5, 0.5)]),
+            (&bounded, Vec::new()),
+            (&periodic, scrambled_copy),
+            (&periodic, seams),
+            (&periodic, Vec::new()),
+        ];
+        let mut one = CellIndex::default();
+        let mut two = CellIndex::default();
+        for (grid, cloud) in clouds {
+            let p1 = one.sort_in_parts(grid, &cloud, false).to_vec();
+            let p2 = two.sort_in_parts(grid, &cloud, true).to_vec();
             assert_eq!(p1, p2);
             assert_eq!(one.starts, two.starts);
-            // The stable order by cell.
+            // The stable order by cell, and each cell's start.
             let mut expected: Vec<u32> = (0..cloud.len() as u32).collect();
             expected.sort_by_key(|&i| grid.cell(cloud[i as usize]));
             assert_eq!(p1, expected);
+            let n = grid.cell_count();
+            assert_eq!(two.starts.len(), n + 2);
+            assert_eq!(two.starts[0], 0);
+            for c in 0..n {
+                let count = cloud.iter().filter(|&&p| grid.cell(p) == c).count();
+                let (a, b) = (two.starts[c + 1], two.starts[c + 2]);
+                assert_eq!((b - a) as usize, count, "cell {c}");
+            }
+            assert_eq!(two.starts[n + 1] as usize, cloud.len());
         }
     }
 

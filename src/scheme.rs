@@ -1106,9 +1106,9 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
 /// reaction is exact whichever wall model is chosen. `sigma` and `lagged_tau` as in
-/// [`energy_pass`]. With `bodies_only`, the particles of fixed walls get zero: the
-/// coupling reads only the bodies' reactions, and the walls' particles are most of the
-/// boundary (the main job's tank: ~90 %).
+/// [`energy_pass`]. With `bodies_only`, the particles of the walls (`OwnerKind::Wall`)
+/// get zero: the coupling reads only the bodies' reactions (every body's, fixed, driven
+/// or free), and the walls' particles are most of the boundary (the main job's tank).
 #[allow(clippy::too_many_arguments)]
 pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: bool>(
     k: K,

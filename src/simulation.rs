@@ -60,7 +60,8 @@ pub struct Simulation {
     /// `compute_reactions` set; otherwise, with bodies present, on the bodies' particles
     /// only (zero on the fixed walls').
     pub reactions: Vec<Vec2>,
-    /// Compute `reactions` every step even without bodies.
+    /// Compute `reactions` every step, on every boundary particle (the walls' too), with or
+    /// without bodies.
     pub compute_reactions: bool,
     /// Bodies held in place (during settling).
     bodies_frozen: bool,

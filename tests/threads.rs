@@ -26,9 +26,23 @@ fn run(name: &str, overrides: &[&str], threads: usize, steps: usize) -> Vec<u64>
 }
 
 fn same_bits(name: &str, overrides: &[&str]) {
-    let (one, two) = (run(name, overrides, 1, 300), run(name, overrides, 2, 300));
+    same_bits_after(name, overrides, 300);
+}
+
+fn same_bits_after(name: &str, overrides: &[&str], steps: usize) {
+    let (one, two) = (
+        run(name, overrides, 1, steps),
+        run(name, overrides, 2, steps),
+    );
     assert!(!one.is_empty());
     assert!(one == two, "{name} {overrides:?}: 1 and 2 threads differ");
+}
+
+/// 20 000 particles: above the size from which the cell sort runs in two parts on two
+/// threads (`neighbors::CellIndex::sort`) and the element-wise loops split.
+#[test]
+fn dam_break_at_20_k_particles_is_the_same_on_one_and_two_threads() {
+    same_bits_after("dam_break", &["discretization.dx=0.01"], 30);
 }
 
 #[test]

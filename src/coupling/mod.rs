@@ -40,7 +40,8 @@ pub trait Coupling: Send {
     fn update_boundaries(&mut self, boundary: &mut Boundary) -> bool;
     /// Whether the fluid's reaction on boundary particles is needed.
     fn needs_reactions(&self) -> bool;
-    /// Receives the fluid's force on every boundary particle (zero for wall particles).
+    /// Receives the fluid's force on every boundary particle (zero on the walls' particles
+    /// unless `Simulation::compute_reactions` is set: it reads only the bodies').
     fn transmit_forces(&mut self, reactions: &[Vec2], boundary: &Boundary);
     /// Advances the bodies by `dt` with the last fluid forces.
     fn step(&mut self, dt: f64);

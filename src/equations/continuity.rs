@@ -22,7 +22,9 @@ pub fn continuity_term_lanes(volume_j: F8, v_dot_x: F8, grad_factor: F8) -> F8 {
 /// Eq. 26's sum `Σ_j V_j v_ij · ∇W_ij` from the velocity gradient of the same pass,
 /// `G = Σ_j V_j (v_j - v_i) ⊗ ∇W_ij` (Eq. 20, `[xx, xy, yx, yy]`), summed with the same
 /// volumes and gradients: it is `-tr G`, so a pass that sums `G` needs no sum of its own
-/// for the continuity equation (the same number but for rounding).
+/// for the continuity equation (the same number but for rounding). Fluid neighbours only:
+/// a wall's terms in `G` (ghost velocity, no-slip weight) and in Eq. 26 differ, so a pass
+/// adds the walls' continuity terms of its own.
 #[inline(always)]
 pub fn continuity_sum_from_velocity_gradient(g: &[F8; 4]) -> F8 {
     -(g[0] + g[3])
