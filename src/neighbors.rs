@@ -230,6 +230,8 @@ pub struct CellIndex {
     starts: Vec<u32>,
     cells: Vec<u32>,
     perm: Vec<u32>,
+    /// The last sort's permutation is the identity.
+    identity: bool,
 }
 
 impl CellIndex {
@@ -282,9 +284,9 @@ impl CellIndex {
         self.perm.resize(n, 0);
         let cells = &self.cells[..];
         let slots = &mut self.starts[1..];
-        if !two || n == 0 {
+        self.identity = if !two || n == 0 {
             let count = count_part(cells, 0, slots);
-            place_part(cells, 0, 0, count, slots, &mut self.perm);
+            place_part(cells, 0, 0, count, slots, &mut self.perm)
         } else {
             // The cell of the middle particle splits the cells (and so the particles)
             // about in half.
@@ -295,13 +297,21 @@ impl CellIndex {
                 || count_part(cells, mid, high),
             );
             let (perm_low, perm_high) = self.perm.split_at_mut(n_low.0);
-            rayon::join(
+            let (a, b) = rayon::join(
                 || place_part(cells, 0, 0, n_low, low, perm_low),
                 || place_part(cells, mid, n_low.0, n_high, high, perm_high),
             );
-        }
+            a && b
+        };
         debug_assert_eq!(self.starts[ncell + 1] as usize, n);
         &self.perm
+    }
+
+    /// Whether the last sort's permutation is the identity (no particle changed its place:
+    /// still water, or bodies that moved no particle to another cell), so that a reorder
+    /// by it can be skipped.
+    pub fn is_identity(&self) -> bool {
+        self.identity
     }
 
     /// The permutation of the last sort, and the particles' cells buffer, which the sort
@@ -365,7 +375,8 @@ fn count_part(cells: &[u32], first: usize, slots: &mut [u32]) -> (usize, usize, 
 /// The rest of the part's sort: the prefix sum of `slots` from `base` (the particles of
 /// the cells below the part), then the placement of the part's particles, the last run
 /// first, each at the end of what is left of its cell, into `perm` (the permutation's
-/// entries `base..base + perm.len()`). `counted` is [`count_part`]'s result.
+/// entries `base..base + perm.len()`). `counted` is [`count_part`]'s result. Returns
+/// whether every particle of the part stays where it is.
 fn place_part(
     cells: &[u32],
     first: usize,
@@ -373,12 +384,12 @@ fn place_part(
     counted: (usize, usize, usize),
     slots: &mut [u32],
     perm: &mut [u32],
-) {
+) -> bool {
     let (count, lo, hi) = counted;
     let base32 = base as u32;
     if lo > hi {
         slots.fill(base32);
-        return;
+        return true;
     }
     // The occupied cells are a small part of the grid (a dam break's tank and the air
     // above it: 3 cells a particle at 20 k), so the prefix sum runs over the occupied
@@ -393,6 +404,7 @@ fn place_part(
     debug_assert_eq!(sum as usize, base + count);
     let (lo_cell, hi_cell) = (first as u32, (first + slots.len()) as u32);
     let mut end = cells.len();
+    let mut stays = true;
     for chunk in cells.rchunks(SCAN_BLOCK) {
         let start = end - chunk.len();
         if any_in(chunk, lo_cell, hi_cell) {
@@ -403,6 +415,7 @@ fn place_part(
                 if k < slots.len() {
                     slots[k] -= run.len() as u32;
                     let at = (slots[k] - base32) as usize;
+                    stays &= at + base == run_start;
                     for (j, p) in perm[at..at + run.len()].iter_mut().enumerate() {
                         *p = (run_start + j) as u32;
                     }
@@ -412,6 +425,7 @@ fn place_part(
         }
         end = start;
     }
+    stays
 }
 
 #[cfg(test)]
@@ -565,6 +579,15 @@ mod tests {
                 assert_eq!((b - a) as usize, count, "cell {c}");
             }
             assert_eq!(two.starts[n + 1] as usize, cloud.len());
+            // The identity flag: set exactly when the permutation is the identity; sorting
+            // the sorted cloud again gives it in both modes.
+            let identity = p1.iter().enumerate().all(|(i, &k)| k as usize == i);
+            assert_eq!(one.is_identity(), identity);
+            assert_eq!(two.is_identity(), identity);
+            let sorted: Vec<Vec2> = p1.iter().map(|&k| cloud[k as usize]).collect();
+            one.sort_in_parts(grid, &sorted, false);
+            two.sort_in_parts(grid, &sorted, true);
+            assert!(one.is_identity() && two.is_identity());
         }
     }
 
