@@ -432,19 +432,23 @@ fn place_part(
 mod tests {
     use super::*;
 
+    /// Deterministic uniform numbers in [0, 1) (an LCG), for scrambled clouds.
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// Every pair within the support is found exactly once, with the minimum-image
     /// separation, on grids periodic in x, y, both or neither.
     #[test]
     fn ranges_find_every_pair_once_with_minimum_image() {
         let (lo, hi, support) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.7), 0.11);
-        // A scrambled cloud (deterministic LCG), positions in [lo, hi).
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        // A scrambled cloud, positions in [lo, hi).
+        let mut rnd = uniform(12345);
         let pos: Vec<Vec2> = (0..600)
             .map(|_| Vec2::new(rnd() * 1.0, rnd() * 0.7))
             .collect();
@@ -509,13 +513,7 @@ mod tests {
             0.05,
             [Some((0.0, 1.0)), Some((0.0, 1.0))],
         );
-        let mut seed = 987654321u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = uniform(987654321);
         let scrambled: Vec<Vec2> = (0..3000).map(|_| Vec2::new(rnd(), rnd())).collect();
         let mut index = CellIndex::default();
         let perm = index.sort_in_parts(&bounded, &scrambled, false).to_vec();
