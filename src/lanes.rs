@@ -19,8 +19,9 @@
 //! largest pair terms it sums (the pressure terms, which cancel to `g`), orders below the
 //! discretisation error the validation measures. The dam break's validation numbers are
 //! the `f64` ones to within one printed digit; the Archimedes drafts move by their spread
-//! under rounding, up to 0.18 % of the height (the README lists them). The normal viscous stress enters as part of `σ/ρ²`,
-//! beside the pressure, so it carries the pressure's rounding: a flow whose viscous force
+//! under rounding, up to 0.18 % of the height (the README lists them). The normal viscous
+//! stress enters as part of `σ/ρ²`, beside the pressure, so it carries the pressure's
+//! rounding: a flow whose viscous force
 //! is not far above `ε P/ρ² m |∇W|` (ε = 6·10⁻⁸) should run in `double`. DualSPHysics
 //! computes in single precision by default for the same reasons.
 //!

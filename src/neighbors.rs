@@ -230,15 +230,15 @@ pub struct CellIndex {
     starts: Vec<u32>,
     cells: Vec<u32>,
     perm: Vec<u32>,
-    /// The last sort's permutation is the identity.
-    identity: bool,
 }
 
 impl CellIndex {
-    /// Sorts `pos` by cell: returns the permutation (new index → old index) that puts the
-    /// particles in cell order, and records the cell starts for that order. Stable, so the
-    /// result depends on positions only (not on the thread count). Reuses its buffers (no
-    /// allocation once warmed up).
+    /// Sorts `pos` by cell: finds the permutation (new index → old index, [`CellIndex::perm`])
+    /// that puts the particles in cell order, and records the cell starts for that order.
+    /// Returns whether the permutation moves any particle (it is the identity when none
+    /// changed its place: still water, or a body that moved no particle to another cell,
+    /// and the reorder by it can be skipped). Stable, so the result depends on positions
+    /// only (not on the thread count). Reuses its buffers (no allocation once warmed up).
     ///
     /// A counting sort with no per-cell cursor (on a 1 M particle dam break the grid
     /// covers the whole domain, 3 M cells, and each array over the cells is 12 MB): the
@@ -254,13 +254,13 @@ impl CellIndex {
     /// the particles but skips, with one vectorised test, a block with none of its cells
     /// (the particles are still almost in cell order, so nearly every block of the other
     /// part's half).
-    pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> &[u32] {
+    pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> bool {
         let two = rayon::current_num_threads() > 1 && pos.len() >= 2 * CHEAP_MIN_LEN;
         self.sort_in_parts(grid, pos, two)
     }
 
     /// [`CellIndex::sort`] in two parts (`two`) or one: the same result.
-    fn sort_in_parts(&mut self, grid: &CellGrid, pos: &[Vec2], two: bool) -> &[u32] {
+    fn sort_in_parts(&mut self, grid: &CellGrid, pos: &[Vec2], two: bool) -> bool {
         let n = pos.len();
         let ncell = grid.cell_count();
         // A plain loop a block (rayon's collect costs ~12 instructions an element); the
@@ -284,7 +284,7 @@ impl CellIndex {
         self.perm.resize(n, 0);
         let cells = &self.cells[..];
         let slots = &mut self.starts[1..];
-        self.identity = if !two || n == 0 {
+        let moved = if !two || n == 0 {
             let count = count_part(cells, 0, slots);
             place_part(cells, 0, 0, count, slots, &mut self.perm)
         } else {
@@ -301,17 +301,15 @@ impl CellIndex {
                 || place_part(cells, 0, 0, n_low, low, perm_low),
                 || place_part(cells, mid, n_low.0, n_high, high, perm_high),
             );
-            a && b
+            a || b
         };
         debug_assert_eq!(self.starts[ncell + 1] as usize, n);
-        &self.perm
+        moved
     }
 
-    /// Whether the last sort's permutation is the identity (no particle changed its place:
-    /// still water, or bodies that moved no particle to another cell), so that a reorder
-    /// by it can be skipped.
-    pub fn is_identity(&self) -> bool {
-        self.identity
+    /// The permutation of the last sort (new index → old index).
+    pub fn perm(&self) -> &[u32] {
+        &self.perm
     }
 
     /// The permutation of the last sort, and the particles' cells buffer, which the sort
@@ -327,8 +325,8 @@ impl CellIndex {
     }
 }
 
-/// Particles a block of [`count_part`]'s and [`place_part`]'s scans: a block with none of
-/// the part's cells is skipped after one vectorised test.
+/// Particles a block of [`for_each_run`]'s scan: a block with none of the part's cells is
+/// skipped after one vectorised test.
 const SCAN_BLOCK: usize = 64;
 
 /// Whether any of `cells` is in `lo..hi`.
@@ -344,31 +342,68 @@ fn any_in(cells: &[u32], lo: u32, hi: u32) -> bool {
         .is_some_and(|m| m < width)
 }
 
+/// Calls `f(k, start, len)` for each run of particles `start..start + len` in one cell
+/// `first + k` of the part's cells `first..first + width`, in index order, or from the
+/// last run back when `REV`. Most stretches of particles share a cell (they are still in
+/// the last sort's order), so the sort counts and places a run at a time: where it did so
+/// a particle at a time, the particles of one cell formed a chain of dependent stores and
+/// loads through their cell's count.
+#[inline(always)]
+fn for_each_run<const REV: bool>(
+    cells: &[u32],
+    first: usize,
+    width: usize,
+    mut f: impl FnMut(usize, usize, usize),
+) {
+    let (lo, hi) = (first as u32, (first + width) as u32);
+    let mut block = |b: usize| {
+        let start = b * SCAN_BLOCK;
+        let chunk = &cells[start..(start + SCAN_BLOCK).min(cells.len())];
+        if !any_in(chunk, lo, hi) {
+            return;
+        }
+        let mut run = |run_start: usize, run: &[u32]| {
+            let k = (run[0] as usize).wrapping_sub(first);
+            if k < width {
+                f(k, run_start, run.len());
+            }
+        };
+        let runs = chunk.chunk_by(|a, b| a == b);
+        if REV {
+            let mut end = start + chunk.len();
+            for r in runs.rev() {
+                end -= r.len();
+                run(end, r);
+            }
+        } else {
+            let mut at = start;
+            for r in runs {
+                run(at, r);
+                at += r.len();
+            }
+        }
+    };
+    let blocks = cells.len().div_ceil(SCAN_BLOCK);
+    if REV {
+        (0..blocks).rev().for_each(&mut block);
+    } else {
+        (0..blocks).for_each(&mut block);
+    }
+}
+
 /// The part of the counting sort of the cells `first..first + slots.len()`: fills `slots`
 /// (slot `k` for cell `first + k`) with the number of particles in each, and returns how
 /// many particles the part holds and its lowest and highest occupied cell (relative to
 /// `first`; `lo > hi` when it holds none).
 fn count_part(cells: &[u32], first: usize, slots: &mut [u32]) -> (usize, usize, usize) {
     slots.fill(0);
-    let (lo_cell, hi_cell) = (first as u32, (first + slots.len()) as u32);
     let (mut count, mut lo, mut hi) = (0, usize::MAX, 0);
-    for chunk in cells.chunks(SCAN_BLOCK) {
-        if !any_in(chunk, lo_cell, hi_cell) {
-            continue;
-        }
-        // Most stretches of particles share a cell (the last sort's order): a run of one
-        // cell at a time. Where each particle added to its cell's count, the particles of
-        // one cell formed a chain of dependent stores and loads through that count.
-        for run in chunk.chunk_by(|a, b| a == b) {
-            let k = (run[0] as usize).wrapping_sub(first);
-            if k < slots.len() {
-                slots[k] += run.len() as u32;
-                count += run.len();
-                lo = lo.min(k);
-                hi = hi.max(k);
-            }
-        }
-    }
+    for_each_run::<false>(cells, first, slots.len(), |k, _, len| {
+        slots[k] += len as u32;
+        count += len;
+        lo = lo.min(k);
+        hi = hi.max(k);
+    });
     (count, lo, hi)
 }
 
@@ -376,7 +411,7 @@ fn count_part(cells: &[u32], first: usize, slots: &mut [u32]) -> (usize, usize, 
 /// the cells below the part), then the placement of the part's particles, the last run
 /// first, each at the end of what is left of its cell, into `perm` (the permutation's
 /// entries `base..base + perm.len()`). `counted` is [`count_part`]'s result. Returns
-/// whether every particle of the part stays where it is.
+/// whether any particle of the part moved.
 fn place_part(
     cells: &[u32],
     first: usize,
@@ -389,7 +424,7 @@ fn place_part(
     let base32 = base as u32;
     if lo > hi {
         slots.fill(base32);
-        return true;
+        return false;
     }
     // The occupied cells are a small part of the grid (a dam break's tank and the air
     // above it: 3 cells a particle at 20 k), so the prefix sum runs over the occupied
@@ -402,30 +437,17 @@ fn place_part(
     }
     slots[hi + 1..].fill(sum);
     debug_assert_eq!(sum as usize, base + count);
-    let (lo_cell, hi_cell) = (first as u32, (first + slots.len()) as u32);
-    let mut end = cells.len();
-    let mut stays = true;
-    for chunk in cells.rchunks(SCAN_BLOCK) {
-        let start = end - chunk.len();
-        if any_in(chunk, lo_cell, hi_cell) {
-            let mut run_end = end;
-            for run in chunk.chunk_by(|a, b| a == b).rev() {
-                let run_start = run_end - run.len();
-                let k = (run[0] as usize).wrapping_sub(first);
-                if k < slots.len() {
-                    slots[k] -= run.len() as u32;
-                    let at = (slots[k] - base32) as usize;
-                    stays &= at + base == run_start;
-                    for (j, p) in perm[at..at + run.len()].iter_mut().enumerate() {
-                        *p = (run_start + j) as u32;
-                    }
-                }
-                run_end = run_start;
-            }
+    let mut moved = false;
+    let width = slots.len();
+    for_each_run::<true>(cells, first, width, |k, start, len| {
+        slots[k] -= len as u32;
+        let at = (slots[k] - base32) as usize;
+        moved |= at + base != start;
+        for (j, p) in perm[at..at + len].iter_mut().enumerate() {
+            *p = (start + j) as u32;
         }
-        end = start;
-    }
-    stays
+    });
+    moved
 }
 
 #[cfg(test)]
@@ -459,7 +481,8 @@ mod tests {
             ];
             let grid = CellGrid::new(lo, hi, support, axes);
             let mut index = CellIndex::default();
-            let perm = index.sort(&grid, &pos).to_vec();
+            index.sort(&grid, &pos);
+            let perm = index.perm().to_vec();
             let sorted: Vec<Vec2> = perm.iter().map(|&k| pos[k as usize]).collect();
             let image = |mut d: Vec2| {
                 for (a, p) in [(0, 1.0), (1, 0.7)] {
@@ -516,7 +539,8 @@ mod tests {
         let mut rnd = uniform(987654321);
         let scrambled: Vec<Vec2> = (0..3000).map(|_| Vec2::new(rnd(), rnd())).collect();
         let mut index = CellIndex::default();
-        let perm = index.sort_in_parts(&bounded, &scrambled, false).to_vec();
+        index.sort_in_parts(&bounded, &scrambled, false);
+        let perm = index.perm().to_vec();
         let mut nearly: Vec<Vec2> = perm.iter().map(|&k| scrambled[k as usize]).collect();
         for k in (0..nearly.len()).step_by(97) {
             nearly[k] = Vec2::new(rnd(), rnd());
@@ -560,8 +584,9 @@ mod tests {
         let mut one = CellIndex::default();
         let mut two = CellIndex::default();
         for (grid, cloud) in clouds {
-            let p1 = one.sort_in_parts(grid, &cloud, false).to_vec();
-            let p2 = two.sort_in_parts(grid, &cloud, true).to_vec();
+            let m1 = one.sort_in_parts(grid, &cloud, false);
+            let m2 = two.sort_in_parts(grid, &cloud, true);
+            let (p1, p2) = (one.perm().to_vec(), two.perm().to_vec());
             assert_eq!(p1, p2);
             assert_eq!(one.starts, two.starts);
             // The stable order by cell, and each cell's start.
@@ -577,15 +602,14 @@ mod tests {
                 assert_eq!((b - a) as usize, count, "cell {c}");
             }
             assert_eq!(two.starts[n + 1] as usize, cloud.len());
-            // The identity flag: set exactly when the permutation is the identity; sorting
-            // the sorted cloud again gives it in both modes.
+            // "Moved": exactly when the permutation is not the identity; sorting the
+            // sorted cloud again moves nothing, in both modes.
             let identity = p1.iter().enumerate().all(|(i, &k)| k as usize == i);
-            assert_eq!(one.is_identity(), identity);
-            assert_eq!(two.is_identity(), identity);
+            assert_eq!(m1, !identity);
+            assert_eq!(m2, !identity);
             let sorted: Vec<Vec2> = p1.iter().map(|&k| cloud[k as usize]).collect();
-            one.sort_in_parts(grid, &sorted, false);
-            two.sort_in_parts(grid, &sorted, true);
-            assert!(one.is_identity() && two.is_identity());
+            assert!(!one.sort_in_parts(grid, &sorted, false));
+            assert!(!two.sort_in_parts(grid, &sorted, true));
         }
     }
 
@@ -615,7 +639,8 @@ mod tests {
         for cloud in clouds {
             let pos: Vec<Vec2> = cloud.iter().map(|&(x, y)| Vec2::new(x, y)).collect();
             let mut index = CellIndex::default();
-            let perm = index.sort(&grid, &pos).to_vec();
+            index.sort(&grid, &pos);
+            let perm = index.perm().to_vec();
             let n = grid.cell_count();
             let mut counts = vec![0u32; n];
             for p in &pos {

@@ -243,18 +243,16 @@ impl Simulation {
     }
 
     fn sort_boundary(&mut self) {
-        self.boundary_index.sort(&self.grid, &self.boundary.pos);
         // Most steps of a body move none of its particles to another cell.
-        if !self.boundary_index.is_identity() {
-            let (perm, _) = self.boundary_index.perm_and_scratch();
-            self.boundary.permute(perm);
+        if self.boundary_index.sort(&self.grid, &self.boundary.pos) {
+            self.boundary.permute(self.boundary_index.perm());
         }
     }
 
-    /// Reorders the fluid by cell and rebuilds the cell index (`rates`: see [`Rates`]).
+    /// Reorders the fluid by cell and rebuilds the cell index (`rates`: see [`Rates`]);
+    /// nothing to reorder when no particle changed its place.
     fn sort_fluid(&mut self, rates: Rates) {
-        self.fluid_index.sort(&self.grid, &self.fluid.pos);
-        if self.fluid_index.is_identity() {
+        if !self.fluid_index.sort(&self.grid, &self.fluid.pos) {
             return;
         }
         let (perm, u32s) = self.fluid_index.perm_and_scratch();
