@@ -121,29 +121,40 @@ impl StepScan {
     pub fn of(fluid: &Fluid, min: Vec2, max: Vec2) -> Self {
         let (pos, vel, acc, rho) = (&fluid.pos, &fluid.vel, &fluid.acc, &fluid.rho);
         let n = pos.len();
-        let block = crate::particles::CHEAP_MIN_LEN;
+        let block = crate::particles::cheap_part(n);
         (0..n.div_ceil(block))
             .into_par_iter()
             .map(|b| {
                 let r = b * block..((b + 1) * block).min(n);
                 let mut s = Self::default();
                 for i in r.clone() {
-                    let (x, v) = (pos[i], vel[i]);
-                    s.max_speed2 = s.max_speed2.max(v.norm_squared());
-                    s.max_acc2 = s.max_acc2.max(acc[i].norm_squared());
-                    s.bad |= state_is_bad(x, v, rho[i]);
-                    s.escaped |= escaped(x, min, max);
+                    s.add(pos[i], vel[i], acc[i], rho[i], min, max);
                 }
                 let temp = fluid.temp.get(r).unwrap_or_default();
                 s.bad |= temp.iter().any(|t| !t.is_finite());
                 s
             })
-            .reduce(StepScan::default, |a, b| StepScan {
-                max_speed2: a.max_speed2.max(b.max_speed2),
-                max_acc2: a.max_acc2.max(b.max_acc2),
-                escaped: a.escaped | b.escaped,
-                bad: a.bad | b.bad,
-            })
+            .reduce(StepScan::default, StepScan::merge)
+    }
+
+    /// Adds one particle's position, velocity, acceleration and density (its temperature is
+    /// the caller's to test).
+    #[inline(always)]
+    pub fn add(&mut self, x: Vec2, v: Vec2, a: Vec2, rho: f64, min: Vec2, max: Vec2) {
+        self.max_speed2 = self.max_speed2.max(v.norm_squared());
+        self.max_acc2 = self.max_acc2.max(a.norm_squared());
+        self.bad |= state_is_bad(x, v, rho);
+        self.escaped |= escaped(x, min, max);
+    }
+
+    /// The scan of two sets of particles from theirs.
+    pub fn merge(a: Self, b: Self) -> Self {
+        StepScan {
+            max_speed2: a.max_speed2.max(b.max_speed2),
+            max_acc2: a.max_acc2.max(b.max_acc2),
+            escaped: a.escaped | b.escaped,
+            bad: a.bad | b.bad,
+        }
     }
 }
 

@@ -14,8 +14,9 @@
 //! a term the step resolves 10 to 10⁶ times over). See
 //! [`crate::scheme::Scheme::time_step`] for the step limits.
 
+use crate::diagnostics::StepScan;
 use crate::math::Vec2;
-use crate::particles::{CHEAP_MIN_LEN, Fluid};
+use crate::particles::{Fluid, cheap_part};
 use rayon::prelude::*;
 
 /// Steps 1–3: first kick, drift, prediction. `kick_density` is false for summation density.
@@ -32,13 +33,14 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         xsph,
         ..
     } = fluid;
+    let part = cheap_part(pos.len());
     // Velocity, position and density in one parallel loop.
     let states = pos
         .par_iter_mut()
         .zip(vel.par_iter_mut().zip(vel_half.par_iter_mut()))
         .zip(rho.par_iter_mut().zip(rho_half.par_iter_mut()))
         .zip(acc.par_iter().zip(drho.par_iter()))
-        .with_min_len(CHEAP_MIN_LEN);
+        .with_min_len(part);
     let step = |x: &mut Vec2,
                 (v, vh): (&mut Vec2, &mut Vec2),
                 (r, rh): (&mut f64, &mut f64),
@@ -58,7 +60,7 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
     } else {
         states
             .zip(xsph.par_iter())
-            .with_min_len(CHEAP_MIN_LEN)
+            .with_min_len(part)
             .for_each(|((((x, v), r), a), xs)| step(x, v, r, a, *xs));
     }
     // Temperature (empty without the energy equation) is kicked like density.
@@ -70,7 +72,7 @@ fn first_kick_scalar(q: &mut [f64], q_half: &mut [f64], dq: &[f64], half: f64) {
     q.par_iter_mut()
         .zip(q_half.par_iter_mut())
         .zip(dq.par_iter())
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(cheap_part(dq.len()))
         .for_each(|((r, rh), d)| {
             *rh = *r + half * d;
             *r = *rh + half * d;
@@ -82,7 +84,7 @@ fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
     q.par_iter_mut()
         .zip(q_half.par_iter())
         .zip(dq.par_iter())
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(cheap_part(dq.len()))
         .for_each(|((r, rh), d)| *r = *rh + half * d);
 }
 
@@ -98,11 +100,12 @@ pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
         drho,
         ..
     } = fluid;
+    let part = cheap_part(vel.len());
     vel.par_iter_mut()
         .zip(rho.par_iter_mut())
         .zip(vel_half.par_iter().zip(rho_half.par_iter()))
         .zip(acc.par_iter().zip(drho.par_iter()))
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(part)
         .for_each(|(((v, r), (vh, rh)), (a, d))| {
             *v = *vh + half * a;
             if kick_density {
@@ -110,4 +113,106 @@ pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
             }
         });
     final_kick_scalar(&mut fluid.temp, &fluid.temp_half, &fluid.dtemp, half);
+}
+
+/// Step 4 and the step's scan ([`StepScan::of`]) in one loop, for a fluid without
+/// temperature when nothing changes the state between them (no density re-initialisation,
+/// no shifting): each particle is scanned as it is kicked, by the thread that kicks it.
+/// The same result as `final_kick` then `StepScan::of(fluid, min, max)`.
+pub fn final_kick_and_scan(
+    fluid: &mut Fluid,
+    dt: f64,
+    kick_density: bool,
+    min: Vec2,
+    max: Vec2,
+) -> StepScan {
+    assert!(
+        fluid.temp.is_empty(),
+        "the fused final kick has no temperature"
+    );
+    let half = 0.5 * dt;
+    let Fluid {
+        pos,
+        vel,
+        vel_half,
+        rho,
+        rho_half,
+        acc,
+        drho,
+        ..
+    } = fluid;
+    let part = cheap_part(pos.len());
+    vel.par_chunks_mut(part)
+        .zip(rho.par_chunks_mut(part))
+        .zip(pos.par_chunks(part))
+        .zip(vel_half.par_chunks(part).zip(rho_half.par_chunks(part)))
+        .zip(acc.par_chunks(part).zip(drho.par_chunks(part)))
+        .map(|((((v, r), x), (vh, rh)), (a, d))| {
+            let mut s = StepScan::default();
+            for i in 0..v.len() {
+                v[i] = vh[i] + half * a[i];
+                if kick_density {
+                    r[i] = rh[i] + half * d[i];
+                }
+                s.add(x[i], v[i], a[i], r[i], min, max);
+            }
+            s
+        })
+        .reduce(StepScan::default, StepScan::merge)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 3000 particles (more than one part of a cheap loop) in the unit square with varied
+    /// half-step states and rates; `change` alters one of them.
+    fn fluid(change: impl Fn(&mut Fluid)) -> Fluid {
+        let mut f = Fluid::default();
+        for i in 0..3000 {
+            let s = i as f64;
+            let x = Vec2::new((i % 50) as f64 / 50.0, (i / 50) as f64 / 60.0);
+            f.push(x, Vec2::zeros(), 1000.0, 1.0);
+            f.vel_half[i] = Vec2::new((0.37 * s).sin(), (0.11 * s).cos());
+            f.rho_half[i] = 1000.0 + (0.07 * s).sin();
+            f.acc[i] = Vec2::new((0.13 * s).cos() * 20.0, -9.81 + (0.29 * s).sin());
+            f.drho[i] = 50.0 * (0.05 * s).cos();
+        }
+        change(&mut f);
+        f
+    }
+
+    /// The fused kick and scan against the kick, then the scan: the same bits, the same
+    /// scan, for continuity and summation density, on a sound, an escaped and a bad state.
+    #[test]
+    fn fused_final_kick_and_scan_match_the_two_loops() {
+        let (min, max) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0));
+        let changes: [fn(&mut Fluid); 3] = [
+            |_| {},
+            |f| f.pos[2999].x = 1.5,
+            |f| f.acc[1234].y = f64::NAN,
+        ];
+        for change in changes {
+            for kick_density in [true, false] {
+                let (mut a, mut b) = (fluid(change), fluid(change));
+                final_kick(&mut a, 1e-3, kick_density);
+                let scan_a = StepScan::of(&a, min, max);
+                let scan_b = final_kick_and_scan(&mut b, 1e-3, kick_density, min, max);
+                // Bits: a NaN state is compared too.
+                let bits = |f: &Fluid| -> Vec<u64> {
+                    let v = f.vel.iter().flat_map(|v| [v.x.to_bits(), v.y.to_bits()]);
+                    v.chain(f.rho.iter().map(|r| r.to_bits())).collect()
+                };
+                assert_eq!(bits(&a), bits(&b));
+                assert_eq!(format!("{scan_a:?}"), format!("{scan_b:?}"));
+                assert!(scan_a.max_speed2 > 0.0);
+                assert_ne!(a.vel, fluid(change).vel, "the kick changed nothing");
+            }
+        }
+        // The changed states are seen.
+        let mut f = fluid(|f| f.pos[2999].x = 1.5);
+        assert!(final_kick_and_scan(&mut f, 1e-3, true, min, max).escaped);
+        let mut f = fluid(|f| f.acc[1234].y = f64::NAN);
+        assert!(final_kick_and_scan(&mut f, 1e-3, true, min, max).bad);
+    }
 }

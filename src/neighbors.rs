@@ -9,7 +9,7 @@
 //! the pair loops never test for periodicity. At most 6 ranges (3 rows × 2 pieces).
 
 use crate::math::Vec2;
-use crate::particles::CHEAP_MIN_LEN;
+use crate::particles::{CHEAP_MAX_PART, cheap_part};
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -255,7 +255,7 @@ impl CellIndex {
     /// (the particles are still almost in cell order, so nearly every block of the other
     /// part's half).
     pub fn sort(&mut self, grid: &CellGrid, pos: &[Vec2]) -> bool {
-        let two = rayon::current_num_threads() > 1 && pos.len() >= 2 * CHEAP_MIN_LEN;
+        let two = rayon::current_num_threads() > 1 && pos.len() >= 2 * CHEAP_MAX_PART;
         self.sort_in_parts(grid, pos, two)
     }
 
@@ -267,9 +267,10 @@ impl CellIndex {
         // resize writes nothing when the buffer already has this length (it comes back
         // from the reorder of the particles' ids with it).
         self.cells.resize(n, 0);
+        let part = cheap_part(n);
         self.cells
-            .par_chunks_mut(CHEAP_MIN_LEN)
-            .zip(pos.par_chunks(CHEAP_MIN_LEN))
+            .par_chunks_mut(part)
+            .zip(pos.par_chunks(part))
             .for_each(|(cells, pos)| {
                 for (c, &p) in cells.iter_mut().zip(pos) {
                     *c = grid.cell(p) as u32;

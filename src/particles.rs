@@ -151,13 +151,25 @@ impl Fluid {
     }
 }
 
-/// The fewest particles one rayon job of a cheap element-wise loop gets (a kick, a
-/// reorder, the pressures, the step's scan: a few ns a particle). Waking the second worker
-/// and joining it costs ~10 µs, more than such a loop over a small fluid: with 1682
-/// particles on two threads, the reorder's dozen loops took 16 % of the step against 5 %
-/// on one. Larger loops split as before. The pair passes (~0.5 µs a particle) need no such
-/// limit. The result of an element-wise loop does not depend on how it is split.
-pub const CHEAP_MIN_LEN: usize = 4096;
+/// The most particles one rayon job of a cheap element-wise loop gets (a kick, a reorder,
+/// the pressures, the step's scan: a few ns a particle), so that a large fluid's loops
+/// still balance between the threads.
+pub const CHEAP_MAX_PART: usize = 4096;
+
+/// The fewest: waking the second worker and joining it costs a few µs, more than such a
+/// loop over a few hundred particles.
+const CHEAP_MIN_PART: usize = 512;
+
+/// The part length of a cheap element-wise loop over `n` particles: `n` split evenly over
+/// the threads, within [`CHEAP_MIN_PART`, `CHEAP_MAX_PART`]. A small fluid (1682 particles
+/// on two threads) splits in two halves, the halves the pair passes share out: each core
+/// then writes the particles it reads in the passes, which stay in its own cache. Kept on
+/// one thread, the loops ran 1.5–2.5 × slower on two threads than on one, fetching the
+/// other core's half. The result of an element-wise loop does not depend on its split.
+pub fn cheap_part(n: usize) -> usize {
+    n.div_ceil(rayon::current_num_threads())
+        .clamp(CHEAP_MIN_PART, CHEAP_MAX_PART)
+}
 
 /// `L_i` of particle `i`: the identity when the kernel-gradient correction is off.
 #[inline(always)]
@@ -213,9 +225,10 @@ fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratc
     // and `resize` writes nothing (cutting it, after a removal, writes nothing either).
     scratch.resize(perm.len(), field[0]);
     let old = &*field;
+    let part = cheap_part(perm.len());
     scratch
-        .par_chunks_mut(CHEAP_MIN_LEN)
-        .zip(perm.par_chunks(CHEAP_MIN_LEN))
+        .par_chunks_mut(part)
+        .zip(perm.par_chunks(part))
         .for_each(|(out, perm)| {
             for (o, &p) in out.iter_mut().zip(perm) {
                 *o = old[p as usize];

@@ -29,7 +29,7 @@ use crate::equations::summation::summation_term;
 use crate::kernel::{Kernel, KernelKind};
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, CHEAP_MIN_LEN, Fluid, OwnerKind, correction};
+use crate::particles::{Boundary, Fluid, OwnerKind, cheap_part, correction};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -1070,7 +1070,7 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
         .pressure
         .par_iter_mut()
         .zip(rho.par_iter())
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(cheap_part(rho.len()))
         .for_each(|(p, &r)| *p = eos.pressure(r));
 }
 
@@ -1084,10 +1084,34 @@ pub fn update_pressure_and_volume(eos: &Eos, fluid: &mut Fluid, volume: &mut Vec
         .par_iter_mut()
         .zip(volume.par_iter_mut())
         .enumerate()
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(cheap_part(rho.len()))
         .for_each(|(i, (p, v))| {
             *p = eos.pressure(rho[i]);
             *v = m[i] / rho[i];
+        });
+}
+
+/// [`update_pressure_and_volume`] and [`update_stress`] in one loop: each particle's
+/// `σ_i/ρ_i²` from its new pressure, by the thread that computes it.
+pub fn update_pressure_volume_and_stress(
+    eos: &Eos,
+    fluid: &mut Fluid,
+    volume: &mut Vec<f64>,
+    sigma: &mut Vec<[f64; 3]>,
+) {
+    volume.resize(fluid.len(), 0.0);
+    sigma.resize(fluid.len(), [0.0; 3]);
+    let (m, rho, tau) = (&fluid.mass, &fluid.rho, &fluid.tau);
+    fluid
+        .pressure
+        .par_iter_mut()
+        .zip(volume.par_iter_mut().zip(sigma.par_iter_mut()))
+        .enumerate()
+        .with_min_len(cheap_part(rho.len()))
+        .for_each(|(i, (p, (v, sg)))| {
+            *p = eos.pressure(rho[i]);
+            *v = m[i] / rho[i];
+            *sg = stress_over_rho2(*p, tau[i], rho[i]);
         });
 }
 
@@ -1098,7 +1122,7 @@ pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
     sigma
         .par_iter_mut()
         .enumerate()
-        .with_min_len(CHEAP_MIN_LEN)
+        .with_min_len(cheap_part(rho.len()))
         .for_each(|(i, sg)| *sg = stress_over_rho2(p[i], tau[i], rho[i]));
 }
 
@@ -1313,4 +1337,38 @@ pub mod wall {
     pub const MONAGHAN_KOS: u8 = 0;
     /// Adami et al. 2012 dummy particles.
     pub const ADAMI: u8 = 1;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::equations::eos::EosKind;
+
+    /// The fused pressure, volume and stress loop against the two loops it replaces: the
+    /// same bits, over more than one part of a cheap loop.
+    #[test]
+    fn fused_pressure_volume_and_stress_match_the_two_loops() {
+        let eos = Eos::new(EosKind::Tait, 1000.0, 62.6, 7.0);
+        let mut f = Fluid::default();
+        for i in 0..3000 {
+            let s = i as f64;
+            let rho = 1000.0 + 10.0 * (0.07 * s).sin();
+            f.push(Vec2::new(s, 0.0), Vec2::zeros(), rho, 0.5 + 1e-4 * s);
+            f.tau[i] = [(0.1 * s).sin(), (0.2 * s).cos(), 1e-3 * s];
+        }
+        let mut g = f.clone();
+        let (mut vol_a, mut sig_a) = (Vec::new(), Vec::new());
+        update_pressure_and_volume(&eos, &mut f, &mut vol_a);
+        update_stress(&f, &mut sig_a);
+        let (mut vol_b, mut sig_b) = (Vec::new(), Vec::new());
+        update_pressure_volume_and_stress(&eos, &mut g, &mut vol_b, &mut sig_b);
+        assert_eq!(f.pressure, g.pressure);
+        assert_eq!(vol_a, vol_b);
+        assert_eq!(sig_a, sig_b);
+        assert!(f.pressure.iter().any(|&p| p > 0.0) && f.pressure.iter().any(|&p| p < 0.0));
+        assert_eq!(
+            sig_a[0],
+            stress_over_rho2(f.pressure[0], f.tau[0], f.rho[0])
+        );
+    }
 }

@@ -9,7 +9,7 @@ use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
-use crate::integrator::{final_kick, kick_drift_predict};
+use crate::integrator::{final_kick, final_kick_and_scan, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::lanes;
 use crate::math::Vec2;
@@ -304,22 +304,28 @@ impl Simulation {
         if s.density == DensityForm::Summation {
             scheme::summation_density(k, nb, &mut self.fluid);
         }
+        let (strain, fused) = (s.strain(), s.fused());
         // Pressure first: the dummy particles' pressure, density and no-slip velocity are
         // extrapolated from the current fluid state before any pass reads them.
-        scheme::update_pressure_and_volume(&s.eos, &mut self.fluid, &mut self.volume);
+        if fused {
+            // With σ/ρ² from the pressure and the τ of the last evaluation (zero without
+            // the stress tensor), in the same loop, before the pass that reads it.
+            scheme::update_pressure_volume_and_stress(
+                &s.eos,
+                &mut self.fluid,
+                &mut self.volume,
+                &mut self.sigma,
+            );
+        } else {
+            scheme::update_pressure_and_volume(&s.eos, &mut self.fluid, &mut self.volume);
+        }
         lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
             lap(&mut t, &mut self.phases.boundaries);
         }
-        let (strain, fused) = (s.strain(), s.fused());
         let (xsph, kgc) = (s.xsph_epsilon > 0.0, !self.fluid.grad_corr.is_empty());
         let visc_form = s.visc_form();
-        if fused {
-            // σ/ρ² from the pressure and the τ of the last evaluation (zero without the
-            // stress tensor), before the pass that reads it.
-            scheme::update_stress(&self.fluid, &mut self.sigma);
-        }
         // The τ the forces use, for the passes after them that read it (the energy pass and
         // the reactions, on dummy walls), when the fused pass is about to overwrite it.
         let reactions = self.compute_reactions || self.coupling.needs_reactions();
@@ -540,14 +546,23 @@ impl Simulation {
         lap(&mut t, &mut self.phases.boundaries);
         self.evaluate();
         let mut t = Instant::now();
-        final_kick(&mut self.fluid, dt, kick_density);
-        lap(&mut t, &mut self.phases.integration);
-        self.reinitialise_density();
-        self.shift_particles(dt);
-        lap(&mut t, &mut self.phases.corrections);
-        // One pass over the fluid for the checks and the next time step; the passes that
-        // remove escaped particles and report a bad one run only when it finds one.
-        let mut scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
+        let (min, max) = self.domain;
+        // One pass over the fluid for the checks and the next time step (with the final
+        // kick when nothing comes between them); the passes that remove escaped particles
+        // and report a bad one run only when it finds one.
+        let mut scan = if self.scheme.reinit.is_none()
+            && self.scheme.shifting.is_none()
+            && self.fluid.temp.is_empty()
+        {
+            final_kick_and_scan(&mut self.fluid, dt, kick_density, min, max)
+        } else {
+            final_kick(&mut self.fluid, dt, kick_density);
+            lap(&mut t, &mut self.phases.integration);
+            self.reinitialise_density();
+            self.shift_particles(dt);
+            lap(&mut t, &mut self.phases.corrections);
+            StepScan::of(&self.fluid, min, max)
+        };
         if scan.escaped {
             self.remove_escaped()?;
             scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
