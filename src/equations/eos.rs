@@ -86,6 +86,10 @@ impl Eos {
     pub fn density(&self, p: f64) -> f64 {
         match *self {
             Eos::Morris1997 { c } => p / (c * c),
+            // Zero, as `powf` would give it, without `powf`: the dummy particles with no
+            // fluid near them (most of a tank's) and those by the free surface have p = 0,
+            // and their densities were 4 % of the main job's step.
+            Eos::Tait { rho0, .. } if p == 0.0 => rho0,
             Eos::Tait { rho0, gamma, b, .. } => rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma),
         }
     }
@@ -131,6 +135,7 @@ mod tests {
                     (p - exact).abs() <= 1e-12 * b,
                     "γ = {gamma}, ρ = {rho}: {p} against {exact}"
                 );
+                assert_eq!(eos.density(0.0), rho0);
                 let back = eos.density(p);
                 assert!(
                     (back - rho).abs() < 1e-9 * rho,
