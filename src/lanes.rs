@@ -34,7 +34,7 @@ use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_st
 use crate::kernel::Kernel;
 use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
 use crate::particles::{Boundary, Fluid};
-use crate::scheme::{FluidPoint, Neighbours, Scheme, add_dummy_rates, add_wall_acceleration, wall};
+use crate::scheme::{FluidPoint, Neighbours, Scheme, add_dummy_terms, add_wall_acceleration, wall};
 use rayon::prelude::*;
 
 /// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
@@ -197,18 +197,6 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
             let mut g = g.map(|c| f64::from(c[l]));
             let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
             a[l] = if walls_near {
-                if WALL == wall::ADAMI {
-                    add_dummy_rates::<K, STRAIN, false>(
-                        k,
-                        nb,
-                        boundary,
-                        xi,
-                        vi,
-                        Mat2::identity(),
-                        &mut div,
-                        &mut g,
-                    );
-                }
                 let fi = FluidPoint {
                     x: xi,
                     v: vi,
@@ -219,7 +207,13 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     // replaced.
                     tau: if STRAIN { t[l] } else { [0.0; 3] },
                 };
-                add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs)
+                if WALL == wall::ADAMI {
+                    add_dummy_terms::<K, STRAIN, VISC>(
+                        k, s, nb, boundary, &fi, &mut div, &mut g, pairs,
+                    )
+                } else {
+                    add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs)
+                }
             } else {
                 pairs
             };

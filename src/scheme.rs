@@ -809,6 +809,36 @@ pub(crate) fn add_dummy_rates<K: Kernel, const STRAIN: bool, const KGC: bool>(
     });
 }
 
+/// [`add_dummy_rates`] and the dummy walls' [`add_wall_acceleration`] in one loop over
+/// the dummy particles near fluid particle `fi`: one distance and one kernel gradient a
+/// pair, where the two walk them apart. Returns `a` plus the walls' acceleration. Without
+/// kernel-gradient correction: the wall terms of the mixed pass ([`crate::lanes`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn add_dummy_terms<K: Kernel, const STRAIN: bool, const VISC: u8>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    fi: &FluidPoint,
+    div: &mut f64,
+    g: &mut [f64; 4],
+    mut a: Vec2,
+) -> Vec2 {
+    let s2 = k.support() * k.support();
+    for_each_wall_neighbour(nb, &boundary.pos, fi.x, s2, |w, x_iw, r2, r, inv_r| {
+        let grad = x_iw * k.grad_factor(r, inv_r);
+        let vol = boundary.mass[w] / boundary.rho[w];
+        *div += continuity_term(vol, fi.v - boundary.vel[w], grad);
+        if STRAIN {
+            let v_wi = boundary.vel_ghost[w] - fi.v;
+            add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
+        }
+        a += dummy_pair_terms::<K, VISC>(k, s, boundary, w, fi, x_iw, r2, r, grad);
+    });
+    a
+}
+
 /// The acceleration of fluid particle `i` due to fluid neighbour `j` (Eq. 29 with the
 /// stress tensor `σ/ρ²` of both, artificial viscosity, and the Morris term when
 /// `VISC == MORRIS`): the one pair term of [`force_pass`] and of the fused [`rate_pass`].
@@ -1232,8 +1262,7 @@ fn dummy_pair_acceleration<K: Kernel, const VISC: u8, const KGC: bool>(
     w: usize,
     fi: &FluidPoint,
 ) -> Vec2 {
-    let (xi, vi, rhoi, li, si) = (fi.x, fi.v, fi.rho, fi.l, fi.sigma);
-    let x_iw = xi - b.pos[w];
+    let x_iw = fi.x - b.pos[w];
     let r2 = x_iw.norm_squared();
     let support = k.support();
     if r2 >= support * support || r2 == 0.0 {
@@ -1242,7 +1271,27 @@ fn dummy_pair_acceleration<K: Kernel, const VISC: u8, const KGC: bool>(
     let r = r2.sqrt();
     let inv_r = 1.0 / r;
     let grad0 = x_iw * k.grad_factor(r, inv_r);
-    let grad = if KGC { li * grad0 } else { grad0 };
+    let grad = if KGC { fi.l * grad0 } else { grad0 };
+    dummy_pair_terms::<K, VISC>(k, s, b, w, fi, x_iw, r2, r, grad)
+}
+
+/// [`dummy_pair_acceleration`] for a pair in reach, `x_iw` apart (across a periodic seam:
+/// `fi.x` is not read), at distance `r` with kernel gradient `grad` (corrected, with
+/// kernel-gradient correction).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn dummy_pair_terms<K: Kernel, const VISC: u8>(
+    k: K,
+    s: &Scheme,
+    b: &Boundary,
+    w: usize,
+    fi: &FluidPoint,
+    x_iw: Vec2,
+    r2: f64,
+    r: f64,
+    grad: Vec2,
+) -> Vec2 {
+    let (vi, rhoi, si) = (fi.v, fi.rho, fi.sigma);
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);
