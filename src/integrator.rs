@@ -149,12 +149,14 @@ pub fn final_kick_and_scan(
         .zip(acc.par_chunks(part).zip(drho.par_chunks(part)))
         .map(|((((v, r), x), (vh, rh)), (a, d))| {
             let mut s = StepScan::default();
-            for i in 0..v.len() {
-                v[i] = vh[i] + half * a[i];
+            let kicked = (v.iter_mut().zip(r.iter_mut()).zip(x))
+                .zip(vh.iter().zip(rh).zip(a.iter().zip(d)));
+            for (((v, r), x), ((vh, rh), (a, d))) in kicked {
+                *v = vh + half * a;
                 if kick_density {
-                    r[i] = rh[i] + half * d[i];
+                    *r = rh + half * d;
                 }
-                s.add(x[i], v[i], a[i], r[i], min, max);
+                s.add(*x, *v, *a, *r, min, max);
             }
             s
         })
