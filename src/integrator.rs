@@ -149,8 +149,8 @@ pub fn final_kick_and_scan(
         .zip(acc.par_chunks(part).zip(drho.par_chunks(part)))
         .map(|((((v, r), x), (vh, rh)), (a, d))| {
             let mut s = StepScan::default();
-            let kicked = (v.iter_mut().zip(r.iter_mut()).zip(x))
-                .zip(vh.iter().zip(rh).zip(a.iter().zip(d)));
+            let kicked =
+                (v.iter_mut().zip(r.iter_mut()).zip(x)).zip(vh.iter().zip(rh).zip(a.iter().zip(d)));
             for (((v, r), x), ((vh, rh), (a, d))) in kicked {
                 *v = vh + half * a;
                 if kick_density {
