@@ -88,48 +88,17 @@ fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
         .for_each(|((r, rh), d)| *r = *rh + half * d);
 }
 
-/// Step 4: second kick with the new rates; velocity and density in one parallel loop.
-pub fn final_kick(fluid: &mut Fluid, dt: f64, kick_density: bool) {
-    let half = 0.5 * dt;
-    let Fluid {
-        vel,
-        vel_half,
-        rho,
-        rho_half,
-        acc,
-        drho,
-        ..
-    } = fluid;
-    let part = cheap_part(vel.len());
-    vel.par_iter_mut()
-        .zip(rho.par_iter_mut())
-        .zip(vel_half.par_iter().zip(rho_half.par_iter()))
-        .zip(acc.par_iter().zip(drho.par_iter()))
-        .with_min_len(part)
-        .for_each(|(((v, r), (vh, rh)), (a, d))| {
-            *v = *vh + half * a;
-            if kick_density {
-                *r = *rh + half * d;
-            }
-        });
-    final_kick_scalar(&mut fluid.temp, &fluid.temp_half, &fluid.dtemp, half);
-}
-
-/// Step 4 and the step's scan ([`StepScan::of`]) in one loop, for a fluid without
-/// temperature when nothing changes the state between them (no density re-initialisation,
-/// no shifting): each particle is scanned as it is kicked, by the thread that kicks it.
-/// The same result as `final_kick` then `StepScan::of(fluid, min, max)`.
-pub fn final_kick_and_scan(
+/// Step 4: second kick with the new rates, velocity and density in one parallel loop, which
+/// also scans each particle as it is kicked, by the thread that kicks it: the result is
+/// [`StepScan::of`] the kicked fluid (its temperature included), for the caller to use when
+/// nothing changes the state before the next step.
+pub fn final_kick(
     fluid: &mut Fluid,
     dt: f64,
     kick_density: bool,
     min: Vec2,
     max: Vec2,
 ) -> StepScan {
-    assert!(
-        fluid.temp.is_empty(),
-        "the fused final kick has no temperature"
-    );
     let half = 0.5 * dt;
     let Fluid {
         pos,
@@ -142,7 +111,8 @@ pub fn final_kick_and_scan(
         ..
     } = fluid;
     let part = cheap_part(pos.len());
-    vel.par_chunks_mut(part)
+    let mut scan = vel
+        .par_chunks_mut(part)
         .zip(rho.par_chunks_mut(part))
         .zip(pos.par_chunks(part))
         .zip(vel_half.par_chunks(part).zip(rho_half.par_chunks(part)))
@@ -160,7 +130,14 @@ pub fn final_kick_and_scan(
             }
             s
         })
-        .reduce(StepScan::default, StepScan::merge)
+        .reduce(StepScan::default, StepScan::merge);
+    final_kick_scalar(&mut fluid.temp, &fluid.temp_half, &fluid.dtemp, half);
+    let temp = &fluid.temp;
+    scan.bad |= temp
+        .par_iter()
+        .with_min_len(cheap_part(temp.len()))
+        .any(|t| !t.is_finite());
+    scan
 }
 
 #[cfg(test)]
@@ -184,37 +161,58 @@ mod tests {
         f
     }
 
-    /// The fused kick and scan against the kick, then the scan: the same bits, the same
-    /// scan, for continuity and summation density, on a sound, an escaped and a bad state.
+    /// The kick's scan against the scan of the kicked fluid, and the kicked state against
+    /// step 4 of the module's scheme (`v = v½ + dt/2 a`, `ρ = ρ½ + dt/2 Dρ`), bit for bit,
+    /// for continuity and summation density, on a sound, an escaped and a bad state, with
+    /// and without temperature.
     #[test]
-    fn fused_final_kick_and_scan_match_the_two_loops() {
-        let (min, max) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0));
-        let changes: [fn(&mut Fluid); 3] = [
+    fn final_kick_kicks_and_scans_the_kicked_state() {
+        let (min, max, dt) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 1e-3);
+        let changes: [fn(&mut Fluid); 4] = [
             |_| {},
             |f| f.pos[2999].x = 1.5,
             |f| f.acc[1234].y = f64::NAN,
+            |f| {
+                f.set_temperature(vec![20.0; f.len()]);
+                f.dtemp[17] = f64::INFINITY;
+            },
         ];
+        // Bits: a NaN state is compared too.
+        let bits = |f: &Fluid| -> Vec<u64> {
+            let v = f.vel.iter().flat_map(|v| [v.x.to_bits(), v.y.to_bits()]);
+            v.chain(f.rho.iter().chain(&f.temp).map(|r| r.to_bits()))
+                .collect()
+        };
         for change in changes {
             for kick_density in [true, false] {
-                let (mut a, mut b) = (fluid(change), fluid(change));
-                final_kick(&mut a, 1e-3, kick_density);
-                let scan_a = StepScan::of(&a, min, max);
-                let scan_b = final_kick_and_scan(&mut b, 1e-3, kick_density, min, max);
-                // Bits: a NaN state is compared too.
-                let bits = |f: &Fluid| -> Vec<u64> {
-                    let v = f.vel.iter().flat_map(|v| [v.x.to_bits(), v.y.to_bits()]);
-                    v.chain(f.rho.iter().map(|r| r.to_bits())).collect()
-                };
-                assert_eq!(bits(&a), bits(&b));
-                assert_eq!(format!("{scan_a:?}"), format!("{scan_b:?}"));
-                assert!(scan_a.max_speed2 > 0.0);
-                assert_ne!(a.vel, fluid(change).vel, "the kick changed nothing");
+                let mut f = fluid(change);
+                let scan = final_kick(&mut f, dt, kick_density, min, max);
+                let mut exact = fluid(change);
+                for i in 0..exact.len() {
+                    exact.vel[i] = exact.vel_half[i] + 0.5 * dt * exact.acc[i];
+                    if kick_density {
+                        exact.rho[i] = exact.rho_half[i] + 0.5 * dt * exact.drho[i];
+                    }
+                }
+                for i in 0..exact.temp.len() {
+                    exact.temp[i] = exact.temp_half[i] + 0.5 * dt * exact.dtemp[i];
+                }
+                assert_eq!(bits(&f), bits(&exact));
+                assert_eq!(scan, StepScan::of(&f, min, max));
+                assert!(scan.max_speed2 > 0.0);
             }
         }
         // The changed states are seen.
-        let mut f = fluid(|f| f.pos[2999].x = 1.5);
-        assert!(final_kick_and_scan(&mut f, 1e-3, true, min, max).escaped);
-        let mut f = fluid(|f| f.acc[1234].y = f64::NAN);
-        assert!(final_kick_and_scan(&mut f, 1e-3, true, min, max).bad);
+        let kicked = |change: fn(&mut Fluid)| final_kick(&mut fluid(change), dt, true, min, max);
+        assert!(kicked(|f| f.pos[2999].x = 1.5).escaped);
+        assert!(kicked(|f| f.acc[1234].y = f64::NAN).bad);
+        assert!(
+            kicked(|f| {
+                f.set_temperature(vec![20.0; f.len()]);
+                f.dtemp[17] = f64::INFINITY;
+            })
+            .bad
+        );
+        assert!(!kicked(|_| {}).bad && !kicked(|_| {}).escaped);
     }
 }

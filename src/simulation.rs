@@ -9,7 +9,7 @@ use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
-use crate::integrator::{final_kick, final_kick_and_scan, kick_drift_predict};
+use crate::integrator::{final_kick, kick_drift_predict};
 use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
 use crate::lanes;
 use crate::math::Vec2;
@@ -443,12 +443,14 @@ impl Simulation {
         }
     }
 
-    fn reinitialise_density(&mut self) {
+    /// Re-initialises the density when this step is one of `[scheme.reinit]`'s; whether it
+    /// did.
+    fn reinitialise_density(&mut self) -> bool {
         let Some((method, every)) = self.scheme.reinit else {
-            return;
+            return false;
         };
         if !self.step.is_multiple_of(every) {
-            return;
+            return false;
         }
         let nb = Neighbours {
             grid: &self.grid,
@@ -465,13 +467,17 @@ impl Simulation {
             )
         });
         std::mem::swap(&mut self.fluid.rho, &mut self.reinit_buffer);
+        true
     }
 
-    /// Particle shifting, when on: moves every particle by its shift (and wraps it).
-    fn shift_particles(&mut self, dt: f64) {
-        if let Some(a) = self.scheme.shifting {
-            self.move_by(Shift::Flow { coefficient: a, dt });
-        }
+    /// Particle shifting, when on: moves every particle by its shift (and wraps it); whether
+    /// it did.
+    fn shift_particles(&mut self, dt: f64) -> bool {
+        let Some(a) = self.scheme.shifting else {
+            return false;
+        };
+        self.move_by(Shift::Flow { coefficient: a, dt });
+        true
     }
 
     /// Moves every fluid particle by its shift of kind `kind` (and wraps it).
@@ -547,21 +553,18 @@ impl Simulation {
         self.evaluate();
         let mut t = Instant::now();
         let (min, max) = self.domain;
-        // One pass over the fluid for the checks and the next time step (with the final
-        // kick when nothing comes between them); the passes that remove escaped particles
-        // and report a bad one run only when it finds one.
-        let mut scan = if self.scheme.reinit.is_none()
-            && self.scheme.shifting.is_none()
-            && self.fluid.temp.is_empty()
-        {
-            final_kick_and_scan(&mut self.fluid, dt, kick_density, min, max)
-        } else {
-            final_kick(&mut self.fluid, dt, kick_density);
-            lap(&mut t, &mut self.phases.integration);
-            self.reinitialise_density();
-            self.shift_particles(dt);
-            lap(&mut t, &mut self.phases.corrections);
+        // The checks and the next time step come from the final kick's scan, or from a scan
+        // of their own when a correction changed the state after it; the passes that
+        // remove escaped particles and report a bad one run only when it finds one.
+        let kicked = final_kick(&mut self.fluid, dt, kick_density, min, max);
+        lap(&mut t, &mut self.phases.integration);
+        let reinitialised = self.reinitialise_density();
+        let shifted = self.shift_particles(dt);
+        lap(&mut t, &mut self.phases.corrections);
+        let mut scan = if reinitialised || shifted {
             StepScan::of(&self.fluid, min, max)
+        } else {
+            kicked
         };
         if scan.escaped {
             self.remove_escaped()?;
