@@ -799,14 +799,29 @@ pub(crate) fn add_dummy_rates<K: Kernel, const STRAIN: bool, const KGC: bool>(
     for_each_wall_neighbour(nb, &boundary.pos, xi, s2, |w, x_iw, _, r, inv_r| {
         let grad0 = x_iw * k.grad_factor(r, inv_r);
         let grad = if KGC { li * grad0 } else { grad0 };
-        let vol = boundary.mass[w] / boundary.rho[w];
-        *div += continuity_term(vol, vi - boundary.vel[w], grad);
-        if STRAIN {
-            // A no-slip wall shears the fluid near it (free-slip: weight 0).
-            let v_wi = boundary.vel_ghost[w] - vi;
-            add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
-        }
+        add_dummy_pair_rates::<STRAIN>(boundary, w, vi, grad, div, g);
     });
+}
+
+/// Dummy particle `w`'s term of the continuity sum `div` (with the wall's velocity) and,
+/// when `STRAIN`, of the velocity gradient `g` (with the no-slip ghost velocity), for a
+/// fluid particle with velocity `vi` and kernel gradient `grad`.
+#[inline(always)]
+fn add_dummy_pair_rates<const STRAIN: bool>(
+    boundary: &Boundary,
+    w: usize,
+    vi: Vec2,
+    grad: Vec2,
+    div: &mut f64,
+    g: &mut [f64; 4],
+) {
+    let vol = boundary.mass[w] / boundary.rho[w];
+    *div += continuity_term(vol, vi - boundary.vel[w], grad);
+    if STRAIN {
+        // A no-slip wall shears the fluid near it (free-slip: weight 0).
+        let v_wi = boundary.vel_ghost[w] - vi;
+        add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
+    }
 }
 
 /// [`add_dummy_rates`] and the dummy walls' [`add_wall_acceleration`] in one loop over
@@ -828,12 +843,7 @@ pub(crate) fn add_dummy_terms<K: Kernel, const STRAIN: bool, const VISC: u8>(
     let s2 = k.support() * k.support();
     for_each_wall_neighbour(nb, &boundary.pos, fi.x, s2, |w, x_iw, r2, r, inv_r| {
         let grad = x_iw * k.grad_factor(r, inv_r);
-        let vol = boundary.mass[w] / boundary.rho[w];
-        *div += continuity_term(vol, fi.v - boundary.vel[w], grad);
-        if STRAIN {
-            let v_wi = boundary.vel_ghost[w] - fi.v;
-            add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
-        }
+        add_dummy_pair_rates::<STRAIN>(boundary, w, fi.v, grad, div, g);
         a += dummy_pair_terms::<K, VISC>(k, s, boundary, w, fi, x_iw, r2, r, grad);
     });
     a
