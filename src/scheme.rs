@@ -616,7 +616,7 @@ pub fn reinitialise_density<K: Kernel>(
 /// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`); `KGC` applies the
 /// kernel-gradient correction `L_i` (off: the gradient is used as it is, not multiplied by
 /// an identity matrix in every pair).
-/// `volume` holds `m_j/ρ_j` of every particle (see [`update_pressure_and_volume`]).
+/// `volume` holds `m_j/ρ_j` of every particle (see [`update_pressure_volume_and_stress`]).
 ///
 /// With `FORCES` a viscosity form (`visc::NONE`, `STRESS` or `MORRIS`) the same pass also
 /// computes the acceleration, as [`force_pass`] would, from `sigma` (`σ_j/ρ_j²` of every
@@ -1114,25 +1114,11 @@ pub fn update_pressure(eos: &Eos, fluid: &mut Fluid) {
         .for_each(|(p, &r)| *p = eos.pressure(r));
 }
 
-/// The pressure of every particle, from the equation of state, and its volume `m_i/ρ_i`
-/// (once per evaluation rather than once per pair), in one parallel loop.
-pub fn update_pressure_and_volume(eos: &Eos, fluid: &mut Fluid, volume: &mut Vec<f64>) {
-    volume.resize(fluid.len(), 0.0);
-    let (m, rho) = (&fluid.mass, &fluid.rho);
-    fluid
-        .pressure
-        .par_iter_mut()
-        .zip(volume.par_iter_mut())
-        .enumerate()
-        .with_min_len(cheap_part(rho.len()))
-        .for_each(|(i, (p, v))| {
-            *p = eos.pressure(rho[i]);
-            *v = m[i] / rho[i];
-        });
-}
-
-/// [`update_pressure_and_volume`] and [`update_stress`] in one loop: each particle's
-/// `σ_i/ρ_i²` from its new pressure, by the thread that computes it.
+/// The pressure of every particle from the equation of state, its volume `m_i/ρ_i` (once
+/// per evaluation rather than once per pair) and its `σ_i/ρ_i²` from the new pressure and
+/// the τ of the last evaluation (Eq. 35), in one parallel loop: what the fused passes read.
+/// A scheme whose forces come after the strain pass refreshes σ with the new τ
+/// ([`update_stress`]) before them.
 pub fn update_pressure_volume_and_stress(
     eos: &Eos,
     fluid: &mut Fluid,
@@ -1403,10 +1389,10 @@ mod tests {
     use super::*;
     use crate::equations::eos::EosKind;
 
-    /// The fused pressure, volume and stress loop against the two loops it replaces: the
-    /// same bits, over more than one part of a cheap loop.
+    /// The pressure, volume and stress loop against the pressure and stress loops and
+    /// `m/ρ`: the same bits, over more than one part of a cheap loop.
     #[test]
-    fn fused_pressure_volume_and_stress_match_the_two_loops() {
+    fn pressure_volume_and_stress_match_their_own_loops() {
         let eos = Eos::new(EosKind::Tait, 1000.0, 62.6, 7.0);
         let mut f = Fluid::default();
         for i in 0..3000 {
@@ -1416,9 +1402,10 @@ mod tests {
             f.tau[i] = [(0.1 * s).sin(), (0.2 * s).cos(), 1e-3 * s];
         }
         let mut g = f.clone();
-        let (mut vol_a, mut sig_a) = (Vec::new(), Vec::new());
-        update_pressure_and_volume(&eos, &mut f, &mut vol_a);
+        let mut sig_a = Vec::new();
+        update_pressure(&eos, &mut f);
         update_stress(&f, &mut sig_a);
+        let vol_a: Vec<f64> = f.mass.iter().zip(&f.rho).map(|(m, r)| m / r).collect();
         let (mut vol_b, mut sig_b) = (Vec::new(), Vec::new());
         update_pressure_volume_and_stress(&eos, &mut g, &mut vol_b, &mut sig_b);
         assert_eq!(f.pressure, g.pressure);

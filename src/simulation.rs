@@ -307,18 +307,15 @@ impl Simulation {
         let (strain, fused) = (s.strain(), s.fused());
         // Pressure first: the dummy particles' pressure, density and no-slip velocity are
         // extrapolated from the current fluid state before any pass reads them.
-        if fused {
-            // With σ/ρ² from the pressure and the τ of the last evaluation (zero without
-            // the stress tensor), in the same loop, before the pass that reads it.
-            scheme::update_pressure_volume_and_stress(
-                &s.eos,
-                &mut self.fluid,
-                &mut self.volume,
-                &mut self.sigma,
-            );
-        } else {
-            scheme::update_pressure_and_volume(&s.eos, &mut self.fluid, &mut self.volume);
-        }
+        // With σ/ρ² from the pressure and the τ of the last evaluation (zero without the
+        // stress tensor), in the same loop, before the fused pass that reads it (a two-pass
+        // scheme refreshes it after its strain pass).
+        scheme::update_pressure_volume_and_stress(
+            &s.eos,
+            &mut self.fluid,
+            &mut self.volume,
+            &mut self.sigma,
+        );
         lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
             scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
