@@ -1,6 +1,9 @@
 //! The fused rate pass in mixed precision (`scheme.precision = "mixed"`): the pair terms of
 //! eight fluid particles at a time, one per `f32` lane of an AVX register, summed in `f32`;
-//! everything else (the state, the integration, the walls, the rigid bodies) stays `f64`.
+//! and, on dummy walls, the extrapolation of the walls' state (pressure, density, no-slip
+//! velocity, wall temperature) eight dummy particles at a time the same way
+//! ([`extrapolate_wall_state_mixed`]). Everything else (the state, the integration, the
+//! walls' terms in the pass, the rigid bodies) stays `f64`.
 //!
 //! The eight particles are eight consecutive ones in cell order, so they mostly sit in one
 //! or two neighbouring cells (a chunk that spans a row's end or a gap in a sparse row is
@@ -28,11 +31,13 @@
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
 
+use crate::boundary::Adami2012SumsLanes;
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term_lanes};
 use crate::equations::momentum::stress_term_lanes;
 use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
 use crate::kernel::Kernel;
 use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
+use crate::neighbors::CellGrid;
 use crate::particles::{Boundary, Fluid};
 use crate::scheme::{FluidPoint, Neighbours, Scheme, add_dummy_terms, add_wall_acceleration, wall};
 use rayon::prelude::*;
@@ -42,6 +47,65 @@ use rayon::prelude::*;
 #[inline(always)]
 fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
     F8::from_array(std::array::from_fn(|l| f(i0 + l.min(len - 1))))
+}
+
+/// A run of a chunk's lanes (see [`for_each_run`]).
+struct Run {
+    /// The run's row of cells, and its first and last column.
+    row: usize,
+    first: usize,
+    last: usize,
+    /// The run's first particle: positions relative to it keep `f32`'s 24 bits over the
+    /// run's few cells, wherever the run is in the domain.
+    origin: Vec2,
+    /// Every lane's position relative to `origin`.
+    x: V8,
+    /// All bits set in the run's lanes, zero in the others.
+    active: F8,
+}
+
+/// Calls `f` for each run of the chunk of the particles `i0..i0 + len` (the chunk's lanes)
+/// of `pos`, which are in cell order. A run is a stretch of lanes in one row of cells with
+/// at most one empty column between two of them: its cells are a few neighbouring ones,
+/// which span the columns of its first and last lane (one run a chunk, but at a row's end
+/// or where a sparse row leaves a gap: spray, a free surface). The 3 × 3 cell blocks of a
+/// run's cells merge row by row into three contiguous ranges of candidates
+/// ([`CellGrid::row_block_ranges`]).
+#[inline(always)]
+fn for_each_run(grid: &CellGrid, pos: &[Vec2], i0: usize, len: usize, mut f: impl FnMut(&Run)) {
+    let cells: [(usize, usize); LANES] =
+        std::array::from_fn(|l| grid.coords(pos[i0 + l.min(len - 1)]));
+    debug_assert!(
+        cells
+            .windows(2)
+            .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
+    );
+    let mut l0 = 0;
+    while l0 < LANES {
+        let row = cells[l0].1;
+        let l1 = (l0 + 1..LANES)
+            .find(|&l| cells[l].1 != row || cells[l].0 > cells[l - 1].0 + 2)
+            .unwrap_or(LANES);
+        let origin = pos[i0 + l0.min(len - 1)];
+        f(&Run {
+            row,
+            first: cells[l0].0,
+            last: cells[l1 - 1].0,
+            origin,
+            x: V8 {
+                x: gather(i0, len, |i| (pos[i].x - origin.x) as f32),
+                y: gather(i0, len, |i| (pos[i].y - origin.y) as f32),
+            },
+            active: F8::from_array(std::array::from_fn(|l| {
+                if (l0..l1).contains(&l) {
+                    f32::from_bits(u32::MAX)
+                } else {
+                    0.0
+                }
+            })),
+        });
+        l0 = l1;
+    }
 }
 
 /// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
@@ -96,49 +160,20 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         let mut diff = F8::ZERO;
         let mut g = [F8::ZERO; 4];
         let mut acc = V8::splat(0.0, 0.0);
-        let cells: [(usize, usize); LANES] =
-            std::array::from_fn(|l| nb.grid.coords(pos[i0 + l.min(len - 1)]));
-        debug_assert!(
-            cells
-                .windows(2)
-                .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
-        );
-        // The lanes are in cell order. A run is a stretch of lanes in one row of cells with
-        // at most one empty column between two of them: its cells are a few neighbouring
-        // ones, which span the columns of its first and last lane (one run a chunk, but at a
-        // row's end or where a sparse row leaves a gap: spray, a free surface).
         // Whether any wall particle is in the runs' merged blocks (which hold every lane's
         // 3 × 3 block): most chunks are far from the walls, and skip their wall sums
         // (which would add nothing) whole.
         let mut walls_near = false;
-        let mut l0 = 0;
-        while l0 < LANES {
-            let cy = cells[l0].1;
-            let l1 = (l0 + 1..LANES)
-                .find(|&l| cells[l].1 != cy || cells[l].0 > cells[l - 1].0 + 2)
-                .unwrap_or(LANES);
-            // Positions relative to the run's first particle: `x_ij` keeps f32's 24 bits
-            // over the run's few cells, wherever the run is in the domain.
-            let o = pos[i0 + l0.min(len - 1)];
-            let xi = V8 {
-                x: gather(i0, len, |i| (pos[i].x - o.x) as f32),
-                y: gather(i0, len, |i| (pos[i].y - o.y) as f32),
-            };
-            let active = F8::from_array(std::array::from_fn(|l| {
-                if (l0..l1).contains(&l) {
-                    f32::from_bits(u32::MAX)
-                } else {
-                    0.0
-                }
-            }));
+        for_each_run(nb.grid, pos, i0, len, |run| {
+            let (o, xi, active) = (run.origin, run.x, run.active);
             walls_near |= nb
                 .grid
-                .row_block_ranges(nb.boundary, cy, cells[l0].0, cells[l1 - 1].0)
+                .row_block_ranges(nb.boundary, run.row, run.first, run.last)
                 .iter()
                 .any(|r| !r.is_empty());
             for range in nb
                 .grid
-                .row_block_ranges(nb.fluid, cy, cells[l0].0, cells[l1 - 1].0)
+                .row_block_ranges(nb.fluid, run.row, run.first, run.last)
             {
                 // The candidates' fields as zipped sub-slices: their bounds are checked
                 // once a range, not at each candidate.
@@ -182,8 +217,7 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     acc += artificial.term(mj, half * (rhoi + rhoj), v_dot_x, r2, grad);
                 }
             }
-            l0 = l1;
-        }
+        });
         if STRAIN {
             div = continuity_sum_from_velocity_gradient(&g);
         }
@@ -230,6 +264,115 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         .zip(acc.par_chunks_mut(LANES))
         .enumerate()
         .for_each(|(c, ((d, t), a))| chunk(c, d, t, a));
+}
+
+/// [`crate::scheme::extrapolate_wall_state`] with the pair sums in `f32` lanes: the
+/// pressure (Adami Eq. 27), density, no-slip velocity and wall temperature of eight dummy
+/// particles at a time, consecutive in cell order, summed over the fluid candidates of their
+/// runs' merged cell blocks; each lane's sums then go through the `f64` formulas of
+/// [`crate::boundary::Adami2012Sums`]. The same `f32` arguments as the rate pass's hold: positions relative
+/// to the run's first particle, and sums of a few tens of positive terms (the weights, the
+/// pressures), so each extrapolated value carries about 10⁻⁶ of its size. Bounded grids
+/// only (the mixed scheme's).
+pub fn extrapolate_wall_state_mixed<K: Kernel>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &mut Boundary,
+) {
+    assert!(
+        s.mixed && !nb.grid.is_periodic(),
+        "the mixed extrapolation needs a bounded grid"
+    );
+    if fluid.temp.is_empty() {
+        extrapolate::<K, false>(k, s, nb, fluid, boundary);
+    } else {
+        extrapolate::<K, true>(k, s, nb, fluid, boundary);
+    }
+}
+
+/// [`extrapolate_wall_state_mixed`], with the temperature sum when `ENERGY`.
+fn extrapolate<K: Kernel, const ENERGY: bool>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &mut Boundary,
+) {
+    let Boundary {
+        pos,
+        vel,
+        acc,
+        pressure,
+        rho,
+        vel_ghost,
+        temp,
+        temp_ghost,
+        ..
+    } = boundary;
+    let n = pos.len();
+    let (pos, vel, acc, temp) = (&pos[..], &vel[..n], &acc[..n], &temp[..n]);
+    let nf = fluid.len();
+    let (fpos, fvel, fp, frho) = (
+        &fluid.pos[..],
+        &fluid.vel[..nf],
+        &fluid.pressure[..nf],
+        &fluid.rho[..nf],
+    );
+    // Without the energy equation the temperatures are not read: the fluid's pressures
+    // stand in for them in the zipped candidates below.
+    let ftemp = if ENERGY { &fluid.temp[..nf] } else { fp };
+    let s2 = F8::splat((k.support() * k.support()) as f32);
+    let chunk = |c: usize, p: &mut [f64], r: &mut [f64], vg: &mut [Vec2], tg: &mut [f64]| {
+        let (i0, len) = (c * LANES, p.len());
+        let mut sums = Adami2012SumsLanes::default();
+        for_each_run(nb.grid, pos, i0, len, |run| {
+            for range in nb
+                .grid
+                .row_block_ranges(nb.fluid, run.row, run.first, run.last)
+            {
+                let r = range;
+                let candidates = (fpos[r.clone()].iter().zip(&fvel[r.clone()]))
+                    .zip(fp[r.clone()].iter().zip(&frho[r.clone()]))
+                    .zip(&ftemp[r]);
+                for (((&pf, &vf), (&p_f, &rho_f)), &t_f) in candidates {
+                    let xf = pf - run.origin;
+                    let x_wf = run.x - V8::splat(xf.x as f32, xf.y as f32);
+                    let r2 = x_wf.dot(x_wf);
+                    let reach = r2.simd_lt(s2) & run.active;
+                    if reach.none() {
+                        continue;
+                    }
+                    let w = reach & k.w_lanes(r2.sqrt());
+                    sums.add(
+                        F8::splat(p_f as f32),
+                        F8::splat(rho_f as f32),
+                        V8::splat(vf.x as f32, vf.y as f32),
+                        x_wf,
+                        w,
+                    );
+                    if ENERGY {
+                        sums.add_temperature(F8::splat(t_f as f32), w);
+                    }
+                }
+            }
+        });
+        for (l, sums) in sums.to_sums().iter().take(len).enumerate() {
+            let w = i0 + l;
+            p[l] = sums.pressure(s.gravity, acc[w]);
+            r[l] = s.eos.density(p[l]);
+            vg[l] = sums.no_slip_velocity(vel[w]);
+            tg[l] = sums.mirror_temperature(temp[w]);
+        }
+    };
+    pressure
+        .par_chunks_mut(LANES)
+        .zip(rho.par_chunks_mut(LANES))
+        .zip(vel_ghost.par_chunks_mut(LANES))
+        .zip(temp_ghost.par_chunks_mut(LANES))
+        .enumerate()
+        .for_each(|(c, (((p, r), vg), tg))| chunk(c, p, r, vg, tg));
 }
 
 #[cfg(test)]
@@ -281,6 +424,10 @@ mod tests {
         // Out of reach: 1/r = 0 gives 0.
         let zero = k.grad_factor_lanes(F8::ZERO, F8::ZERO);
         assert!(zero.to_array().iter().all(|&x| x == 0.0));
+        close(k.w_lanes(r), |l| k.w(p[l].0.norm()), "W");
+        // At and past the support, W is zero.
+        let beyond = k.w_lanes(lanes(|l| k.support() * (1.0 + 0.1 * l as f64)));
+        assert!(beyond.to_array().iter().all(|&x| x == 0.0));
     }
 
     #[test]
@@ -299,6 +446,69 @@ mod tests {
     fn kernel_gradients_match() {
         kernel_matches(CubicSpline::new(H));
         kernel_matches(WendlandC2::new(H));
+    }
+
+    /// The dummy-wall sums in lanes against [`Adami2012Sums`]: the extrapolated pressure,
+    /// no-slip velocity and mirrored temperature of eight walls, each with its own three
+    /// fluid neighbours (the farther ones out of reach of some lanes), and a lane with none.
+    #[test]
+    fn wall_sums_match() {
+        use crate::boundary::Adami2012Sums;
+        let k = CubicSpline::new(H);
+        let p = pairs();
+        let (g, a_w) = (Vec2::new(0.0, -9.81), Vec2::new(0.3, 1.5));
+        let v_wall = Vec2::new(0.1, -0.05);
+        // Neighbour `q` of lane `l` at x_wf = the pair's x scaled by (1 + 0.6 q); lane 7
+        // has none in reach.
+        let x_wf =
+            |l: usize, q: usize| p[l].0 * (1.0 + 0.6 * q as f64) * if l == 7 { 20.0 } else { 1.0 };
+        let (pf, rhof, tf) = (
+            |q: usize| 1.0e4 + 3.0e3 * q as f64,
+            |q: usize| 1000.0 + 2.0 * q as f64,
+            |q: usize| 20.0 + 15.0 * q as f64,
+        );
+        let vf = |l: usize, q: usize| p[l].1 * (1.0 - 0.3 * q as f64);
+        let mut lanes_sums = Adami2012SumsLanes::default();
+        let mut exact = [Adami2012Sums::default(); LANES];
+        for q in 0..3 {
+            let x = V8 {
+                x: lanes(|l| x_wf(l, q).x),
+                y: lanes(|l| x_wf(l, q).y),
+            };
+            let s2 = F8::splat((k.support() * k.support()) as f32);
+            let w = x.dot(x).simd_lt(s2) & k.w_lanes(x.dot(x).sqrt());
+            let v = V8 {
+                x: lanes(|l| vf(l, q).x),
+                y: lanes(|l| vf(l, q).y),
+            };
+            lanes_sums.add(F8::splat(pf(q) as f32), F8::splat(rhof(q) as f32), v, x, w);
+            lanes_sums.add_temperature(F8::splat(tf(q) as f32), w);
+            for (l, e) in exact.iter_mut().enumerate() {
+                let wk = k.w(x_wf(l, q).norm());
+                e.add(pf(q), rhof(q), vf(l, q), x_wf(l, q), wk);
+                e.add_temperature(tf(q), wk);
+            }
+        }
+        let got = lanes_sums.to_sums();
+        // Each lane's pressure, no-slip velocity and mirrored temperature.
+        let values = |s: &Adami2012Sums| {
+            let v = s.no_slip_velocity(v_wall);
+            [s.pressure(g, a_w), v.x, v.y, s.mirror_temperature(60.0)]
+        };
+        let what = [
+            "pressure",
+            "no-slip vx",
+            "no-slip vy",
+            "mirrored temperature",
+        ];
+        for (q, what) in what.iter().enumerate() {
+            let lane = F8::from_array(std::array::from_fn(|l| values(&got[l])[q] as f32));
+            close(lane, |l| values(&exact[l])[q], what);
+        }
+        // The lane with no neighbour in reach: the wall's own values.
+        assert_eq!(got[7].pressure(g, a_w), 0.0);
+        assert_eq!(got[7].no_slip_velocity(v_wall), v_wall);
+        assert_eq!(got[7].mirror_temperature(60.0), 60.0);
     }
 
     #[test]

@@ -318,7 +318,11 @@ impl Simulation {
         );
         lap(&mut t, &mut self.phases.density_strain);
         if WALL == wall::ADAMI {
-            scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
+            if s.mixed {
+                lanes::extrapolate_wall_state_mixed(k, s, nb, &self.fluid, &mut self.boundary);
+            } else {
+                scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
+            }
             lap(&mut t, &mut self.phases.boundaries);
         }
         let (xsph, kgc) = (s.xsph_epsilon > 0.0, !self.fluid.grad_corr.is_empty());

@@ -17,6 +17,7 @@ mod common;
 
 use sphfsi::Simulation;
 use sphfsi::math::Vec2;
+use sphfsi::particles::Boundary;
 
 /// The largest difference of `a` and `b` over the largest magnitude of `b`.
 fn relative_difference<T: Copy>(
@@ -34,9 +35,17 @@ fn relative_difference<T: Copy>(
     (worst / scale, scale)
 }
 
+/// What the dummy walls' extrapolated state is compared to: a sum of a few tens of positive
+/// weights and pressures (Adami Eq. 27) rounded at `f32`'s ε = 6·10⁻⁸, over the weights'
+/// sum, is within ~30 ε ≈ 2·10⁻⁶ of the largest value with every rounding of one sign; the
+/// hydrostatic term and the no-slip velocity's average are no larger than that. Measured:
+/// see the test's output.
+const WALL_STATE_TOLERANCE: f64 = 1e-5;
+
 /// Runs `name` in double precision for `steps` steps, then evaluates the rates of that one
-/// state in double and in mixed precision and compares them.
-fn compare(name: &str, overrides: &[&str], steps: usize) {
+/// state in double and in mixed precision and compares them; with dummy walls
+/// (`dummy_walls`), their extrapolated pressure, density and no-slip velocity too.
+fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
     let mut sim: Simulation = common::settled(name, overrides);
     assert!(
         sim.scheme.mixed,
@@ -55,9 +64,13 @@ fn compare(name: &str, overrides: &[&str], steps: usize) {
         sim.fluid.drho.clone(),
         sim.fluid.tau.clone(),
     );
+    let walls = sim.boundary.clone();
     sim.fluid.tau = tau0;
     sim.scheme.mixed = true;
     sim.refresh_rates();
+    if dummy_walls {
+        compare_wall_state(name, &sim.boundary, &walls, false);
+    }
     let g = sim.scheme.gravity;
     let (da, sa) = relative_difference(&sim.fluid.acc, &acc, |a: Vec2| a.norm(), |a, b| a - b);
     // The acceleration less gravity: what the pair and wall terms make.
@@ -88,17 +101,96 @@ fn compare(name: &str, overrides: &[&str], steps: usize) {
     }
 }
 
+/// The dummy walls' extrapolated state of `mixed` against `double`'s (the temperature
+/// too when `temperature`), each to [`WALL_STATE_TOLERANCE`] of its largest value.
+fn compare_wall_state(name: &str, mixed: &Boundary, double: &Boundary, temperature: bool) {
+    let (dp, sp) = relative_difference(&mixed.pressure, &double.pressure, f64::abs, |a, b| a - b);
+    // The density less ρ0: what the pressure makes of it.
+    let rho0 = double.rho.iter().copied().fold(f64::INFINITY, f64::min);
+    let excess = |b: &Boundary| b.rho.iter().map(|r| r - rho0).collect::<Vec<_>>();
+    let (dr, sr) = relative_difference(&excess(mixed), &excess(double), f64::abs, |a, b| a - b);
+    let (dv, sv) = relative_difference(
+        &mixed.vel_ghost,
+        &double.vel_ghost,
+        |v: Vec2| v.norm(),
+        |a, b| a - b,
+    );
+    let (dt, st) = relative_difference(&mixed.temp_ghost, &double.temp_ghost, f64::abs, |a, b| {
+        a - b
+    });
+    println!(
+        "{name}, dummy walls ({} particles): pressure {dp:.2e} of {sp:.3e} Pa; density less its least {dr:.2e} of {sr:.3e} kg/m³; no-slip velocity {dv:.2e} of {sv:.3e} m/s; temperature {dt:.2e} of {st:.3e}",
+        double.len()
+    );
+    let mut compared = vec![
+        ("pressure", dp, sp),
+        ("density", dr, sr),
+        ("no-slip velocity", dv, sv),
+    ];
+    if temperature {
+        compared.push(("temperature", dt, st));
+    }
+    for (what, d, scale) in compared {
+        assert!(
+            scale > 0.0,
+            "{name}: the walls' {what} is zero: nothing compared"
+        );
+        assert!(
+            d < WALL_STATE_TOLERANCE,
+            "{name}: the walls' mixed {what} differs by {d:e} of its largest value"
+        );
+    }
+}
+
 /// The paper's dam break (repulsive walls) 0.3 s after the gate lifts: a fast surge.
 #[test]
 fn mixed_rates_match_double_on_the_dam_break_with_repulsive_walls() {
-    compare("dam_break", &[], 1500);
+    compare("dam_break", &[], 1500, false);
 }
 
 /// The main job (dummy walls, a floating box) at a coarse spacing, as the surge reaches
 /// the box.
 #[test]
 fn mixed_rates_match_double_on_the_floating_box_with_dummy_walls() {
-    compare("dam_break_floating_box", &["discretization.dx=0.04"], 1500);
+    compare(
+        "dam_break_floating_box",
+        &["discretization.dx=0.04"],
+        1500,
+        true,
+    );
+}
+
+/// The dummy walls' state with the energy equation on (no standard case runs it in mixed
+/// precision): the floating box with heated tank walls, and a fluid temperature that
+/// varies in x and y, so that the mirrored wall temperature depends on the weights.
+#[test]
+fn mixed_wall_state_matches_double_with_temperature() {
+    let mut sim: Simulation = common::settled(
+        "dam_break_floating_box",
+        &[
+            "discretization.dx=0.04",
+            "energy.heat_capacity=4181.3",
+            "energy.conductivity=0.58",
+            "energy.initial_temperature=20.0",
+            "walls.tank.conditions={ temperature = 60.0 }",
+        ],
+    );
+    assert!(
+        sim.scheme.mixed,
+        "the mixed pass applies with the energy equation"
+    );
+    sim.scheme.mixed = false;
+    for _ in 0..500 {
+        sim.advance(f64::INFINITY).unwrap();
+    }
+    for (t, p) in sim.fluid.temp.iter_mut().zip(&sim.fluid.pos) {
+        *t = 20.0 + 10.0 * p.x + 5.0 * (7.0 * p.y).sin();
+    }
+    sim.refresh_rates();
+    let double = sim.boundary.clone();
+    sim.scheme.mixed = true;
+    sim.refresh_rates();
+    compare_wall_state("heated floating box", &sim.boundary, &double, true);
 }
 
 /// The other kernel and the other viscous form of the mixed pass: Wendland C2, inviscid
@@ -112,5 +204,6 @@ fn mixed_rates_match_double_with_the_wendland_kernel_and_no_viscosity() {
             "scheme.viscosity=\"none\"",
         ],
         1500,
+        false,
     );
 }

@@ -13,7 +13,7 @@
 //! the fluid.
 
 use crate::boundary::sampling::Side;
-use crate::math::Vec2;
+use crate::math::{F8, LANES, V8, Vec2};
 
 /// Running sums of the pressure extrapolation at one dummy particle.
 #[derive(Debug, Clone, Copy, Default)]
@@ -72,6 +72,63 @@ impl Adami2012Sums {
             return 0.0;
         }
         ((self.pw + (g - a_w).dot(&self.rho_r)) / self.w).max(0.0)
+    }
+}
+
+/// [`Adami2012Sums`] of eight dummy particles at once, one per `f32` lane (the
+/// mixed-precision extrapolation, [`crate::lanes`]): the same pair terms of Eq. 27 and of
+/// the no-slip and thermal mirrors, then [`Self::to_sums`] hands each lane's sums to the
+/// `f64` formulas.
+#[derive(Debug, Clone, Copy)]
+pub struct Adami2012SumsLanes {
+    w: F8,
+    pw: F8,
+    rho_r: V8,
+    vw: V8,
+    tw: F8,
+}
+
+impl Default for Adami2012SumsLanes {
+    fn default() -> Self {
+        Self {
+            w: F8::ZERO,
+            pw: F8::ZERO,
+            rho_r: V8::splat(0.0, 0.0),
+            vw: V8::splat(0.0, 0.0),
+            tw: F8::ZERO,
+        }
+    }
+}
+
+impl Adami2012SumsLanes {
+    /// Adds fluid neighbour `f` at `x_wf = x_w - x_f` of each lane, with `w` zero in the
+    /// lanes out of its reach.
+    #[inline(always)]
+    pub fn add(&mut self, p_f: F8, rho_f: F8, v_f: V8, x_wf: V8, w: F8) {
+        self.w += w;
+        self.pw = p_f.mul_add(w, self.pw);
+        self.rho_r += x_wf.scale(rho_f * w);
+        self.vw += v_f.scale(w);
+    }
+
+    /// Adds fluid neighbour `f`'s temperature (energy equation on).
+    #[inline(always)]
+    pub fn add_temperature(&mut self, t_f: F8, w: F8) {
+        self.tw = t_f.mul_add(w, self.tw);
+    }
+
+    /// Each lane's sums, in `f64`.
+    pub fn to_sums(&self) -> [Adami2012Sums; LANES] {
+        let [w, pw, tw] = [self.w, self.pw, self.tw].map(|v| v.to_array());
+        let [rx, ry, vx, vy] =
+            [self.rho_r.x, self.rho_r.y, self.vw.x, self.vw.y].map(|v| v.to_array());
+        std::array::from_fn(|l| Adami2012Sums {
+            w: w[l].into(),
+            pw: pw[l].into(),
+            rho_r: Vec2::new(rx[l].into(), ry[l].into()),
+            vw: Vec2::new(vx[l].into(), vy[l].into()),
+            tw: tw[l].into(),
+        })
     }
 }
 

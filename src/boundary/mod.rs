@@ -4,7 +4,7 @@ pub mod dummy;
 pub mod repulsive;
 pub mod sampling;
 
-pub use dummy::Adami2012Sums;
+pub use dummy::{Adami2012Sums, Adami2012SumsLanes};
 pub use repulsive::MonaghanKos1999;
 
 use serde::{Deserialize, Serialize};

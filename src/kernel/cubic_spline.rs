@@ -10,9 +10,10 @@ pub struct CubicSpline {
     h: f64,
     inv_h: f64,
     sigma: f64,
-    /// `1/h` and `σ/h` in `f32` lanes, for [`Kernel::grad_factor_lanes`] (made once here:
-    /// in the pair loop they were converted and broadcast at every candidate).
-    lanes: [F8; 2],
+    /// `1/h`, `σ/h` and `σ` in `f32` lanes, for [`Kernel::grad_factor_lanes`] and
+    /// [`Kernel::w_lanes`] (made once here: in the pair loop they were converted and
+    /// broadcast at every candidate).
+    lanes: [F8; 3],
 }
 
 impl Kernel for CubicSpline {
@@ -22,7 +23,11 @@ impl Kernel for CubicSpline {
             h,
             inv_h,
             sigma,
-            lanes: [F8::splat(inv_h as f32), F8::splat((sigma * inv_h) as f32)],
+            lanes: [
+                F8::splat(inv_h as f32),
+                F8::splat((sigma * inv_h) as f32),
+                F8::splat(sigma as f32),
+            ],
         }
     }
     #[inline(always)]
@@ -57,12 +62,21 @@ impl Kernel for CubicSpline {
     }
     #[inline(always)]
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
-        let [inv_h, sigma_over_h] = self.lanes;
+        let [inv_h, sigma_over_h, _] = self.lanes;
         let q = r * inv_h;
         let t1 = (F8::ONE - q).fast_max(F8::ZERO);
         let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
         let poly = F8::splat(3.0) * t1 * t1 - F8::splat(0.75) * t2 * t2;
         sigma_over_h * poly * inv_r
+    }
+    #[inline(always)]
+    fn w_lanes(&self, r: F8) -> F8 {
+        // W = σ [(2-q)₊³/4 - (1-q)₊³]: both pieces in one expression, as for the gradient.
+        let [inv_h, _, sigma] = self.lanes;
+        let q = r * inv_h;
+        let t1 = (F8::ONE - q).fast_max(F8::ZERO);
+        let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
+        sigma * (F8::splat(0.25) * t2 * t2 * t2 - t1 * t1 * t1)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {

@@ -32,6 +32,9 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     /// [`Self::grad_factor`] in eight `f32` lanes, for the mixed-precision pair loop
     /// ([`crate::lanes`]); `inv_r` is zero in the lanes out of reach, and so is the result.
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8;
+    /// [`Self::w`] in eight `f32` lanes, for the mixed-precision extrapolation of the
+    /// dummy walls' state ([`crate::lanes`]); zero for `r >= support`.
+    fn w_lanes(&self, r: F8) -> F8;
 }
 
 /// Which kernel a case uses (chosen once, from the case file).

@@ -10,9 +10,9 @@ pub struct WendlandC2 {
     h: f64,
     inv_h: f64,
     alpha: f64,
-    /// `1/(2h)` and `-5 α/h²` in `f32` lanes, for [`Kernel::grad_factor_lanes`] (made once
-    /// here, not at every candidate of the pair loop).
-    lanes: [F8; 2],
+    /// `1/(2h)`, `-5 α/h²` and `α` in `f32` lanes, for [`Kernel::grad_factor_lanes`] and
+    /// [`Kernel::w_lanes`] (made once here, not at every candidate of the pair loop).
+    lanes: [F8; 3],
 }
 
 impl Kernel for WendlandC2 {
@@ -25,6 +25,7 @@ impl Kernel for WendlandC2 {
             lanes: [
                 F8::splat((0.5 * inv_h) as f32),
                 F8::splat((-5.0 * alpha * inv_h * inv_h) as f32),
+                F8::splat(alpha as f32),
             ],
         }
     }
@@ -56,9 +57,18 @@ impl Kernel for WendlandC2 {
     #[inline(always)]
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
         // As the f64 form, no 1/r; `inv_r` only zeroes the lanes out of reach.
-        let [half_inv_h, c] = self.lanes;
+        let [half_inv_h, c, _] = self.lanes;
         let t = (F8::ONE - half_inv_h * r).fast_max(F8::ZERO);
         c * t * t * t * (inv_r.simd_gt(F8::ZERO) & F8::ONE)
+    }
+    #[inline(always)]
+    fn w_lanes(&self, r: F8) -> F8 {
+        // With s = r/(2h): W = α (1 - s)₊⁴ (1 + 4 s).
+        let [half_inv_h, _, alpha] = self.lanes;
+        let s = half_inv_h * r;
+        let t = (F8::ONE - s).fast_max(F8::ZERO);
+        let t2 = t * t;
+        alpha * t2 * t2 * F8::splat(4.0).mul_add(s, F8::ONE)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
