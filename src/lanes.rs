@@ -360,10 +360,8 @@ fn extrapolate<K: Kernel, const ENERGY: bool>(
         });
         for (l, sums) in sums.to_sums().iter().take(len).enumerate() {
             let w = i0 + l;
-            p[l] = sums.pressure(s.gravity, acc[w]);
-            r[l] = s.eos.density(p[l]);
-            vg[l] = sums.no_slip_velocity(vel[w]);
-            tg[l] = sums.mirror_temperature(temp[w]);
+            (p[l], r[l], vg[l], tg[l]) =
+                sums.wall_state(s.gravity, &s.eos, acc[w], vel[w], temp[w]);
         }
     };
     pressure

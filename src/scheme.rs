@@ -1369,10 +1369,7 @@ pub fn extrapolate_wall_state<K: Kernel>(
                     }
                 }
             }
-            *p = sums.pressure(s.gravity, acc[w]);
-            *r = s.eos.density(*p);
-            *vg = sums.no_slip_velocity(vel[w]);
-            *tg = sums.mirror_temperature(temp[w]);
+            (*p, *r, *vg, *tg) = sums.wall_state(s.gravity, &s.eos, acc[w], vel[w], temp[w]);
         });
 }
 

@@ -13,6 +13,7 @@
 //! the fluid.
 
 use crate::boundary::sampling::Side;
+use crate::equations::eos::Eos;
 use crate::math::{F8, LANES, V8, Vec2};
 
 /// Running sums of the pressure extrapolation at one dummy particle.
@@ -61,6 +62,28 @@ impl Adami2012Sums {
             return v_wall;
         }
         2.0 * v_wall - self.vw / self.w
+    }
+
+    /// The dummy particle's state for the passes, from these sums: its pressure (for body
+    /// force `g` and its acceleration `a_w`), the density `eos` gives that pressure, the
+    /// velocity the no-slip wall shows the viscous terms, and the temperature a heated wall
+    /// shows the conduction sum (its own `v_wall` and `t_wall` without fluid neighbours).
+    #[inline(always)]
+    pub fn wall_state(
+        &self,
+        g: Vec2,
+        eos: &Eos,
+        a_w: Vec2,
+        v_wall: Vec2,
+        t_wall: f64,
+    ) -> (f64, f64, Vec2, f64) {
+        let p = self.pressure(g, a_w);
+        (
+            p,
+            eos.density(p),
+            self.no_slip_velocity(v_wall),
+            self.mirror_temperature(t_wall),
+        )
     }
 
     /// The extrapolated pressure for body force `g` and wall acceleration `a_w`; zero
