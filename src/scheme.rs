@@ -1174,45 +1174,52 @@ pub fn boundary_reactions<K: Kernel, const VISC: u8, const WALL: u8, const KGC: 
     let tau = lagged_tau.unwrap_or(&fluid.tau);
     let s2 = k.support() * k.support();
     out.resize(boundary.len(), Vec2::zeros());
-    out.par_iter_mut().enumerate().for_each(|(kb, r)| {
-        if bodies_only && boundary.owners[boundary.owner[kb] as usize].kind != OwnerKind::Body {
-            *r = Vec2::zeros();
-            return;
-        }
-        let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
-        let mut sum = Vec2::zeros();
-        for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, xk) {
-            for i in range {
-                // Both pair functions apply their own cut-offs, exactly as in the force
-                // pass (on dummy walls tested here first), so every pair seen there is
-                // seen here. `xi` is the image of the
-                // fluid particle nearest `k` (the force pass sees the same pair).
-                let xi = fluid.pos[i] - shift;
-                let x_ik = xi - xk;
-                // On dummy walls, the kernel's cut-off first, before the fluid particle's
-                // fields are read (the pair term is zero beyond it): most candidates are
-                // out of reach. (A repulsive particle reaches up to sqrt(4h² + dx²).)
-                if WALL == wall::ADAMI && x_ik.norm_squared() >= s2 {
-                    continue;
-                }
-                let a = if WALL == wall::ADAMI {
-                    let fi = FluidPoint {
-                        x: xi,
-                        v: fluid.vel[i],
-                        rho: fluid.rho[i],
-                        l: correction(&fluid.grad_corr, i),
-                        sigma: sigma[i],
-                        tau: tau[i],
-                    };
-                    dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi)
-                } else {
-                    s.wall.acceleration(x_ik, nk)
-                };
-                sum -= fluid.mass[i] * a;
+    // Jobs of at most 64 particles: in cell order a body's particles are a few short
+    // stretches between the walls' (which cost nothing here), and rayon's halves alone
+    // left them to one thread. Main job to 1 s on two threads, three pairs: this loop
+    // 0.275–0.288 → 0.236–0.267 s (16: 0.292–0.294 s, the jobs' own cost).
+    out.par_iter_mut()
+        .enumerate()
+        .with_max_len(64)
+        .for_each(|(kb, r)| {
+            if bodies_only && boundary.owners[boundary.owner[kb] as usize].kind != OwnerKind::Body {
+                *r = Vec2::zeros();
+                return;
             }
-        }
-        *r = sum;
-    });
+            let (xk, nk) = (boundary.pos[kb], boundary.normal[kb]);
+            let mut sum = Vec2::zeros();
+            for (range, shift) in nb.grid.neighbour_ranges(nb.fluid, xk) {
+                for i in range {
+                    // Both pair functions apply their own cut-offs, exactly as in the force
+                    // pass (on dummy walls tested here first), so every pair seen there is
+                    // seen here. `xi` is the image of the
+                    // fluid particle nearest `k` (the force pass sees the same pair).
+                    let xi = fluid.pos[i] - shift;
+                    let x_ik = xi - xk;
+                    // On dummy walls, the kernel's cut-off first, before the fluid particle's
+                    // fields are read (the pair term is zero beyond it): most candidates are
+                    // out of reach. (A repulsive particle reaches up to sqrt(4h² + dx²).)
+                    if WALL == wall::ADAMI && x_ik.norm_squared() >= s2 {
+                        continue;
+                    }
+                    let a = if WALL == wall::ADAMI {
+                        let fi = FluidPoint {
+                            x: xi,
+                            v: fluid.vel[i],
+                            rho: fluid.rho[i],
+                            l: correction(&fluid.grad_corr, i),
+                            sigma: sigma[i],
+                            tau: tau[i],
+                        };
+                        dummy_pair_acceleration::<K, VISC, KGC>(k, s, boundary, kb, &fi)
+                    } else {
+                        s.wall.acceleration(x_ik, nk)
+                    };
+                    sum -= fluid.mass[i] * a;
+                }
+            }
+            *r = sum;
+        });
 }
 
 /// `σ_w/ρ_w²` of dummy particle `w` seen by a fluid particle with viscous stress `tau_i`:
