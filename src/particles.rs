@@ -93,17 +93,24 @@ impl Fluid {
             scalars,
             tensors,
         } = lent;
-        // The state every fluid has in three parallel loops, not seven (each wakes and
-        // joins the workers): as few as one scratch buffer a type allows.
         let vecs = &mut scratch.vecs;
-        permute_three(
-            perm,
-            (&mut self.id, u32s),
-            (&mut self.pos, vecs),
-            (&mut self.rho, scalars),
-        );
-        permute_two(perm, (&mut self.vel, vecs), (&mut self.rho_half, scalars));
-        permute_two(perm, (&mut self.vel_half, vecs), (&mut self.mass, scalars));
+        if rates == Rates::Reorder {
+            // The state every fluid has in three parallel loops, not seven (each wakes and
+            // joins the workers): as few as one scratch buffer a type allows.
+            permute_three(
+                perm,
+                (&mut self.id, u32s),
+                (&mut self.pos, vecs),
+                (&mut self.rho, scalars),
+            );
+            permute_two(perm, (&mut self.vel, vecs), (&mut self.rho_half, scalars));
+            permute_two(perm, (&mut self.vel_half, vecs), (&mut self.mass, scalars));
+        } else {
+            // The rates are dead until the evaluation rewrites them: their buffers are
+            // scratch too, and the state goes in two parallel loops.
+            self.permute_state_with_dead_rates(perm, u32s, vecs, scalars, tensors);
+            permute_field(&mut self.vel_half, perm, vecs);
+        }
         permute_field(&mut self.grad_corr, perm, &mut scratch.mats);
         permute_field(&mut self.temp, perm, scalars);
         permute_field(&mut self.temp_half, perm, scalars);
@@ -114,9 +121,96 @@ impl Fluid {
             permute_field(&mut self.drho, perm, scalars);
             permute_field(&mut self.dtemp, perm, scalars);
         }
-        if rates != Rates::Stale {
+        if rates == Rates::Reorder {
             permute_field(&mut self.tau, perm, tensors);
         }
+    }
+
+    /// The id, position, velocity, density, half-step density, mass and viscous stress
+    /// reordered in one parallel loop, where [`Fluid::permute`] took three (each loop
+    /// costs a join of the workers, a few µs: as much as its work at 1.7 k particles). The
+    /// scratch of the velocity and of the densities and mass comes from the rates that the
+    /// evaluation after a [`Rates::Stale`] or [`Rates::StaleButStress`] reorder rewrites
+    /// before it reads them (the acceleration, the pressure, dρ/dt), which are left
+    /// holding the old state's arrays. The viscous stress is reordered in both modes: it
+    /// is read first with `StaleButStress`, and costs the same as its scratch would idle.
+    fn permute_state_with_dead_rates(
+        &mut self,
+        perm: &[u32],
+        u32s: &mut Vec<u32>,
+        vecs: &mut Vec<Vec2>,
+        scalars: &mut Vec<f64>,
+        tensors: &mut Vec<[f64; 3]>,
+    ) {
+        use rayon::prelude::*;
+        let Fluid {
+            id,
+            pos,
+            vel,
+            rho,
+            rho_half,
+            mass,
+            tau,
+            acc,
+            pressure,
+            drho,
+            ..
+        } = self;
+        if pos.is_empty() {
+            return; // no fluid: nothing to reorder
+        }
+        let n = perm.len();
+        let (s_id, s_pos, s_vel) = (u32s, vecs, acc);
+        let (s_rho, s_rho_half, s_mass, s_tau) = (scalars, pressure, drho, tensors);
+        s_id.resize(n, 0);
+        s_pos.resize(n, Vec2::zeros());
+        s_vel.resize(n, Vec2::zeros());
+        for s in [&mut *s_rho, &mut *s_rho_half, &mut *s_mass] {
+            s.resize(n, 0.0);
+        }
+        s_tau.resize(n, [0.0; 3]);
+        let (old_id, old_pos, old_vel) = (&*id, &*pos, &*vel);
+        let (old_rho, old_rho_half, old_mass, old_tau) = (&*rho, &*rho_half, &*mass, &*tau);
+        let part = cheap_part(n);
+        perm.par_chunks(part)
+            .zip(s_id.par_chunks_mut(part))
+            .zip(s_pos.par_chunks_mut(part).zip(s_vel.par_chunks_mut(part)))
+            .zip(
+                s_rho
+                    .par_chunks_mut(part)
+                    .zip(s_rho_half.par_chunks_mut(part)),
+            )
+            .zip(s_mass.par_chunks_mut(part).zip(s_tau.par_chunks_mut(part)))
+            .for_each(
+                |((((p, o_id), (o_pos, o_vel)), (o_rho, o_rho_half)), (o_mass, o_tau))| {
+                    let m = p.len();
+                    let (o_id, o_pos, o_vel) = (&mut o_id[..m], &mut o_pos[..m], &mut o_vel[..m]);
+                    let (o_rho, o_rho_half) = (&mut o_rho[..m], &mut o_rho_half[..m]);
+                    let (o_mass, o_tau) = (&mut o_mass[..m], &mut o_tau[..m]);
+                    for (k, &j) in p.iter().enumerate() {
+                        let j = j as usize;
+                        o_id[k] = old_id[j];
+                        o_pos[k] = old_pos[j];
+                        o_vel[k] = old_vel[j];
+                        o_rho[k] = old_rho[j];
+                        o_rho_half[k] = old_rho_half[j];
+                        o_mass[k] = old_mass[j];
+                        o_tau[k] = old_tau[j];
+                    }
+                },
+            );
+        std::mem::swap(id, s_id);
+        std::mem::swap(pos, s_pos);
+        std::mem::swap(vel, s_vel);
+        std::mem::swap(rho, s_rho);
+        std::mem::swap(rho_half, s_rho_half);
+        std::mem::swap(mass, s_mass);
+        std::mem::swap(tau, s_tau);
+        // The dead rates now hold the old arrays: cut to the fluid's length after a
+        // removal (cutting writes nothing).
+        s_vel.truncate(n);
+        s_rho_half.truncate(n);
+        s_mass.truncate(n);
     }
 
     /// Switches the XSPH correction on (zero until the first rate pass).
@@ -501,7 +595,16 @@ mod tests {
             perm.swap(i, (x >> 33) as usize % (i + 1));
         }
         let half: Vec<u32> = (0..n as u32).step_by(2).rev().collect();
-        for p in [perm, half, Vec::new()] {
+        for (i, tau) in f.tau.iter_mut().enumerate() {
+            let s = i as f64;
+            *tau = [s, -2.0 * s, 0.5 * s];
+        }
+        // Each mode's merged loops (the rates' buffers as scratch, or not).
+        let modes = [Rates::Stale, Rates::StaleButStress, Rates::Reorder];
+        for (p, rates) in [perm, half, Vec::new()]
+            .into_iter()
+            .flat_map(|p| modes.map(|r| (p.clone(), r)))
+        {
             let mut merged = f.clone();
             let (mut u, mut sc, mut t) = (Vec::new(), Vec::new(), Vec::new());
             let lent = Lent {
@@ -509,7 +612,7 @@ mod tests {
                 scalars: &mut sc,
                 tensors: &mut t,
             };
-            merged.permute(&p, &mut PermuteScratch::default(), lent, Rates::Stale);
+            merged.permute(&p, &mut PermuteScratch::default(), lent, rates);
             let mut one = f.clone();
             let (mut v, mut s) = (Vec::new(), Vec::new());
             permute_field(&mut one.id, &p, &mut Vec::new());
@@ -519,20 +622,40 @@ mod tests {
             for field in [&mut one.rho, &mut one.rho_half, &mut one.mass] {
                 permute_field(field, &p, &mut s);
             }
-            assert_eq!(merged.id, one.id);
+            permute_field(&mut one.tau, &p, &mut Vec::new());
+            assert_eq!(merged.id, one.id, "{rates:?}");
             assert_eq!(merged.id.len(), p.len());
             assert!(merged.id.iter().zip(&p).all(|(&id, &q)| id == q));
-            assert_eq!((merged.pos, merged.vel), (one.pos, one.vel));
-            assert_eq!((merged.vel_half, merged.rho), (one.vel_half, one.rho));
-            assert_eq!((merged.rho_half, merged.mass), (one.rho_half, one.mass));
+            assert_eq!((merged.pos, merged.vel), (one.pos, one.vel), "{rates:?}");
+            assert_eq!(
+                (merged.vel_half, merged.rho),
+                (one.vel_half, one.rho),
+                "{rates:?}"
+            );
+            assert_eq!(
+                (merged.rho_half, merged.mass),
+                (one.rho_half, one.mass),
+                "{rates:?}"
+            );
+            if rates != Rates::Stale {
+                assert_eq!(merged.tau, one.tau, "{rates:?}");
+            }
+            // Every field keeps the fluid's length, the dead rates' too.
+            assert_eq!(merged.acc.len(), p.len(), "{rates:?}");
+            assert_eq!(
+                (merged.pressure.len(), merged.drho.len()),
+                (p.len(), p.len())
+            );
         }
         let mut empty = Fluid::default();
-        let lent = Lent {
-            u32s: &mut Vec::new(),
-            scalars: &mut Vec::new(),
-            tensors: &mut Vec::new(),
-        };
-        empty.permute(&[], &mut PermuteScratch::default(), lent, Rates::Stale);
-        assert!(empty.is_empty());
+        for rates in [Rates::Stale, Rates::StaleButStress, Rates::Reorder] {
+            let lent = Lent {
+                u32s: &mut Vec::new(),
+                scalars: &mut Vec::new(),
+                tensors: &mut Vec::new(),
+            };
+            empty.permute(&[], &mut PermuteScratch::default(), lent, rates);
+            assert!(empty.is_empty());
+        }
     }
 }
