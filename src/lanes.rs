@@ -49,7 +49,7 @@ fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
     F8::from_array(std::array::from_fn(|l| f(i0 + l.min(len - 1))))
 }
 
-/// A run of a chunk's lanes (see [`for_each_run`]).
+/// A run of a chunk's lanes (see `for_each_run!`).
 struct Run {
     /// The run's row of cells, and its first and last column.
     row: usize,
@@ -64,48 +64,54 @@ struct Run {
     active: F8,
 }
 
-/// Calls `f` for each run of the chunk of the particles `i0..i0 + len` (the chunk's lanes)
-/// of `pos`, which are in cell order. A run is a stretch of lanes in one row of cells with
-/// at most one empty column between two of them: its cells are a few neighbouring ones,
-/// which span the columns of its first and last lane (one run a chunk, but at a row's end
-/// or where a sparse row leaves a gap: spray, a free surface). The 3 × 3 cell blocks of a
-/// run's cells merge row by row into three contiguous ranges of candidates
-/// ([`CellGrid::row_block_ranges`]).
-#[inline(always)]
-fn for_each_run(grid: &CellGrid, pos: &[Vec2], i0: usize, len: usize, mut f: impl FnMut(&Run)) {
-    let cells: [(usize, usize); LANES] =
-        std::array::from_fn(|l| grid.coords(pos[i0 + l.min(len - 1)]));
-    debug_assert!(
-        cells
-            .windows(2)
-            .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
-    );
-    let mut l0 = 0;
-    while l0 < LANES {
-        let row = cells[l0].1;
-        let l1 = (l0 + 1..LANES)
-            .find(|&l| cells[l].1 != row || cells[l].0 > cells[l - 1].0 + 2)
-            .unwrap_or(LANES);
-        let origin = pos[i0 + l0.min(len - 1)];
-        f(&Run {
-            row,
-            first: cells[l0].0,
-            last: cells[l1 - 1].0,
-            origin,
-            x: V8 {
-                x: gather(i0, len, |i| (pos[i].x - origin.x) as f32),
-                y: gather(i0, len, |i| (pos[i].y - origin.y) as f32),
-            },
-            active: F8::from_array(std::array::from_fn(|l| {
-                if (l0..l1).contains(&l) {
-                    f32::from_bits(u32::MAX)
-                } else {
-                    0.0
-                }
-            })),
-        });
-        l0 = l1;
-    }
+/// Runs `$body` with `$run` bound to each run of the chunk of the particles
+/// `$i0..$i0 + $len` (the chunk's lanes) of `$pos`, which are in cell order. A run is a
+/// stretch of lanes in one row of cells with at most one empty column between two of
+/// them: its cells are a few neighbouring ones, which span the columns of its first and
+/// last lane (one run a chunk, but at a row's end or where a sparse row leaves a gap:
+/// spray, a free surface). The 3 × 3 cell blocks of a run's cells merge row by row into
+/// three contiguous ranges of candidates ([`CellGrid::row_block_ranges`]). A macro, so
+/// that the body is the caller's own loop: as a function taking a closure the rate pass
+/// ran 4.4 % slower on one thread (median of six paired runs at 20 k; its sums reached
+/// through the closure's references), and as a function returning the runs, 5.6 %.
+macro_rules! for_each_run {
+    ($grid:expr, $pos:expr, $i0:expr, $len:expr, |$run:ident| $body:block) => {{
+        let (grid, pos, i0, len): (&CellGrid, &[Vec2], usize, usize) = ($grid, $pos, $i0, $len);
+        let cells: [(usize, usize); LANES] =
+            std::array::from_fn(|l| grid.coords(pos[i0 + l.min(len - 1)]));
+        debug_assert!(
+            cells
+                .windows(2)
+                .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
+        );
+        let mut l0 = 0;
+        while l0 < LANES {
+            let row = cells[l0].1;
+            let l1 = (l0 + 1..LANES)
+                .find(|&l| cells[l].1 != row || cells[l].0 > cells[l - 1].0 + 2)
+                .unwrap_or(LANES);
+            let origin = pos[i0 + l0.min(len - 1)];
+            let $run = &Run {
+                row,
+                first: cells[l0].0,
+                last: cells[l1 - 1].0,
+                origin,
+                x: V8 {
+                    x: gather(i0, len, |i| (pos[i].x - origin.x) as f32),
+                    y: gather(i0, len, |i| (pos[i].y - origin.y) as f32),
+                },
+                active: F8::from_array(std::array::from_fn(|l| {
+                    if (l0..l1).contains(&l) {
+                        f32::from_bits(u32::MAX)
+                    } else {
+                        0.0
+                    }
+                })),
+            };
+            $body
+            l0 = l1;
+        }
+    }};
 }
 
 /// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
@@ -164,7 +170,7 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         // 3 × 3 block): most chunks are far from the walls, and skip their wall sums
         // (which would add nothing) whole.
         let mut walls_near = false;
-        for_each_run(nb.grid, pos, i0, len, |run| {
+        for_each_run!(nb.grid, pos, i0, len, |run| {
             let (o, xi, active) = (run.origin, run.x, run.active);
             walls_near |= nb
                 .grid
@@ -327,7 +333,7 @@ fn extrapolate<K: Kernel, const ENERGY: bool>(
     let chunk = |c: usize, p: &mut [f64], r: &mut [f64], vg: &mut [Vec2], tg: &mut [f64]| {
         let (i0, len) = (c * LANES, p.len());
         let mut sums = Adami2012SumsLanes::default();
-        for_each_run(nb.grid, pos, i0, len, |run| {
+        for_each_run!(nb.grid, pos, i0, len, |run| {
             for range in nb
                 .grid
                 .row_block_ranges(nb.fluid, run.row, run.first, run.last)
