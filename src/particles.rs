@@ -543,22 +543,21 @@ impl Boundary {
         // Scratch buffers kept between calls: with bodies this runs every step.
         let mut scratch = std::mem::take(&mut self.scratch);
         let (v, f, o) = (&mut scratch.vecs, &mut scratch.scalars, &mut scratch.u32s);
-        permute_field(&mut self.pos, perm, v);
-        permute_field(&mut self.normal, perm, v);
-        permute_field(&mut self.vel, perm, v);
-        permute_field(&mut self.local, perm, v);
-        permute_field(&mut self.local_normal, perm, v);
-        permute_field(&mut self.acc, perm, v);
-        permute_field(&mut self.vel_ghost, perm, v);
+        // Eight parallel loops, not sixteen (each joins the workers, a few µs: as much as
+        // its work on a few thousand particles), as one scratch buffer a type allows.
+        permute_three(
+            perm,
+            (&mut self.pos, v),
+            (&mut self.no_slip, f),
+            (&mut self.owner, o),
+        );
+        permute_two(perm, (&mut self.normal, v), (&mut self.temp, f));
+        permute_two(perm, (&mut self.vel, v), (&mut self.temp_ghost, f));
+        permute_two(perm, (&mut self.local, v), (&mut self.thermal, f));
+        permute_two(perm, (&mut self.local_normal, v), (&mut self.pressure, f));
+        permute_two(perm, (&mut self.acc, v), (&mut self.rho, f));
+        permute_two(perm, (&mut self.vel_ghost, v), (&mut self.mass, f));
         permute_field(&mut self.surface, perm, v);
-        permute_field(&mut self.no_slip, perm, f);
-        permute_field(&mut self.temp, perm, f);
-        permute_field(&mut self.temp_ghost, perm, f);
-        permute_field(&mut self.thermal, perm, f);
-        permute_field(&mut self.pressure, perm, f);
-        permute_field(&mut self.rho, perm, f);
-        permute_field(&mut self.mass, perm, f);
-        permute_field(&mut self.owner, perm, o);
         self.scratch = scratch;
     }
 }
@@ -570,6 +569,82 @@ mod tests {
     /// The state's merged reorder loops against one `permute_field` a field: the same
     /// fields, for a scrambled permutation over more than one part, a shorter one (a
     /// removal) and an empty fluid.
+    /// The boundary's grouped reorder against one `permute_field` a field: every one of
+    /// its sixteen fields, each filled with values of its own.
+    #[test]
+    fn boundary_reorder_matches_one_loop_a_field() {
+        let n = 2500;
+        let mut b = Boundary::default();
+        for i in 0..n {
+            let s = i as f64;
+            let v = |k: f64| Vec2::new(s + k, k - s);
+            b.push(
+                i as u32 % 7,
+                v(0.1),
+                v(0.2),
+                v(0.3),
+                v(0.4),
+                1000.0 + s,
+                2.0 + s,
+            );
+        }
+        for i in 0..n {
+            let s = i as f64;
+            let v = |k: f64| Vec2::new(s * k, -k);
+            (b.vel[i], b.acc[i], b.vel_ghost[i], b.surface[i]) = (v(1.5), v(2.5), v(3.5), v(4.5));
+            (b.no_slip[i], b.temp[i], b.temp_ghost[i]) = (s + 0.5, s + 0.6, s + 0.7);
+            (b.thermal[i], b.pressure[i]) = (s + 0.8, s + 0.9);
+        }
+        let perm: Vec<u32> = (0..n as u32).rev().collect();
+        let mut grouped = b.clone();
+        grouped.permute(&perm);
+        let mut one = b.clone();
+        let mut v = Vec::new();
+        for field in [
+            &mut one.pos,
+            &mut one.normal,
+            &mut one.vel,
+            &mut one.local,
+            &mut one.local_normal,
+            &mut one.acc,
+            &mut one.vel_ghost,
+            &mut one.surface,
+        ] {
+            permute_field(field, &perm, &mut v);
+        }
+        let mut f = Vec::new();
+        for field in [
+            &mut one.no_slip,
+            &mut one.temp,
+            &mut one.temp_ghost,
+            &mut one.thermal,
+            &mut one.pressure,
+            &mut one.rho,
+            &mut one.mass,
+        ] {
+            permute_field(field, &perm, &mut f);
+        }
+        permute_field(&mut one.owner, &perm, &mut Vec::new());
+        assert_eq!((&grouped.pos, &grouped.normal), (&one.pos, &one.normal));
+        assert_eq!((&grouped.vel, &grouped.local), (&one.vel, &one.local));
+        assert_eq!(
+            (&grouped.local_normal, &grouped.acc),
+            (&one.local_normal, &one.acc)
+        );
+        assert_eq!(
+            (&grouped.vel_ghost, &grouped.surface),
+            (&one.vel_ghost, &one.surface)
+        );
+        assert_eq!((&grouped.no_slip, &grouped.temp), (&one.no_slip, &one.temp));
+        assert_eq!(
+            (&grouped.temp_ghost, &grouped.thermal),
+            (&one.temp_ghost, &one.thermal)
+        );
+        assert_eq!((&grouped.pressure, &grouped.rho), (&one.pressure, &one.rho));
+        assert_eq!((&grouped.mass, &grouped.owner), (&one.mass, &one.owner));
+        assert_ne!(grouped.pos, b.pos, "the permutation moved nothing");
+    }
+
     #[test]
     fn merged_reorder_matches_one_loop_a_field() {
         let n = 3000;
