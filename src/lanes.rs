@@ -326,9 +326,8 @@ fn extrapolate<K: Kernel, const ENERGY: bool>(
         &fluid.pressure[..nf],
         &fluid.rho[..nf],
     );
-    // Without the energy equation the temperatures are not read: the fluid's pressures
-    // stand in for them in the zipped candidates below.
-    let ftemp = if ENERGY { &fluid.temp[..nf] } else { fp };
+    // Read only with the energy equation (empty without it).
+    let ftemp = &fluid.temp[..];
     let s2 = F8::splat((k.support() * k.support()) as f32);
     let chunk = |c: usize, p: &mut [f64], r: &mut [f64], vg: &mut [Vec2], tg: &mut [f64]| {
         let (i0, len) = (c * LANES, p.len());
@@ -341,8 +340,8 @@ fn extrapolate<K: Kernel, const ENERGY: bool>(
                 let r = range;
                 let candidates = (fpos[r.clone()].iter().zip(&fvel[r.clone()]))
                     .zip(fp[r.clone()].iter().zip(&frho[r.clone()]))
-                    .zip(&ftemp[r]);
-                for (((&pf, &vf), (&p_f, &rho_f)), &t_f) in candidates {
+                    .zip(r);
+                for (((&pf, &vf), (&p_f, &rho_f)), f) in candidates {
                     let xf = pf - run.origin;
                     let x_wf = run.x - V8::splat(xf.x as f32, xf.y as f32);
                     let r2 = x_wf.dot(x_wf);
@@ -359,7 +358,7 @@ fn extrapolate<K: Kernel, const ENERGY: bool>(
                         w,
                     );
                     if ENERGY {
-                        sums.add_temperature(F8::splat(t_f as f32), w);
+                        sums.add_temperature(F8::splat(ftemp[f] as f32), w);
                     }
                 }
             }
@@ -453,11 +452,12 @@ mod tests {
     }
 
     /// The dummy-wall sums in lanes against [`Adami2012Sums`]: the extrapolated pressure,
-    /// no-slip velocity and mirrored temperature of eight walls, each with its own three
+    /// density, no-slip velocity and mirrored temperature of eight walls, each with its own three
     /// fluid neighbours (the farther ones out of reach of some lanes), and a lane with none.
     #[test]
     fn wall_sums_match() {
         use crate::boundary::Adami2012Sums;
+        use crate::equations::eos::{Eos, EosKind};
         let k = CubicSpline::new(H);
         let p = pairs();
         let (g, a_w) = (Vec2::new(0.0, -9.81), Vec2::new(0.3, 1.5));
@@ -494,13 +494,15 @@ mod tests {
             }
         }
         let got = lanes_sums.to_sums();
-        // Each lane's pressure, no-slip velocity and mirrored temperature.
+        // Each lane's state, as the extrapolation takes it from the sums.
+        let eos = Eos::new(EosKind::Tait, 1000.0, 62.6, 7.0);
         let values = |s: &Adami2012Sums| {
-            let v = s.no_slip_velocity(v_wall);
-            [s.pressure(g, a_w), v.x, v.y, s.mirror_temperature(60.0)]
+            let (p, rho, v, t) = s.wall_state(g, &eos, a_w, v_wall, 60.0);
+            [p, rho - 1000.0, v.x, v.y, t]
         };
         let what = [
             "pressure",
+            "density less ρ0",
             "no-slip vx",
             "no-slip vy",
             "mirrored temperature",
@@ -509,10 +511,9 @@ mod tests {
             let lane = F8::from_array(std::array::from_fn(|l| values(&got[l])[q] as f32));
             close(lane, |l| values(&exact[l])[q], what);
         }
-        // The lane with no neighbour in reach: the wall's own values.
-        assert_eq!(got[7].pressure(g, a_w), 0.0);
-        assert_eq!(got[7].no_slip_velocity(v_wall), v_wall);
-        assert_eq!(got[7].mirror_temperature(60.0), 60.0);
+        // The lane with no neighbour in reach: the wall's own values, at ρ0.
+        let state = got[7].wall_state(g, &eos, a_w, v_wall, 60.0);
+        assert_eq!(state, (0.0, 1000.0, v_wall, 60.0));
     }
 
     #[test]

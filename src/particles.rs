@@ -157,7 +157,7 @@ impl Fluid {
             ..
         } = self;
         if pos.is_empty() {
-            return; // no fluid: nothing to reorder
+            return; // no particle: nothing to reorder
         }
         let n = perm.len();
         let (s_id, s_pos, s_vel) = (u32s, vecs, acc);
@@ -347,7 +347,7 @@ fn permute_three<A: Copy + Send + Sync, B: Copy + Send + Sync, C: Copy + Send + 
 ) {
     use rayon::prelude::*;
     if a.is_empty() {
-        return; // no fluid: nothing to reorder
+        return; // no particle: nothing to reorder
     }
     let part = cheap_part(perm.len());
     a_scratch.resize(perm.len(), a[0]);
@@ -381,7 +381,7 @@ fn permute_two<A: Copy + Send + Sync, B: Copy + Send + Sync>(
 ) {
     use rayon::prelude::*;
     if a.is_empty() {
-        return; // no fluid: nothing to reorder
+        return; // no particle: nothing to reorder
     }
     let part = cheap_part(perm.len());
     a_scratch.resize(perm.len(), a[0]);

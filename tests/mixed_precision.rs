@@ -69,7 +69,7 @@ fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
     sim.scheme.mixed = true;
     sim.refresh_rates();
     if dummy_walls {
-        compare_wall_state(name, &sim.boundary, &walls, false);
+        compare_wall_state(name, sim.scheme.rho0, &sim.boundary, &walls, false);
     }
     let g = sim.scheme.gravity;
     let (da, sa) = relative_difference(&sim.fluid.acc, &acc, |a: Vec2| a.norm(), |a, b| a - b);
@@ -103,10 +103,15 @@ fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
 
 /// The dummy walls' extrapolated state of `mixed` against `double`'s (the temperature
 /// too when `temperature`), each to [`WALL_STATE_TOLERANCE`] of its largest value.
-fn compare_wall_state(name: &str, mixed: &Boundary, double: &Boundary, temperature: bool) {
+fn compare_wall_state(
+    name: &str,
+    rho0: f64,
+    mixed: &Boundary,
+    double: &Boundary,
+    temperature: bool,
+) {
     let (dp, sp) = relative_difference(&mixed.pressure, &double.pressure, f64::abs, |a, b| a - b);
     // The density less ρ0: what the pressure makes of it.
-    let rho0 = double.rho.iter().copied().fold(f64::INFINITY, f64::min);
     let excess = |b: &Boundary| b.rho.iter().map(|r| r - rho0).collect::<Vec<_>>();
     let (dr, sr) = relative_difference(&excess(mixed), &excess(double), f64::abs, |a, b| a - b);
     let (dv, sv) = relative_difference(
@@ -119,7 +124,7 @@ fn compare_wall_state(name: &str, mixed: &Boundary, double: &Boundary, temperatu
         a - b
     });
     println!(
-        "{name}, dummy walls ({} particles): pressure {dp:.2e} of {sp:.3e} Pa; density less its least {dr:.2e} of {sr:.3e} kg/m³; no-slip velocity {dv:.2e} of {sv:.3e} m/s; temperature {dt:.2e} of {st:.3e}",
+        "{name}, dummy walls ({} particles): pressure {dp:.2e} of {sp:.3e} Pa; density less ρ0 {dr:.2e} of {sr:.3e} kg/m³; no-slip velocity {dv:.2e} of {sv:.3e} m/s; temperature {dt:.2e} of {st:.3e}",
         double.len()
     );
     let mut compared = vec![
@@ -190,7 +195,8 @@ fn mixed_wall_state_matches_double_with_temperature() {
     let double = sim.boundary.clone();
     sim.scheme.mixed = true;
     sim.refresh_rates();
-    compare_wall_state("heated floating box", &sim.boundary, &double, true);
+    let rho0 = sim.scheme.rho0;
+    compare_wall_state("heated floating box", rho0, &sim.boundary, &double, true);
 }
 
 /// The other kernel and the other viscous form of the mixed pass: Wendland C2, inviscid

@@ -46,7 +46,7 @@ impl Adami2012Sums {
     /// thermal counterpart of [`Self::no_slip_velocity`]); `T_wall` without fluid
     /// neighbours.
     #[inline(always)]
-    pub fn mirror_temperature(&self, t_wall: f64) -> f64 {
+    fn mirror_temperature(&self, t_wall: f64) -> f64 {
         if self.w <= 0.0 {
             return t_wall;
         }
@@ -57,7 +57,7 @@ impl Adami2012Sums {
     /// `2 v_wall - ṽ` with `ṽ = Σ_f v_f W_wf / Σ_f W_wf`, so that the velocity interpolated
     /// across the surface equals the wall's; `v_wall` without fluid neighbours.
     #[inline(always)]
-    pub fn no_slip_velocity(&self, v_wall: Vec2) -> Vec2 {
+    fn no_slip_velocity(&self, v_wall: Vec2) -> Vec2 {
         if self.w <= 0.0 {
             return v_wall;
         }
@@ -90,7 +90,7 @@ impl Adami2012Sums {
     /// without fluid neighbours. Negative values are clipped to zero, so that a wall never
     /// pulls the fluid at a free surface.
     #[inline(always)]
-    pub fn pressure(&self, g: Vec2, a_w: Vec2) -> f64 {
+    fn pressure(&self, g: Vec2, a_w: Vec2) -> f64 {
         if self.w <= 0.0 {
             return 0.0;
         }
