@@ -183,20 +183,13 @@ impl Fluid {
             .zip(s_mass.par_chunks_mut(part).zip(s_tau.par_chunks_mut(part)))
             .for_each(
                 |((((p, o_id), (o_pos, o_vel)), (o_rho, o_rho_half)), (o_mass, o_tau))| {
-                    let m = p.len();
-                    let (o_id, o_pos, o_vel) = (&mut o_id[..m], &mut o_pos[..m], &mut o_vel[..m]);
-                    let (o_rho, o_rho_half) = (&mut o_rho[..m], &mut o_rho_half[..m]);
-                    let (o_mass, o_tau) = (&mut o_mass[..m], &mut o_tau[..m]);
-                    for (k, &j) in p.iter().enumerate() {
-                        let j = j as usize;
-                        o_id[k] = old_id[j];
-                        o_pos[k] = old_pos[j];
-                        o_vel[k] = old_vel[j];
-                        o_rho[k] = old_rho[j];
-                        o_rho_half[k] = old_rho_half[j];
-                        o_mass[k] = old_mass[j];
-                        o_tau[k] = old_tau[j];
-                    }
+                    gather(o_id, old_id, p);
+                    gather(o_pos, old_pos, p);
+                    gather(o_vel, old_vel, p);
+                    gather(o_rho, old_rho, p);
+                    gather(o_rho_half, old_rho_half, p);
+                    gather(o_mass, old_mass, p);
+                    gather(o_tau, old_tau, p);
                 },
             );
         std::mem::swap(id, s_id);
@@ -327,12 +320,17 @@ fn permute_field<T: Copy + Send + Sync>(field: &mut Vec<T>, perm: &[u32], scratc
     scratch
         .par_chunks_mut(part)
         .zip(perm.par_chunks(part))
-        .for_each(|(out, perm)| {
-            for (o, &p) in out.iter_mut().zip(perm) {
-                *o = old[p as usize];
-            }
-        });
+        .for_each(|(out, perm)| gather(out, old, perm));
     std::mem::swap(field, scratch);
+}
+
+/// One part of a reorder: `out[k] = old[perm[k]]`. Every reorder loop calls it, a field
+/// after another within its part.
+#[inline(always)]
+fn gather<T: Copy>(out: &mut [T], old: &[T], perm: &[u32]) {
+    for (o, &p) in out.iter_mut().zip(perm) {
+        *o = old[p as usize];
+    }
 }
 
 /// Three fields of the same length reordered in one parallel loop, each with a scratch of
@@ -362,11 +360,9 @@ fn permute_three<A: Copy + Send + Sync, B: Copy + Send + Sync, C: Copy + Send + 
                 .zip(c_scratch.par_chunks_mut(part)),
         )
         .for_each(|((perm, out_a), (out_b, out_c))| {
-            let out = out_a.iter_mut().zip(out_b.iter_mut()).zip(out_c.iter_mut());
-            for (&p, ((oa, ob), oc)) in perm.iter().zip(out) {
-                let p = p as usize;
-                (*oa, *ob, *oc) = (old_a[p], old_b[p], old_c[p]);
-            }
+            gather(out_a, old_a, perm);
+            gather(out_b, old_b, perm);
+            gather(out_c, old_c, perm);
         });
     std::mem::swap(a, a_scratch);
     std::mem::swap(b, b_scratch);
@@ -394,10 +390,8 @@ fn permute_two<A: Copy + Send + Sync, B: Copy + Send + Sync>(
                 .zip(b_scratch.par_chunks_mut(part)),
         )
         .for_each(|(perm, (out_a, out_b))| {
-            for (&p, (oa, ob)) in perm.iter().zip(out_a.iter_mut().zip(out_b.iter_mut())) {
-                let p = p as usize;
-                (*oa, *ob) = (old_a[p], old_b[p]);
-            }
+            gather(out_a, old_a, perm);
+            gather(out_b, old_b, perm);
         });
     std::mem::swap(a, a_scratch);
     std::mem::swap(b, b_scratch);
