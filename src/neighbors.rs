@@ -133,6 +133,28 @@ impl CellGrid {
         cy * self.x.n + cx
     }
 
+    /// `cells[k] = self.cell(pos[k])` for every point. On a bounded grid without the
+    /// per-axis branch of [`CellGrid::coords`], and clamped before the conversion, which
+    /// is then to `u32` (to `usize` it has no vector instruction): the loop vectorises,
+    /// with the same cells (`floor` gives whole numbers; NaN still lands in cell 1, as
+    /// `max` ignores it).
+    pub fn cells(&self, pos: &[Vec2], cells: &mut [u32]) {
+        let (x, y) = (&self.x, &self.y);
+        if x.period.is_some() || y.period.is_some() {
+            for (c, &p) in cells.iter_mut().zip(pos) {
+                *c = self.cell(p) as u32;
+            }
+            return;
+        }
+        let (x_hi, y_hi) = ((x.n - 2) as f64, (y.n - 2) as f64);
+        let nx = x.n as u32;
+        for (c, &p) in cells.iter_mut().zip(pos) {
+            let cx = ((p.x - x.origin) * x.inv_cell).floor().max(1.0).min(x_hi);
+            let cy = ((p.y - y.origin) * y.inv_cell).floor().max(1.0).min(y_hi);
+            *c = cy as u32 * nx + cx as u32;
+        }
+    }
+
     /// The index ranges holding every particle of the 3 × 3 cell block around `p`, given a
     /// [`CellIndex`] built on this grid, each with the shift to add to `p`.
     #[inline(always)]
@@ -271,11 +293,7 @@ impl CellIndex {
         self.cells
             .par_chunks_mut(part)
             .zip(pos.par_chunks(part))
-            .for_each(|(cells, pos)| {
-                for (c, &p) in cells.iter_mut().zip(pos) {
-                    *c = grid.cell(p) as u32;
-                }
-            });
+            .for_each(|(cells, pos)| grid.cells(pos, cells));
         // Slot `c + 1` of `starts` belongs to cell `c`, for the cells 0..=ncell (cell
         // `ncell` is empty: its slot ends up holding `n`); slot 0 is always 0.
         self.starts.resize(ncell + 2, 0);
@@ -528,6 +546,38 @@ mod tests {
     /// and one, and on a periodic grid (where the first and last cells are occupied) with
     /// particles at the seams. Each index is reused from cloud to cloud, larger to
     /// smaller, so stale counts or permutation entries would show.
+    /// The vectorised cells of a bounded grid are [`CellGrid::cell`]'s, for points inside,
+    /// on the cell edges, outside on every side (clamped into the interior cells) and NaN;
+    /// a periodic grid takes `cell`'s own loop.
+    #[test]
+    fn cells_of_many_points_are_those_of_each() {
+        let bounded = CellGrid::new(Vec2::new(-0.5, 0.0), Vec2::new(1.0, 2.0), 0.1, [None, None]);
+        let periodic = CellGrid::new(
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            0.1,
+            [Some((0.0, 1.0)), None],
+        );
+        let mut rnd = uniform(24680);
+        let mut pos: Vec<Vec2> = (0..2000)
+            .map(|_| Vec2::new(4.0 * rnd() - 2.0, 5.0 * rnd() - 1.5))
+            .collect();
+        pos.extend((0..=20).map(|k| Vec2::new(-0.5 + 0.1 * k as f64, 0.1 * k as f64)));
+        pos.extend([
+            Vec2::new(f64::NAN, 0.5),
+            Vec2::new(0.5, f64::NAN),
+            Vec2::new(f64::INFINITY, f64::NEG_INFINITY),
+            Vec2::new(-1e30, 1e30),
+        ]);
+        for grid in [bounded, periodic] {
+            let mut cells = vec![u32::MAX; pos.len()];
+            grid.cells(&pos, &mut cells);
+            for (p, &c) in pos.iter().zip(&cells) {
+                assert_eq!(c as usize, grid.cell(*p), "{p:?}");
+            }
+        }
+    }
+
     #[test]
     fn two_part_sort_equals_one_part_sort() {
         let bounded = CellGrid::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 0.05, [None, None]);

@@ -20,7 +20,7 @@ use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
 use crate::equations::continuity::continuity_term;
 use crate::equations::density_diffusion::DensityDiffusion;
 use crate::equations::energy::work_term;
-use crate::equations::eos::Eos;
+use crate::equations::eos::{Eos, tait7};
 use crate::equations::heat_conduction::{conduction_term, harmonic_conductivity};
 use crate::equations::momentum::{stress_over_rho2, stress_term};
 use crate::equations::morris_viscosity::morris_term;
@@ -1125,19 +1125,42 @@ pub fn update_pressure_volume_and_stress(
     volume: &mut Vec<f64>,
     sigma: &mut Vec<[f64; 3]>,
 ) {
-    volume.resize(fluid.len(), 0.0);
-    sigma.resize(fluid.len(), [0.0; 3]);
-    let (m, rho, tau) = (&fluid.mass, &fluid.rho, &fluid.tau);
-    fluid
-        .pressure
-        .par_iter_mut()
-        .zip(volume.par_iter_mut().zip(sigma.par_iter_mut()))
-        .enumerate()
-        .with_min_len(cheap_part(rho.len()))
-        .for_each(|(i, (p, (v, sg)))| {
-            *p = eos.pressure(rho[i]);
-            *v = m[i] / rho[i];
-            *sg = stress_over_rho2(*p, tau[i], rho[i]);
+    // The default equation of state matched here, once, so that the loop has no branch
+    // and vectorises (1682 particles, one thread: 13.1–13.5 → 7.5 µs a step).
+    match eos.tait7() {
+        Some((rho0, b)) => pressure_volume_and_stress(fluid, volume, sigma, |r| tait7(r, rho0, b)),
+        None => pressure_volume_and_stress(fluid, volume, sigma, |r| eos.pressure(r)),
+    }
+}
+
+/// [`update_pressure_volume_and_stress`] with the pressure `p_of(ρ)`: plain loops over
+/// zipped slices, a part each.
+fn pressure_volume_and_stress(
+    fluid: &mut Fluid,
+    volume: &mut Vec<f64>,
+    sigma: &mut Vec<[f64; 3]>,
+    p_of: impl Fn(f64) -> f64 + Sync,
+) {
+    let n = fluid.len();
+    volume.resize(n, 0.0);
+    sigma.resize(n, [0.0; 3]);
+    let (m, rho, tau) = (&fluid.mass[..n], &fluid.rho[..n], &fluid.tau[..n]);
+    let part = cheap_part(n);
+    fluid.pressure[..n]
+        .par_chunks_mut(part)
+        .zip(volume.par_chunks_mut(part).zip(sigma.par_chunks_mut(part)))
+        .zip(
+            rho.par_chunks(part)
+                .zip(m.par_chunks(part))
+                .zip(tau.par_chunks(part)),
+        )
+        .for_each(|((p, (v, sg)), ((rho, m), tau))| {
+            let outs = p.iter_mut().zip(v.iter_mut().zip(sg.iter_mut()));
+            for ((p, (v, sg)), ((&r, &m), &t)) in outs.zip(rho.iter().zip(m).zip(tau)) {
+                *p = p_of(r);
+                *v = m / r;
+                *sg = stress_over_rho2(*p, t, r);
+            }
         });
 }
 
@@ -1394,10 +1417,20 @@ mod tests {
     use crate::equations::eos::EosKind;
 
     /// The pressure, volume and stress loop against the pressure and stress loops and
-    /// `m/ρ`: the same bits, over more than one part of a cheap loop.
+    /// `m/ρ`: the same bits, over more than one part of a cheap loop, for Tait with γ = 7
+    /// (the loop's own inline form) and the forms it leaves to [`Eos::pressure`].
     #[test]
     fn pressure_volume_and_stress_match_their_own_loops() {
-        let eos = Eos::new(EosKind::Tait, 1000.0, 62.6, 7.0);
+        for eos in [
+            Eos::new(EosKind::Tait, 1000.0, 62.6, 7.0),
+            Eos::new(EosKind::Tait, 1000.0, 62.6, 7.5),
+            Eos::new(EosKind::Morris, 1000.0, 62.6, 7.0),
+        ] {
+            pressure_volume_and_stress_match(eos);
+        }
+    }
+
+    fn pressure_volume_and_stress_match(eos: Eos) {
         let mut f = Fluid::default();
         for i in 0..3000 {
             let s = i as f64;
@@ -1415,7 +1448,9 @@ mod tests {
         assert_eq!(f.pressure, g.pressure);
         assert_eq!(vol_a, vol_b);
         assert_eq!(sig_a, sig_b);
-        assert!(f.pressure.iter().any(|&p| p > 0.0) && f.pressure.iter().any(|&p| p < 0.0));
+        if eos.tait7().is_some() {
+            assert!(f.pressure.iter().any(|&p| p > 0.0) && f.pressure.iter().any(|&p| p < 0.0));
+        }
         assert_eq!(
             sig_a[0],
             stress_over_rho2(f.pressure[0], f.tau[0], f.rho[0])

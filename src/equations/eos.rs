@@ -36,6 +36,16 @@ pub enum Eos {
     },
 }
 
+/// Tait (Eq. 38) with γ = 7: `B ((ρ/ρ0)^7 - 1)`, the power inline (powi with a run-time
+/// exponent is a library call with a loop): the same products in the same order as its
+/// square-and-multiply, so the same bits.
+#[inline(always)]
+pub fn tait7(rho: f64, rho0: f64, b: f64) -> f64 {
+    let x = rho / rho0;
+    let x2 = x * x;
+    b * (x * x2 * (x2 * x2) - 1.0)
+}
+
 impl Eos {
     /// Builds the equation of state of `kind`.
     pub fn new(kind: EosKind, rho0: f64, c0: f64, gamma: f64) -> Self {
@@ -66,18 +76,27 @@ impl Eos {
             } => {
                 let x = rho / rho0;
                 let xg = match whole_gamma {
-                    // γ = 7 (water, the default) inline: powi with a run-time exponent is a
-                    // library call with a loop. The same products in the same order as
-                    // its square-and-multiply, so the same bits.
-                    Some(7) => {
-                        let x2 = x * x;
-                        x * x2 * (x2 * x2)
-                    }
+                    Some(7) => return tait7(rho, rho0, b),
                     Some(n) => x.powi(n),
                     None => x.powf(gamma),
                 };
                 b * (xg - 1.0)
             }
+        }
+    }
+
+    /// `(ρ0, B)` when this is Tait with γ = 7 (water, the default): the form a loop over
+    /// every particle calls as [`tait7`], matched once before it rather than at each
+    /// particle, so that the loop vectorises.
+    pub fn tait7(&self) -> Option<(f64, f64)> {
+        match *self {
+            Eos::Tait {
+                rho0,
+                b,
+                whole_gamma: Some(7),
+                ..
+            } => Some((rho0, b)),
+            _ => None,
         }
     }
 
