@@ -45,12 +45,17 @@ fn experiment() -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// RMS of (Z_sim - Z_exp)/Z_exp over the table's points with T ≤ 3.
-fn rms_deviation(sim: &[(f64, f64)]) -> f64 {
+/// The delay of the experiment's release in T, as Lethe's dam-break example corrects for
+/// it (simulated time shifted by +0.175 in T): a published value, not fitted here. Only
+/// reported, beside the measures the tests assert, which use the table as it stands.
+const RELEASE_DELAY_T: f64 = 0.175;
+
+/// RMS of (Z_sim(T - delay) - Z_exp(T))/Z_exp(T) over the table's points with T ≤ 3.
+fn rms_deviation(sim: &[(f64, f64)], delay: f64) -> f64 {
     let pts: Vec<f64> = experiment()
         .into_iter()
         .filter(|p| p.0 <= 3.0)
-        .map(|(t, z)| (common::interp(sim, t) - z) / z)
+        .map(|(t, z)| (common::interp(sim, t - delay) - z) / z)
         .collect();
     (pts.iter().map(|e| e * e).sum::<f64>() / pts.len() as f64).sqrt()
 }
@@ -69,7 +74,8 @@ fn report() -> (f64, f64, f64, f64, f64, f64) {
     let r = runs();
     let exp_slope = front_slope(&experiment());
     let (sc, sf) = (front_slope(&r.coarse), front_slope(&r.fine));
-    let (rc, rf) = (rms_deviation(&r.coarse), rms_deviation(&r.fine));
+    let (rc, rf) = (rms_deviation(&r.coarse, 0.0), rms_deviation(&r.fine, 0.0));
+    let delayed = |sim: &[(f64, f64)]| 100.0 * rms_deviation(sim, RELEASE_DELAY_T);
     let diff = r
         .coarse
         .iter()
@@ -79,14 +85,16 @@ fn report() -> (f64, f64, f64, f64, f64, f64) {
         .fold(0.0, f64::max);
     println!("experiment dZ/dT (1.5 ≤ T ≤ 3) = {exp_slope:.4}");
     println!(
-        "1682 particles: dZ/dT = {sc:.4} ({:+.1} %), RMS deviation {:.1} %",
+        "1682 particles: dZ/dT = {sc:.4} ({:+.1} %), RMS deviation {:.1} % ({:.1} % with the release delay of {RELEASE_DELAY_T} in T)",
         100.0 * (sc / exp_slope - 1.0),
-        100.0 * rc
+        100.0 * rc,
+        delayed(&r.coarse)
     );
     println!(
-        "6728 particles: dZ/dT = {sf:.4} ({:+.1} %), RMS deviation {:.1} %",
+        "6728 particles: dZ/dT = {sf:.4} ({:+.1} %), RMS deviation {:.1} % ({:.1} % with the release delay)",
         100.0 * (sf / exp_slope - 1.0),
-        100.0 * rf
+        100.0 * rf,
+        delayed(&r.fine)
     );
     println!(
         "largest difference between the two resolutions' fronts (T ≤ 3): {:.2} %",

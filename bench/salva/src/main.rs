@@ -39,10 +39,17 @@ fn experiment() -> Vec<(f32, f32)> {
         .collect()
 }
 
+/// The delay of the experiment's release in T, as the literature corrects for it: Lethe's
+/// dam-break example (chaos-polymtl/lethe, examples/multiphysics/dam-break) shifts the
+/// simulated time by +0.175 in T before comparing with this table. A published value,
+/// not fitted here: the second RMS below uses it as it is, for both codes.
+const RELEASE_DELAY_T: f32 = 0.175;
+
 /// The front measures of sphfsi's `tests/dam_break.rs`: the RMS of the relative deviation
-/// from the experiment at the table's times up to T = 3, and the least-squares slope
-/// dZ/dT over 1.5 ≤ T ≤ 3 against the experiment's (the slope does not see the delay of
-/// the experiment's gate, which the offset does).
+/// from the experiment at the table's times up to T = 3 (as the columns are, and with the
+/// simulated clock started [`RELEASE_DELAY_T`] late: Z_sim(T - 0.175) against Z_exp(T)),
+/// and the least-squares slope dZ/dT over 1.5 ≤ T ≤ 3 against the experiment's (the slope
+/// does not see the delay of the experiment's gate, which the offset does).
 fn deviation(samples: &[(f32, f32)]) -> String {
     let interp = |t: f32| {
         samples
@@ -51,12 +58,17 @@ fn deviation(samples: &[(f32, f32)]) -> String {
             .map(|w| w[0].1 + (t - w[0].0) / (w[1].0 - w[0].0) * (w[1].1 - w[0].1))
     };
     let exp = experiment();
-    let rel: Vec<f64> = exp
-        .iter()
-        .filter(|p| p.0 <= 3.0)
-        .filter_map(|&(t, z)| Some(((interp(t)? - z) / z) as f64))
-        .collect();
-    let rms = (rel.iter().map(|e| e * e).sum::<f64>() / rel.len().max(1) as f64).sqrt();
+    let rms_with_delay = |delay: f32| {
+        let rel: Vec<f64> = exp
+            .iter()
+            .filter(|p| p.0 <= 3.0)
+            .filter_map(|&(t, z)| Some(((interp(t - delay)? - z) / z) as f64))
+            .collect();
+        let rms = (rel.iter().map(|e| e * e).sum::<f64>() / rel.len().max(1) as f64).sqrt();
+        (rms, rel.len())
+    };
+    let (rms, points) = rms_with_delay(0.0);
+    let (rms_delayed, points_delayed) = rms_with_delay(RELEASE_DELAY_T);
     let slope = |pts: &[(f32, f32)]| {
         let p: Vec<(f64, f64)> = pts
             .iter()
@@ -73,9 +85,9 @@ fn deviation(samples: &[(f32, f32)]) -> String {
     };
     let (s_sim, s_exp) = (slope(samples), slope(&exp));
     format!(
-        "front vs Martin & Moyce: RMS relative deviation (T <= 3, {} points) {:.1} %; slope dZ/dT over 1.5-3 {:.3} vs {:.3} ({:+.1} %)",
-        rel.len(),
+        "front vs Martin & Moyce: RMS relative deviation (T <= 3, {points} points) {:.1} %, with the release delay of {RELEASE_DELAY_T} in T ({points_delayed} points) {:.1} %; slope dZ/dT over 1.5-3 {:.3} vs {:.3} ({:+.1} %)",
         100.0 * rms,
+        100.0 * rms_delayed,
         s_sim,
         s_exp,
         100.0 * (s_sim / s_exp - 1.0)
