@@ -100,6 +100,19 @@ impl IntoIterator for NeighbourRanges {
 }
 
 impl CellGrid {
+    /// The most cells a grid may have: the sort keeps a `u32` slot a cell for the fluid
+    /// and one for the boundary (2 GiB at this count), and cell indices are `u32`s.
+    pub const MAX_CELLS: f64 = (1u64 << 28) as f64;
+
+    /// How many cells [`CellGrid::new`] would make over `[min, max]` with cells of size
+    /// `cell` (padding included), as a float, so that a domain far too large for the
+    /// neighbour search can be refused before anything is allocated (an infinite or NaN
+    /// extent gives an infinite or NaN count).
+    pub fn cells_needed(min: Vec2, max: Vec2, cell: f64) -> f64 {
+        let axis = |a: usize| ((max[a] - min[a]) / cell).ceil().max(1.0) + 2.0;
+        axis(0) * axis(1)
+    }
+
     /// A grid covering `[min, max]` with cells of size `cell` plus one ring of padding
     /// cells; `periodic[axis] = Some((lo, hi))` makes that axis periodic over `[lo, hi)`.
     pub fn new(min: Vec2, max: Vec2, cell: f64, periodic: [Option<(f64, f64)>; 2]) -> Self {
@@ -136,8 +149,8 @@ impl CellGrid {
     /// `cells[k] = self.cell(pos[k])` for every point. On a bounded grid without the
     /// per-axis branch of [`CellGrid::coords`], and clamped before the conversion, which
     /// is then to `u32` (to `usize` it has no vector instruction): the loop vectorises,
-    /// with the same cells (`floor` gives whole numbers; NaN still lands in cell 1, as
-    /// `max` ignores it).
+    /// with the same cells (`floor` gives whole numbers; a NaN coordinate still lands on
+    /// coordinate 1 of its axis, as `max` ignores it).
     pub fn cells(&self, pos: &[Vec2], cells: &mut [u32]) {
         let (x, y) = (&self.x, &self.y);
         if x.period.is_some() || y.period.is_some() {
@@ -539,13 +552,6 @@ mod tests {
         }
     }
 
-    /// The sort in two parts gives the one-part sort's permutation and cell starts, which
-    /// are the stable order by cell: for a scrambled cloud, the same cloud almost in cell
-    /// order (sorted, then a few particles moved to far cells, as between two steps),
-    /// clouds whose middle particle is in the first or the last occupied cell, no particle
-    /// and one, and on a periodic grid (where the first and last cells are occupied) with
-    /// particles at the seams. Each index is reused from cloud to cloud, larger to
-    /// smaller, so stale counts or permutation entries would show.
     /// The vectorised cells of a bounded grid are [`CellGrid::cell`]'s, for points inside,
     /// on the cell edges, outside on every side (clamped into the interior cells) and NaN;
     /// a periodic grid takes `cell`'s own loop.
@@ -567,6 +573,7 @@ mod tests {
             Vec2::new(f64::NAN, 0.5),
             Vec2::new(0.5, f64::NAN),
             Vec2::new(f64::INFINITY, f64::NEG_INFINITY),
+            Vec2::new(f64::NEG_INFINITY, f64::INFINITY),
             Vec2::new(-1e30, 1e30),
         ]);
         for grid in [bounded, periodic] {
@@ -578,6 +585,13 @@ mod tests {
         }
     }
 
+    /// The sort in two parts gives the one-part sort's permutation and cell starts, which
+    /// are the stable order by cell: for a scrambled cloud, the same cloud almost in cell
+    /// order (sorted, then a few particles moved to far cells, as between two steps),
+    /// clouds whose middle particle is in the first or the last occupied cell, no particle
+    /// and one, and on a periodic grid (where the first and last cells are occupied) with
+    /// particles at the seams. Each index is reused from cloud to cloud, larger to
+    /// smaller, so stale counts or permutation entries would show.
     #[test]
     fn two_part_sort_equals_one_part_sort() {
         let bounded = CellGrid::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), 0.05, [None, None]);

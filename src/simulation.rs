@@ -180,6 +180,32 @@ impl Simulation {
         if scheme.xsph_epsilon > 0.0 {
             fluid.enable_xsph();
         }
+        // A domain far larger than the fluid would have the sort allocate terabytes (and
+        // abort): refused here, where the default domain (the walls' box) is known.
+        let cells = CellGrid::cells_needed(domain_min, domain_max, 2.0 * scheme.h);
+        if cells.is_nan() || cells > CellGrid::MAX_CELLS {
+            let given = if case.domain.is_some() {
+                "`domain.min`/`domain.max`"
+            } else {
+                "the walls' box plus 25 % (no `domain` given)"
+            };
+            return Err(crate::case::invalid(
+                &loaded.source,
+                &loaded.origin,
+                "domain",
+                format!(
+                    "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m, from {given}, needs {cells:.3e} \
+                     neighbour cells of 2h = {:.4e} m, more than the {:.3e} the neighbour search \
+                     allows: make the domain smaller or dx larger",
+                    domain_min.x,
+                    domain_max.x,
+                    domain_min.y,
+                    domain_max.y,
+                    2.0 * scheme.h,
+                    CellGrid::MAX_CELLS
+                ),
+            ));
+        }
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)
