@@ -1432,7 +1432,7 @@ mod tests {
 
     fn pressure_volume_and_stress_match(eos: Eos) {
         let mut f = Fluid::default();
-        for i in 0..3000 {
+        for i in 0..10_000 {
             let s = i as f64;
             let rho = 1000.0 + 10.0 * (0.07 * s).sin();
             f.push(Vec2::new(s, 0.0), Vec2::zeros(), rho, 0.5 + 1e-4 * s);
@@ -1448,7 +1448,7 @@ mod tests {
         assert_eq!(f.pressure, g.pressure);
         assert_eq!(vol_a, vol_b);
         assert_eq!(sig_a, sig_b);
-        if eos.tait7().is_some() {
+        if let Eos::Tait { .. } = eos {
             assert!(f.pressure.iter().any(|&p| p > 0.0) && f.pressure.iter().any(|&p| p < 0.0));
         }
         assert_eq!(
