@@ -1,7 +1,9 @@
 //! Checks that a parsed case is possible and consistent, naming the key and its line.
 
+use super::bodies::BodyShape;
 use super::locate::line_of;
 use super::{Case, WallSpec};
+use crate::boundary::BoundaryModel;
 use crate::error::CaseError;
 use crate::particles::Fluid;
 
@@ -52,6 +54,11 @@ fn in_range(
         ))
     }
 }
+
+/// Bytes a boundary particle takes, for refusing a case the machine cannot hold: its
+/// sixteen fields (212 B), their reorder scratch, its cell index entries and reaction,
+/// with room for the samples the build makes on the way. An upper estimate, not a count.
+const BOUNDARY_BYTES: u64 = 512;
 
 /// Physical memory of the machine (bytes), from /proc/meminfo; 24 GiB if unknown.
 pub fn machine_memory() -> u64 {
@@ -267,6 +274,63 @@ impl Case {
                 nx * ny
             })
             .sum()
+    }
+
+    /// An upper estimate of the boundary particles the walls and bodies give, and the
+    /// key and outline length (m) of the longest of them: on either side of every metre
+    /// of outline, a line of particles dx/2 apart on walls and dx/4 apart on bodies (the
+    /// repulsive particles, or the surface of dummy-particle walls) and, on dummy-particle
+    /// walls, the layers, each dx apart. Used to refuse a case the machine cannot hold
+    /// before the walls are sampled.
+    pub fn boundary_estimate(&self) -> (u64, Option<(String, f64)>) {
+        let dx = self.discretization.dx;
+        let layers = match self.boundary.model {
+            BoundaryModel::MonaghanKos => 0.0,
+            BoundaryModel::Adami => self
+                .boundary
+                .layers
+                .map_or((2.0 * self.discretization.h_factor).ceil(), f64::from),
+        };
+        let (wall_per_metre, body_per_metre) =
+            (2.0 * (layers + 2.0) / dx, 2.0 * (layers + 4.0) / dx);
+        let dist = |a: &[f64; 2], b: &[f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+        let path = |pts: &[[f64; 2]], closed: bool| {
+            let open: f64 = pts.windows(2).map(|w| dist(&w[0], &w[1])).sum();
+            match (closed, pts.first(), pts.last()) {
+                (true, Some(a), Some(b)) => open + dist(a, b),
+                _ => open,
+            }
+        };
+        let walls = self.walls.iter().map(|(name, w)| {
+            let length = match w {
+                WallSpec::Polyline { points, closed, .. } => path(points, *closed),
+                WallSpec::Box { half_extents, .. } => 4.0 * (half_extents[0] + half_extents[1]),
+                WallSpec::Segment { a, b, .. } => dist(a, b),
+            };
+            (format!("walls.{name}"), length, wall_per_metre)
+        });
+        let bodies = self.bodies.iter().map(|(name, b)| {
+            let length = match &b.shape {
+                BodyShape::Box { half_extents } => 4.0 * (half_extents[0] + half_extents[1]),
+                BodyShape::Ball { radius } => std::f64::consts::TAU * radius,
+                BodyShape::Capsule {
+                    half_height,
+                    radius,
+                } => std::f64::consts::TAU * radius + 4.0 * half_height,
+                BodyShape::ConvexPolygon { points } | BodyShape::Polygon { points } => {
+                    path(points, true)
+                }
+            };
+            (format!("bodies.{name}"), length, body_per_metre)
+        });
+        let outlines: Vec<(String, f64, f64)> = walls.chain(bodies).collect();
+        let total: f64 = outlines.iter().map(|o| o.1 * o.2).sum();
+        let longest = outlines
+            .into_iter()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(key, length, _)| (key, length));
+        // A float beyond u64 (or NaN) saturates: refused below as too large.
+        (total.ceil() as u64, longest)
     }
 
     /// Checks every key that can be checked without building the particles.
@@ -557,8 +621,30 @@ impl Case {
             self.scheme.xsph.is_some(),
         );
         let need = n.saturating_mul(per_particle as u64);
+        let (nb, longest) = self.boundary_estimate();
+        let need_boundary = nb.saturating_mul(BOUNDARY_BYTES);
         let have = machine_memory();
-        if need > have / 10 * 8 {
+        let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
+        if need.saturating_add(need_boundary) > have / 10 * 8
+            && need_boundary > need
+            && let Some((key, length)) = longest
+        {
+            return Err(invalid(
+                text,
+                o,
+                &key,
+                format!(
+                    "its outline is {length:.4e} m long: with dx = {} the walls and bodies give \
+                     about {nb:.3e} boundary particles, which need about {:.1} GiB (the fluid \
+                     {:.1} GiB); this machine has {:.1} GiB",
+                    d.dx,
+                    gib(need_boundary),
+                    gib(need),
+                    gib(have)
+                ),
+            ));
+        }
+        if need.saturating_add(need_boundary) > have / 10 * 8 {
             return Err(invalid(
                 text,
                 o,
