@@ -288,8 +288,18 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
     let c = &loaded.case;
     let steps = (c.time.end / sim.dt).ceil();
     let n = sim.fluid.len();
-    // Rough cost from the benchmark's throughput on this kind of machine (see README).
-    let rate = 1.0e6;
+    // Rough cost from the throughput on a 2-core machine (see the README's Performance:
+    // 9-11 M particle-steps/s for the dam break on two threads, 4.5 M for the floating box
+    // with its dummy walls): the lower one, for every case.
+    let rate = 4.0e6;
+    // Whole numbers as they are, and an absurd count (a viscosity typed 1e300) in powers.
+    let count = |x: f64| {
+        if x < 1e9 {
+            format!("{x:.0}")
+        } else {
+            format!("{x:.3e}")
+        }
+    };
     println!("case        {} ({})", c.name, loaded.origin);
     if !c.description.is_empty() {
         println!("            {}", c.description);
@@ -336,13 +346,16 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         s.lagged_stress
     );
     println!(
-        "time        end {} s, output every {} s, first dt {:.3e} s, about {steps:.0} steps",
-        c.time.end, c.time.output_interval, sim.dt
+        "time        end {} s, output every {} s, first dt {:.3e} s, about {} steps",
+        c.time.end,
+        c.time.output_interval,
+        sim.dt,
+        count(steps)
     );
     println!(
-        "cost        about {:.2e} particle-steps, {:.0} s at {rate:.0e} particle-steps/s",
+        "cost        about {:.2e} particle-steps, {} s at {rate:.0e} particle-steps/s",
         steps * n as f64,
-        steps * n as f64 / rate
+        count(steps * n as f64 / rate)
     );
     ExitCode::SUCCESS
 }

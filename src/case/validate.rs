@@ -55,6 +55,9 @@ fn in_range(
     }
 }
 
+/// The most output times a run may have (`time.end / time.output_interval`).
+const MAX_FRAMES: f64 = 1e6;
+
 /// Bytes a boundary particle takes, for refusing a case the machine cannot hold: its
 /// sixteen fields (212 B), their reorder scratch, its cell index entries and reaction,
 /// with room for the samples the build makes on the way. An upper estimate, not a count.
@@ -473,6 +476,21 @@ impl Case {
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;
+        // Each output time is landed on by a step of its own, and writes a frame and a
+        // row: an interval typed a thousand times too small would fill the disk.
+        let frames = t.end / t.output_interval;
+        if frames > MAX_FRAMES {
+            return Err(invalid(
+                text,
+                o,
+                "time.output_interval",
+                format!(
+                    "{} s over time.end = {} s would write {frames:.3e} frames (and end a step \
+                     at each); at most {MAX_FRAMES:.0e}",
+                    t.output_interval, t.end
+                ),
+            ));
+        }
         in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;
         in_range(text, o, "time.viscous_factor", t.viscous_factor, 1e-6, 1.0)?;
