@@ -67,6 +67,16 @@ fn deviation(samples: &[(f32, f32)]) -> String {
         let rms = (rel.iter().map(|e| e * e).sum::<f64>() / rel.len().max(1) as f64).sqrt();
         (rms, rel.len())
     };
+    // The front at the table's own times, for a side-by-side table of the two codes.
+    let at_table: Vec<String> = exp
+        .iter()
+        .filter(|p| p.0 <= 3.0)
+        .map(|&(t, z)| match interp(t) {
+            Some(zs) => format!("T = {t:.2}: Z = {zs:.3} (experiment {z:.2})"),
+            None => format!("T = {t:.2}: no sample (experiment {z:.2})"),
+        })
+        .collect();
+    println!("front at the experiment's times: {}", at_table.join("; "));
     let (rms, points) = rms_with_delay(0.0);
     let (rms_delayed, points_delayed) = rms_with_delay(RELEASE_DELAY_T);
     let slope = |pts: &[(f32, f32)]| {
