@@ -292,9 +292,12 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
     // 9-11 M particle-steps/s for the dam break on two threads, 4.5 M for the floating box
     // with its dummy walls): the lower one, for every case.
     let rate = 4.0e6;
-    // Whole numbers as they are, and an absurd count (a viscosity typed 1e300) in powers.
+    // Whole numbers as they are (a small one to a tenth), and an absurd count (a
+    // viscosity typed 1e300) in powers of ten.
     let count = |x: f64| {
-        if x < 1e9 {
+        if x < 10.0 {
+            format!("{x:.1}")
+        } else if x < 1e9 {
             format!("{x:.0}")
         } else {
             format!("{x:.3e}")

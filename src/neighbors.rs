@@ -100,9 +100,14 @@ impl IntoIterator for NeighbourRanges {
 }
 
 impl CellGrid {
-    /// The most cells a grid may have: the sort keeps a `u32` slot a cell for the fluid
-    /// and one for the boundary (2 GiB at this count), and cell indices are `u32`s.
-    pub const MAX_CELLS: f64 = (1u64 << 28) as f64;
+    /// The most cells a grid may have: cell indices, and the slots the sort keeps a cell
+    /// for the fluid and for the boundary, are `u32`s (whose last values the sort uses as
+    /// its past-the-end cells). Memory may bound it lower (`Simulation::new`).
+    pub const MAX_CELLS: f64 = (u32::MAX - 2) as f64;
+
+    /// Bytes the sorts keep a cell: a `u32` slot for the fluid's and one for the
+    /// boundary's.
+    pub const BYTES_PER_CELL: f64 = 8.0;
 
     /// How many cells [`CellGrid::new`] would make over `[min, max]` with cells of size
     /// `cell` (padding included), as a float, so that a domain far too large for the

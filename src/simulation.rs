@@ -181,27 +181,35 @@ impl Simulation {
             fluid.enable_xsph();
         }
         // A domain far larger than the fluid would have the sort allocate terabytes (and
-        // abort): refused here, where the default domain (the walls' box) is known.
+        // abort): refused here, where the default domain is known. The cell index may take
+        // up to 40 % of the machine's memory (a 100 m flume at dx = 2 mm: 2.3 GB).
         let cells = CellGrid::cells_needed(domain_min, domain_max, 2.0 * scheme.h);
-        if cells.is_nan() || cells > CellGrid::MAX_CELLS {
+        let bytes = cells * CellGrid::BYTES_PER_CELL;
+        let have = crate::case::machine_memory() as f64;
+        if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have {
             let given = if case.domain.is_some() {
                 "`domain.min`/`domain.max`"
             } else {
-                "the walls' box plus 25 % (no `domain` given)"
+                "the default: the box of the walls and the fluid, padded on every side by a \
+                 quarter of its longest side"
             };
+            let gib = |b: f64| b / (1u64 << 30) as f64;
             return Err(crate::case::invalid(
                 &loaded.source,
                 &loaded.origin,
                 "domain",
                 format!(
-                    "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m, from {given}, needs {cells:.3e} \
-                     neighbour cells of 2h = {:.4e} m, more than the {:.3e} the neighbour search \
-                     allows: make the domain smaller or dx larger",
+                    "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m ({given}) needs {cells:.3e} \
+                     neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index; this machine \
+                     has {:.1} GiB (and a grid at most {:.3e} cells): give a `[domain]` that \
+                     just holds the flow, or a larger dx",
                     domain_min.x,
                     domain_max.x,
                     domain_min.y,
                     domain_max.y,
                     2.0 * scheme.h,
+                    gib(bytes),
+                    gib(have),
                     CellGrid::MAX_CELLS
                 ),
             ));

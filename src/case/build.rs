@@ -222,10 +222,7 @@ impl Case {
         let adami = self.boundary.model == BoundaryModel::Adami;
         let rho0 = self.fluid.density;
         let dummy_mass = rho0 * dx * dx;
-        let layers = self
-            .boundary
-            .layers
-            .unwrap_or((2.0 * self.h() / dx).ceil() as u32);
+        let layers = self.dummy_layers();
         let thickness = layers as f64 * dx;
         // The massless surface particles of dummy-particle bodies (the backstop, reach dx/4).
         let backstop_spacing = 0.25 * dx;

@@ -14,7 +14,7 @@ pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
 pub use build::{BodyGeometry, InitialState, WallGeometry};
 pub use field::{Field, FieldSpec};
 pub use overrides::apply_overrides;
-pub(crate) use validate::invalid;
+pub(crate) use validate::{invalid, machine_memory};
 
 use crate::boundary::sampling::Side;
 use crate::corrections::ReinitMethod;
@@ -689,6 +689,14 @@ impl Case {
     /// Smoothing length `h = h_factor · dx` (m).
     pub fn h(&self) -> f64 {
         self.discretization.h_factor * self.discretization.dx
+    }
+
+    /// Dummy-particle layers of the walls and bodies (Adami): `boundary.layers`, or enough
+    /// to cover the kernel support, ⌈2h/dx⌉.
+    pub fn dummy_layers(&self) -> u32 {
+        self.boundary
+            .layers
+            .unwrap_or((2.0 * self.h() / self.discretization.dx).ceil() as u32)
     }
 
     /// |g| (m/s²).

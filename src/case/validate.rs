@@ -283,19 +283,18 @@ impl Case {
     /// key and outline length (m) of the longest of them: on either side of every metre
     /// of outline, a line of particles dx/2 apart on walls and dx/4 apart on bodies (the
     /// repulsive particles, or the surface of dummy-particle walls) and, on dummy-particle
-    /// walls, the layers, each dx apart. Used to refuse a case the machine cannot hold
-    /// before the walls are sampled.
+    /// walls, the layers, each dx apart; and at every vertex, on either side, the end
+    /// points of its segments' lines and a square of `(layers + 1)²` corner particles.
+    /// Used to refuse a case the machine cannot hold before the walls are sampled.
     pub fn boundary_estimate(&self) -> (u64, Option<(String, f64)>) {
         let dx = self.discretization.dx;
         let layers = match self.boundary.model {
             BoundaryModel::MonaghanKos => 0.0,
-            BoundaryModel::Adami => self
-                .boundary
-                .layers
-                .map_or((2.0 * self.discretization.h_factor).ceil(), f64::from),
+            BoundaryModel::Adami => f64::from(self.dummy_layers()),
         };
         let (wall_per_metre, body_per_metre) =
             (2.0 * (layers + 2.0) / dx, 2.0 * (layers + 4.0) / dx);
+        let per_vertex = 2.0 * (4.0 + (layers + 1.0) * (layers + 1.0));
         let dist = |a: &[f64; 2], b: &[f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
         let path = |pts: &[[f64; 2]], closed: bool| {
             let open: f64 = pts.windows(2).map(|w| dist(&w[0], &w[1])).sum();
@@ -304,36 +303,49 @@ impl Case {
                 _ => open,
             }
         };
+        // (key, outline length, particles a metre, vertices)
         let walls = self.walls.iter().map(|(name, w)| {
-            let length = match w {
-                WallSpec::Polyline { points, closed, .. } => path(points, *closed),
-                WallSpec::Box { half_extents, .. } => 4.0 * (half_extents[0] + half_extents[1]),
-                WallSpec::Segment { a, b, .. } => dist(a, b),
+            let (length, vertices) = match w {
+                WallSpec::Polyline { points, closed, .. } => (path(points, *closed), points.len()),
+                WallSpec::Box { half_extents, .. } => {
+                    (4.0 * (half_extents[0] + half_extents[1]), 4)
+                }
+                WallSpec::Segment { a, b, .. } => (dist(a, b), 2),
             };
-            (format!("walls.{name}"), length, wall_per_metre)
+            (format!("walls.{name}"), length, wall_per_metre, vertices)
         });
         let bodies = self.bodies.iter().map(|(name, b)| {
-            let length = match &b.shape {
-                BodyShape::Box { half_extents } => 4.0 * (half_extents[0] + half_extents[1]),
-                BodyShape::Ball { radius } => std::f64::consts::TAU * radius,
+            // A curved outline counts as a few vertices: its sampling rounds up once.
+            let (length, vertices) = match &b.shape {
+                BodyShape::Box { half_extents } => (4.0 * (half_extents[0] + half_extents[1]), 4),
+                BodyShape::Ball { radius } => (std::f64::consts::TAU * radius, 2),
                 BodyShape::Capsule {
                     half_height,
                     radius,
-                } => std::f64::consts::TAU * radius + 4.0 * half_height,
+                } => (std::f64::consts::TAU * radius + 4.0 * half_height, 4),
                 BodyShape::ConvexPolygon { points } | BodyShape::Polygon { points } => {
-                    path(points, true)
+                    (path(points, true), points.len())
                 }
             };
-            (format!("bodies.{name}"), length, body_per_metre)
+            (format!("bodies.{name}"), length, body_per_metre, vertices)
         });
-        let outlines: Vec<(String, f64, f64)> = walls.chain(bodies).collect();
-        let total: f64 = outlines.iter().map(|o| o.1 * o.2).sum();
+        let outlines: Vec<(String, f64, f64, usize)> = walls.chain(bodies).collect();
+        let total: f64 = outlines
+            .iter()
+            .map(|o| o.1 * o.2 + per_vertex * o.3 as f64)
+            .sum();
         let longest = outlines
             .into_iter()
             .max_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(key, length, _)| (key, length));
-        // A float beyond u64 (or NaN) saturates: refused below as too large.
-        (total.ceil() as u64, longest)
+            .map(|(key, length, ..)| (key, length));
+        // A float beyond u64 saturates; a NaN one (which the validation refuses before
+        // this, as a non-finite coordinate) counts as too many.
+        let count = if total.is_nan() {
+            u64::MAX
+        } else {
+            total.ceil() as u64
+        };
+        (count, longest)
     }
 
     /// Checks every key that can be checked without building the particles.
@@ -452,15 +464,41 @@ impl Case {
                         ));
                     }
                 }
-                WallSpec::Box { half_extents, .. } => {
+                WallSpec::Box {
+                    center,
+                    half_extents,
+                    angle,
+                    ..
+                } => {
                     positive(
                         text,
                         o,
                         &format!("{key}.half_extents"),
                         half_extents[0].min(half_extents[1]),
                     )?;
+                    if center.iter().any(|v| !v.is_finite()) {
+                        return Err(invalid(
+                            text,
+                            o,
+                            &format!("{key}.center"),
+                            "has a non-finite coordinate",
+                        ));
+                    }
+                    if !angle.is_finite() {
+                        return Err(invalid(text, o, &format!("{key}.angle"), "must be finite"));
+                    }
                 }
                 WallSpec::Segment { a, b, .. } => {
+                    for (end, p) in [("a", a), ("b", b)] {
+                        if p.iter().any(|v| !v.is_finite()) {
+                            return Err(invalid(
+                                text,
+                                o,
+                                &format!("{key}.{end}"),
+                                "has a non-finite coordinate",
+                            ));
+                        }
+                    }
                     if a == b {
                         return Err(invalid(
                             text,
@@ -476,17 +514,19 @@ impl Case {
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;
-        // Each output time is landed on by a step of its own, and writes a frame and a
-        // row: an interval typed a thousand times too small would fill the disk.
+        // Each output time is landed on by a step of its own and, with the ParaView series
+        // on, writes a frame: an interval typed a thousand times too small would fill the
+        // disk with files. (The CSV rows alone, `output.vtk = false`, may be as dense as
+        // the user likes.)
         let frames = t.end / t.output_interval;
-        if frames > MAX_FRAMES {
+        if self.output.vtk && frames > MAX_FRAMES {
             return Err(invalid(
                 text,
                 o,
                 "time.output_interval",
                 format!(
                     "{} s over time.end = {} s would write {frames:.3e} frames (and end a step \
-                     at each); at most {MAX_FRAMES:.0e}",
+                     at each); at most {MAX_FRAMES:.0e} with output.vtk = true",
                     t.output_interval, t.end
                 ),
             ));
@@ -668,10 +708,13 @@ impl Case {
                 o,
                 "discretization.dx",
                 format!(
-                    "dx = {} gives {n} fluid particles, which need about {:.1} GiB; this machine has {:.1} GiB",
+                    "dx = {} gives {n} fluid particles, which need about {:.1} GiB (and the \
+                     walls' and bodies' boundary particles up to {:.1} GiB more); this machine \
+                     has {:.1} GiB",
                     d.dx,
-                    need as f64 / (1u64 << 30) as f64,
-                    have as f64 / (1u64 << 30) as f64
+                    gib(need),
+                    gib(need_boundary),
+                    gib(have)
                 ),
             ));
         }
