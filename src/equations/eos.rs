@@ -69,6 +69,12 @@ impl Eos {
             Eos::Morris1997 { c } => c * c * rho,
             Eos::Tait {
                 rho0,
+                b,
+                whole_gamma: Some(7),
+                ..
+            } => tait7(rho, rho0, b),
+            Eos::Tait {
+                rho0,
                 gamma,
                 b,
                 whole_gamma,
@@ -76,7 +82,6 @@ impl Eos {
             } => {
                 let x = rho / rho0;
                 let xg = match whole_gamma {
-                    Some(7) => return tait7(rho, rho0, b),
                     Some(n) => x.powi(n),
                     None => x.powf(gamma),
                 };
@@ -88,7 +93,7 @@ impl Eos {
     /// `(ρ0, B)` when this is Tait with γ = 7 (water, the default): the form a loop over
     /// every particle calls as [`tait7`], matched once before it rather than at each
     /// particle, so that the loop vectorises.
-    pub fn tait7(&self) -> Option<(f64, f64)> {
+    pub fn tait7_constants(&self) -> Option<(f64, f64)> {
         match *self {
             Eos::Tait {
                 rho0,
