@@ -560,9 +560,6 @@ impl Boundary {
 mod tests {
     use super::*;
 
-    /// The state's merged reorder loops against one `permute_field` a field: the same
-    /// fields, for a scrambled permutation over more than one part, a shorter one (a
-    /// removal) and an empty fluid.
     /// The boundary's grouped reorder against one `permute_field` a field: every one of
     /// its sixteen fields, each filled with values of its own.
     #[test]
@@ -639,6 +636,9 @@ mod tests {
         assert_ne!(grouped.pos, b.pos, "the permutation moved nothing");
     }
 
+    /// The state's merged reorder loops against one `permute_field` a field: the same
+    /// fields, for a scrambled permutation over more than one part, a shorter one (a
+    /// removal) and an empty fluid.
     #[test]
     fn merged_reorder_matches_one_loop_a_field() {
         let n = 3000;

@@ -682,12 +682,13 @@ impl Case {
         let (nb, longest) = self.boundary_estimate();
         let need_boundary = nb.saturating_mul(BOUNDARY_BYTES);
         let have = machine_memory();
+        if need.saturating_add(need_boundary) <= have / 10 * 8 {
+            return Ok(());
+        }
         let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
-        if need.saturating_add(need_boundary) > have / 10 * 8
-            && need_boundary > need
-            && let Some((key, length)) = longest
-        {
-            return Err(invalid(
+        // Named by the larger part: the longest outline, or the spacing of the fluid.
+        let err = match longest {
+            Some((key, length)) if need_boundary > need => invalid(
                 text,
                 o,
                 &key,
@@ -700,10 +701,8 @@ impl Case {
                     gib(need),
                     gib(have)
                 ),
-            ));
-        }
-        if need.saturating_add(need_boundary) > have / 10 * 8 {
-            return Err(invalid(
+            ),
+            _ => invalid(
                 text,
                 o,
                 "discretization.dx",
@@ -716,8 +715,8 @@ impl Case {
                     gib(need_boundary),
                     gib(have)
                 ),
-            ));
-        }
-        Ok(())
+            ),
+        };
+        Err(err)
     }
 }
