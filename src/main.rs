@@ -311,7 +311,7 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         "fluid       {n} particles ({} removed at walls), dx = {} m, h = {:.4e} m ({} × dx), kernel {:?}",
         sim.removed,
         c.discretization.dx,
-        sim.scheme.h,
+        sim.scheme().h,
         c.discretization.h_factor,
         c.discretization.kernel
     );
@@ -323,19 +323,22 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
     );
     println!(
         "fluid       ρ0 = {} kg/m³, c = {:.4} m/s, μ = {} Pa·s, EOS {:?}",
-        c.fluid.density, sim.scheme.c0, c.fluid.viscosity, c.fluid.eos
+        c.fluid.density,
+        sim.scheme().c0,
+        c.fluid.viscosity,
+        c.fluid.eos
     );
     println!(
         "scheme      density {:?}, viscosity {:?}, artificial α = {}, XSPH ε = {}, reinit {:?}, KGC every {:?}, diffusion coefficient {:.3e}",
-        sim.scheme.density,
-        sim.scheme.viscosity,
-        sim.scheme.artificial.alpha,
-        sim.scheme.xsph_epsilon,
-        sim.scheme.reinit,
-        sim.scheme.kgc_every,
-        sim.scheme.diffusion.coefficient
+        sim.scheme().density,
+        sim.scheme().viscosity,
+        sim.scheme().artificial.alpha,
+        sim.scheme().xsph_epsilon,
+        sim.scheme().reinit,
+        sim.scheme().kgc_every,
+        sim.scheme().diffusion.coefficient
     );
-    let s = &sim.scheme;
+    let s = sim.scheme();
     let precision = match (s.mixed, s.mixed_obstacle(c)) {
         (true, _) => "mixed (fluid pair terms in f32 lanes, state in f64)".to_string(),
         (false, Some(why)) if c.scheme.precision != Precision::Double => {

@@ -8,6 +8,9 @@
 //! with the shift (±period) that maps its particles to their image nearest the centre, so
 //! the pair loops never test for periodicity. At most 6 ranges (3 rows × 2 pieces).
 
+pub mod iter;
+pub mod runs;
+
 use crate::math::Vec2;
 use crate::particles::{CHEAP_MAX_PART, cheap_part};
 use rayon::prelude::*;

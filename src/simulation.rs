@@ -1,22 +1,22 @@
 //! A running simulation: the state, the neighbour search, and one time step.
 
-use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, Field, LoadedCase, Precision};
-use crate::corrections::shifting;
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{BodyState, Coupling, NoBodies};
 use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
-use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
-use crate::lanes;
+use crate::kernel::Kernel;
 use crate::math::Vec2;
+use crate::neighbors::iter::Neighbours;
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, Lent, PermuteScratch, Rates};
+use crate::passes;
 use crate::profile::{PhaseTimes, lap};
-use crate::scheme::{self, Neighbours, Scheme, visc, wall};
+use crate::scheme::Scheme;
+use crate::scheme::dispatch::{self, Evaluation, PassBuffers, Shift};
 use std::time::Instant;
 
 /// Fields interpolated at a point (see [`Simulation::interpolate`]).
@@ -36,8 +36,8 @@ pub struct Sample {
 pub struct Simulation {
     /// The resolved case.
     pub case: Case,
-    /// The scheme.
-    pub scheme: Scheme,
+    /// The plan of the scheme, fixed for the run (read it with [`Simulation::scheme`]).
+    scheme: Scheme,
     /// Fluid particles (sorted by cell).
     pub fluid: Fluid,
     /// Boundary particles (sorted by cell).
@@ -73,96 +73,16 @@ pub struct Simulation {
     fluid_index: CellIndex,
     boundary_index: CellIndex,
     scratch: PermuteScratch,
-    /// `σ_i/ρ_i²` and `m_i/ρ_i`, rebuilt by every evaluation; between evaluations they are
-    /// the reorder's scratch and hold nothing meaningful.
-    sigma: Vec<[f64; 3]>,
-    volume: Vec<f64>,
-    /// The rate pass's neighbours as bit masks, replayed by the force pass (see
-    /// [`scheme::RowMasks`]), and whether every particle's fitted; recorded only when the
-    /// force pass is a pass of its own (not [`Scheme::fused`]), else empty.
-    masks: Vec<scheme::RowMasks>,
-    masks_valid: bool,
-    /// With a lagged stress and dummy walls, the `τ` the forces of an evaluation used
-    /// (the last evaluation's), kept for the energy pass and the wall reactions after the
-    /// fused pass has overwritten `fluid.tau`; empty otherwise.
-    tau_used: Vec<[f64; 3]>,
-    reinit_buffer: Vec<f64>,
-    shift_buffer: Vec<Vec2>,
+    buffers: PassBuffers,
     /// Wall time per phase since the start.
     pub phases: PhaseTimes,
-}
-
-/// Calls `$body` with `K` bound to the case's kernel type.
-macro_rules! with_kernel {
-    ($kind:expr, $k:ident, $body:expr) => {
-        match $kind {
-            KernelKind::CubicSpline => {
-                type $k = CubicSpline;
-                $body
-            }
-            KernelKind::WendlandC2 => {
-                type $k = WendlandC2;
-                $body
-            }
-        }
-    };
-}
-
-/// Calls `$body` with the constant `$c` equal to the run-time flag `$flag`: an option that
-/// changes a pair loop is compiled in or out of it, not tested in every pair.
-macro_rules! with_flag {
-    ($flag:expr, $c:ident, $body:expr) => {
-        if $flag {
-            const $c: bool = true;
-            $body
-        } else {
-            const $c: bool = false;
-            $body
-        }
-    };
-}
-
-/// Calls `$body` with `K` bound to the kernel type and `W` to the wall-model constant of
-/// `$scheme`: the one place where the case's kernel and wall model pick the compiled loops.
-macro_rules! with_kernel_and_wall {
-    ($scheme:expr, $k:ident, $w:ident, $body:expr) => {
-        match $scheme.wall_model {
-            BoundaryModel::MonaghanKos => {
-                const $w: u8 = wall::MONAGHAN_KOS;
-                with_kernel!($scheme.kernel, $k, $body)
-            }
-            BoundaryModel::Adami => {
-                const $w: u8 = wall::ADAMI;
-                with_kernel!($scheme.kernel, $k, $body)
-            }
-        }
-    };
-}
-
-/// What moves the particles in [`Simulation::move_by`].
-#[derive(Debug, Clone, Copy)]
-enum Shift {
-    /// The flow's particle shifting over a step `dt`.
-    Flow { coefficient: f64, dt: f64 },
-    /// One packing iteration of the settling phase.
-    Packing,
 }
 
 impl Simulation {
     /// Builds the initial state of a loaded case and evaluates the first rates.
     pub fn new(loaded: &LoadedCase) -> Result<Self, CaseError> {
         let case = loaded.case.clone();
-        let scheme = Scheme::from_case(&case);
-        if case.scheme.precision == Precision::Mixed
-            && let Some(why) = scheme.mixed_obstacle(&case)
-        {
-            return Err(crate::case::invalid(
-                &loaded.source,
-                &loaded.origin,
-                "scheme.precision",
-                format!("\"mixed\" is not available with {why}: use \"double\""),
-            ));
-        }
+        let scheme = Scheme::for_run(loaded)?;
         let InitialState {
             fluid,
             boundary,
@@ -256,13 +176,7 @@ impl Simulation {
             fluid_index: CellIndex::default(),
             boundary_index: CellIndex::default(),
             scratch: PermuteScratch::default(),
-            sigma: Vec::new(),
-            volume: Vec::new(),
-            masks: Vec::new(),
-            masks_valid: false,
-            tau_used: Vec::new(),
-            reinit_buffer: Vec::new(),
-            shift_buffer: Vec::new(),
+            buffers: PassBuffers::default(),
             phases: PhaseTimes::default(),
         };
         sim.sort_boundary();
@@ -292,8 +206,8 @@ impl Simulation {
         let (perm, u32s) = self.fluid_index.perm_and_scratch();
         let lent = Lent {
             u32s,
-            scalars: &mut self.volume,
-            tensors: &mut self.sigma,
+            scalars: &mut self.buffers.volume,
+            tensors: &mut self.buffers.sigma,
         };
         self.fluid.permute(perm, &mut self.scratch, lent, rates);
     }
@@ -314,164 +228,25 @@ impl Simulation {
             Rates::Stale
         });
         lap(&mut t, &mut self.phases.neighbour_search);
-        with_kernel_and_wall!(self.scheme, K, W, self.evaluate_with::<K, W>())
-    }
-
-    /// One evaluation of every rate, for kernel `K` and wall model `WALL`: the options
-    /// that change the pair loops are matched here, once, and the loops are compiled for
-    /// each combination.
-    fn evaluate_with<K: Kernel, const WALL: u8>(&mut self) {
-        let k = K::new(self.scheme.h);
-        let nb = Neighbours {
-            grid: &self.grid,
-            fluid: &self.fluid_index,
-            boundary: &self.boundary_index,
+        let wanted = self.compute_reactions || self.coupling.needs_reactions();
+        // Without `compute_reactions`, only the coupling reads them: the bodies'.
+        let bodies_only = !self.compute_reactions;
+        let ev = Evaluation {
+            nb: Neighbours {
+                grid: &self.grid,
+                fluid: &self.fluid_index,
+                boundary: &self.boundary_index,
+            },
+            fluid: &mut self.fluid,
+            boundary: &mut self.boundary,
+            buffers: &mut self.buffers,
+            reactions: wanted.then_some((&mut self.reactions, bodies_only)),
+            step: self.step,
+            phases: &mut self.phases,
         };
-        let s = &self.scheme;
-        let mut t = Instant::now();
-        if let Some(every) = s.kgc_every
-            && self.step.is_multiple_of(every)
-        {
-            scheme::refresh_gradient_correction(k, nb, &mut self.fluid);
-            lap(&mut t, &mut self.phases.corrections);
-        }
-        if s.density == DensityForm::Summation {
-            scheme::summation_density(k, nb, &mut self.fluid);
-        }
-        let (strain, fused) = (s.strain(), s.fused());
-        // Pressure first: the dummy particles' pressure, density and no-slip velocity are
-        // extrapolated from the current fluid state before any pass reads them.
-        // With σ/ρ² from the pressure and the τ of the last evaluation (zero without the
-        // stress tensor), in the same loop, before the fused pass that reads it (a two-pass
-        // scheme refreshes it after its strain pass).
-        scheme::update_pressure_volume_and_stress(
-            &s.eos,
-            &mut self.fluid,
-            &mut self.volume,
-            &mut self.sigma,
-        );
-        lap(&mut t, &mut self.phases.density_strain);
-        if WALL == wall::ADAMI {
-            if s.mixed {
-                lanes::extrapolate_wall_state_mixed(k, s, nb, &self.fluid, &mut self.boundary);
-            } else {
-                scheme::extrapolate_wall_state(k, s, nb, &self.fluid, &mut self.boundary);
-            }
-            lap(&mut t, &mut self.phases.boundaries);
-        }
-        let (xsph, kgc) = (s.xsph_epsilon > 0.0, !self.fluid.grad_corr.is_empty());
-        let visc_form = s.visc_form();
-        // The τ the forces use, for the passes after them that read it (the energy pass and
-        // the reactions, on dummy walls), when the fused pass is about to overwrite it.
-        let reactions = self.compute_reactions || self.coupling.needs_reactions();
-        if s.lagged_stress && WALL == wall::ADAMI && (reactions || s.energy.is_some()) {
-            self.tau_used.clone_from(&self.fluid.tau);
-        } else {
-            self.tau_used.clear();
-        }
-        let (f, vol, sg, b, m) = (
-            &mut self.fluid,
-            &self.volume,
-            &self.sigma,
-            &self.boundary,
-            &mut self.masks,
-        );
-        // The rate pass for `$strain` and `$forces`, with the XSPH and kernel-gradient
-        // correction flags made constants: only the combinations that can occur.
-        macro_rules! rate_pass {
-            ($strain:literal, $forces:expr) => {
-                with_flag!(xsph, XSPH, {
-                    with_flag!(kgc, KGC, {
-                        scheme::rate_pass::<K, $strain, XSPH, KGC, WALL, { $forces }>(
-                            k, s, nb, f, vol, sg, b, m,
-                        )
-                    })
-                })
-            };
-        }
-        let masks_valid = match (strain, fused, visc_form) {
-            // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
-            _ if s.mixed => {
-                match (strain, visc_form) {
-                    (true, _) => lanes::rate_pass_mixed::<K, true, { visc::STRESS }, WALL>(
-                        k, s, nb, f, vol, sg, b,
-                    ),
-                    (false, visc::STRESS) => {
-                        lanes::rate_pass_mixed::<K, false, { visc::STRESS }, WALL>(
-                            k, s, nb, f, vol, sg, b,
-                        )
-                    }
-                    _ => lanes::rate_pass_mixed::<K, false, { visc::NONE }, WALL>(
-                        k, s, nb, f, vol, sg, b,
-                    ),
-                }
-                false
-            }
-            (true, false, _) => rate_pass!(true, visc::APART),
-            (true, true, _) => rate_pass!(true, visc::STRESS),
-            (false, _, visc::MORRIS) => rate_pass!(false, visc::MORRIS),
-            (false, _, visc::STRESS) => rate_pass!(false, visc::STRESS),
-            (false, _, _) => rate_pass!(false, visc::NONE),
-        };
-        self.masks_valid = !fused && masks_valid;
-        if !fused {
-            scheme::update_stress(&self.fluid, &mut self.sigma);
-        }
-        lap(&mut t, &mut self.phases.density_strain);
-        match visc_form {
-            visc::MORRIS => self.forces::<K, { visc::MORRIS }, WALL>(k, fused),
-            visc::STRESS => self.forces::<K, { visc::STRESS }, WALL>(k, fused),
-            _ => self.forces::<K, { visc::NONE }, WALL>(k, fused),
-        }
-    }
-
-    /// The force pass (unless `fused` into the rate pass), the energy pass and the
-    /// reactions on the boundary particles, for viscosity form `VISC` (the reactions use
-    /// the very pair terms of the force pass).
-    fn forces<K: Kernel, const VISC: u8, const WALL: u8>(&mut self, k: K, fused: bool) {
-        let nb = Neighbours {
-            grid: &self.grid,
-            fluid: &self.fluid_index,
-            boundary: &self.boundary_index,
-        };
-        let s = &self.scheme;
-        let (f, b, sg) = (&mut self.fluid, &self.boundary, &self.sigma);
-        // The rate pass's hits, when they all fitted their masks.
-        let masks = self.masks_valid.then_some(&self.masks[..]);
-        let kgc = !f.grad_corr.is_empty();
-        let mut t = Instant::now();
-        if !fused {
-            with_flag!(kgc, KGC, {
-                scheme::force_pass::<K, VISC, KGC, WALL>(k, s, nb, f, sg, b, masks)
-            });
-            lap(&mut t, &mut self.phases.forces);
-        }
-        // The viscous stress the forces used, when it is not the fluid's own.
-        let lagged_tau = (!self.tau_used.is_empty()).then_some(&self.tau_used[..]);
-        if let Some(e) = &s.energy {
-            with_flag!(kgc, KGC, {
-                scheme::energy_pass::<K, VISC, WALL, KGC>(k, e, nb, f, sg, lagged_tau, b)
-            });
-            lap(&mut t, &mut self.phases.energy);
-        }
-        if self.compute_reactions || self.coupling.needs_reactions() {
-            let (f, out) = (&self.fluid, &mut self.reactions);
-            // Without `compute_reactions`, only the coupling reads them: the bodies'.
-            let bodies_only = !self.compute_reactions;
-            with_flag!(kgc, KGC, {
-                scheme::boundary_reactions::<K, VISC, WALL, KGC>(
-                    k,
-                    s,
-                    nb,
-                    f,
-                    sg,
-                    lagged_tau,
-                    b,
-                    bodies_only,
-                    out,
-                )
-            });
-            lap(&mut t, &mut self.phases.boundaries);
+        dispatch::evaluate(&self.scheme, ev);
+        if wanted {
+            let mut t = Instant::now();
             self.coupling
                 .transmit_forces(&self.reactions, &self.boundary);
             lap(&mut t, &mut self.phases.rigid_coupling);
@@ -481,7 +256,7 @@ impl Simulation {
     /// Re-initialises the density when this step is one of `[scheme.reinit]`'s; whether it
     /// did.
     fn reinitialise_density(&mut self) -> bool {
-        let Some((method, every)) = self.scheme.reinit else {
+        let Some((_, every)) = self.scheme.reinit else {
             return false;
         };
         if !self.step.is_multiple_of(every) {
@@ -492,16 +267,8 @@ impl Simulation {
             fluid: &self.fluid_index,
             boundary: &self.boundary_index,
         };
-        with_kernel!(self.scheme.kernel, K, {
-            scheme::reinitialise_density(
-                K::new(self.scheme.h),
-                nb,
-                &self.fluid,
-                method,
-                &mut self.reinit_buffer,
-            )
-        });
-        std::mem::swap(&mut self.fluid.rho, &mut self.reinit_buffer);
+        dispatch::reinitialise_density(&self.scheme, nb, &self.fluid, &mut self.buffers.reinit);
+        std::mem::swap(&mut self.fluid.rho, &mut self.buffers.reinit);
         true
     }
 
@@ -522,23 +289,10 @@ impl Simulation {
             fluid: &self.fluid_index,
             boundary: &self.boundary_index,
         };
-        let (f, b, out) = (&self.fluid, &self.boundary, &mut self.shift_buffer);
-        let (s, h, vel) = (&self.scheme, self.scheme.h, &self.fluid.vel);
-        with_kernel_and_wall!(s, K, W, {
-            let k = K::new(h);
-            match kind {
-                Shift::Flow { coefficient, dt } => {
-                    scheme::shifting_pass::<K, W>(k, s, nb, f, b, out, |i, g, d| {
-                        shifting::shift(coefficient, h, vel[i].norm(), dt, g, d)
-                    })
-                }
-                Shift::Packing => scheme::shifting_pass::<K, W>(k, s, nb, f, b, out, |_, g, d| {
-                    shifting::packing_shift(h, g, d)
-                }),
-            }
-        });
+        let (f, b, out) = (&self.fluid, &self.boundary, &mut self.buffers.shift);
+        dispatch::shift(&self.scheme, nb, f, b, kind, out);
         let grid = &self.grid;
-        for (p, d) in self.fluid.pos.iter_mut().zip(&self.shift_buffer) {
+        for (p, d) in self.fluid.pos.iter_mut().zip(&self.buffers.shift) {
             *p += d;
             grid.wrap(p);
         }
@@ -737,8 +491,8 @@ impl Simulation {
         }
         let lent = Lent {
             u32s: self.fluid_index.scratch(),
-            scalars: &mut self.volume,
-            tensors: &mut self.sigma,
+            scalars: &mut self.buffers.volume,
+            tensors: &mut self.buffers.sigma,
         };
         self.fluid
             .permute(&keep, &mut self.scratch, lent, Rates::Reorder);
@@ -754,11 +508,13 @@ impl Simulation {
     /// Where the fit is singular (one or two neighbours) the Shepard average is used.
     /// `None` where no fluid particle is within the kernel support.
     pub fn interpolate(&self, points: &[Vec2]) -> Vec<Option<Sample>> {
-        with_kernel!(
-            self.scheme.kernel,
-            K,
-            self.interpolate_with(K::new(self.scheme.h), points)
-        )
+        struct Interpolate<'a>(&'a Simulation, &'a [Vec2]);
+        impl dispatch::KernelFn<Vec<Option<Sample>>> for Interpolate<'_> {
+            fn call<K: Kernel>(self, k: K) -> Vec<Option<Sample>> {
+                self.0.interpolate_with(k, self.1)
+            }
+        }
+        dispatch::with_kernel(&self.scheme, Interpolate(self, points))
     }
 
     fn interpolate_with<K: Kernel>(&self, k: K, points: &[Vec2]) -> Vec<Option<Sample>> {
@@ -817,7 +573,7 @@ impl Simulation {
 
     /// Pressure from the current (full-step) density, for output.
     pub fn refresh_pressure(&mut self) {
-        scheme::update_pressure(&self.scheme.eos, &mut self.fluid);
+        passes::density::update_pressure(&self.scheme.eos, &mut self.fluid);
     }
 
     /// Evaluates every rate again at the current state (positions, velocities, densities,
@@ -827,6 +583,27 @@ impl Simulation {
     /// replaces the lagged `τ` with the new one, and recomputes the forces on the bodies.
     pub fn refresh_rates(&mut self) {
         self.evaluate();
+    }
+
+    /// Runs the pair passes in `precision` from the next evaluation on, with the plan
+    /// rebuilt from the case for it: for comparing the two precisions on one state.
+    /// Refused (as in a case file) where mixed precision is not available.
+    pub fn set_precision(&mut self, precision: Precision) -> Result<(), CaseError> {
+        let mut loaded = LoadedCase {
+            case: self.case.clone(),
+            text: String::new(),
+            source: String::new(),
+            origin: format!("{} (precision set by the caller)", self.case.name),
+        };
+        loaded.case.scheme.precision = precision;
+        self.scheme = Scheme::for_run(&loaded)?;
+        self.case = loaded.case;
+        Ok(())
+    }
+
+    /// The plan of the scheme this run follows.
+    pub fn scheme(&self) -> &Scheme {
+        &self.scheme
     }
 
     /// The bodies' states (empty without bodies).

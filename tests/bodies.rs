@@ -30,7 +30,7 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
     );
     // At rest on the floor: what film is left between disc and floor is thinner than a
     // particle layer (which would hold the disc dx/2 to dx up), so within dx/4.
-    let dx = sim.scheme.dx;
+    let dx = sim.scheme().dx;
     assert!(
         b.position.y - r < 0.25 * dx,
         "the disc is not on the floor: y = {}",

@@ -62,7 +62,9 @@ fn digest(sim: &Simulation) -> u64 {
     d.fs(&f.drho);
     d.vs(&f.xsph);
     f.tau.iter().flatten().for_each(|&x| d.f(x));
-    f.grad_corr.iter().for_each(|m| m.iter().for_each(|&x| d.f(x)));
+    f.grad_corr
+        .iter()
+        .for_each(|m| m.iter().for_each(|&x| d.f(x)));
     d.fs(&f.temp);
     d.fs(&f.dtemp);
     let b = &sim.boundary;
@@ -86,9 +88,7 @@ fn digest(sim: &Simulation) -> u64 {
     d.word(sim.step);
     // The interpolation of the probes, at a few points across the fluid.
     let (lo, hi) = sim.domain;
-    let points: Vec<Vec2> = (1..8)
-        .map(|q| lo + (hi - lo) * (q as f64 / 8.0))
-        .collect();
+    let points: Vec<Vec2> = (1..8).map(|q| lo + (hi - lo) * (q as f64 / 8.0)).collect();
     for s in sim.interpolate(&points).into_iter().flatten() {
         d.v(s.velocity);
         d.f(s.pressure);
@@ -233,8 +233,18 @@ fn configs() -> Vec<Config> {
             &["discretization.dx=0.05", "scheme.precision=\"double\""],
             300,
         ),
-        c("cavity_re100", "cavity_re100", &["discretization.dx=4e-5"], 300),
-        c("cavity_re1000", "cavity_re1000", &["discretization.dx=4e-5"], 300),
+        c(
+            "cavity_re100",
+            "cavity_re100",
+            &["discretization.dx=4e-5"],
+            300,
+        ),
+        c(
+            "cavity_re1000",
+            "cavity_re1000",
+            &["discretization.dx=4e-5"],
+            300,
+        ),
         c("couette", "couette", &[], 300),
         c("poiseuille", "poiseuille", &[], 300),
         c("taylor_green", "taylor_green", &[], 200),
@@ -242,7 +252,12 @@ fn configs() -> Vec<Config> {
         c("heat_varying", "heat_varying_walls", &[], 200),
         c("spin_down", "vortex_spin_down", &[], 200),
         c("shear_cavity", "shear_cavity", &[], 200),
-        c("hydrostatic", "hydrostatic", &["discretization.dx=0.05"], 200),
+        c(
+            "hydrostatic",
+            "hydrostatic",
+            &["discretization.dx=0.05"],
+            200,
+        ),
         Config {
             settle: true,
             ..c("still_water_packing", "floating_box_still_water", &[], 100)

@@ -8,9 +8,9 @@ fn hydrostatic_tank_pressure_walls_and_mass() {
     let mut sim = common::settled("hydrostatic", &[]);
     let n0 = sim.fluid.len();
     let m0: f64 = sim.fluid.mass.iter().sum();
-    let rho0 = sim.scheme.rho0;
+    let rho0 = sim.scheme().rho0;
     let g = 9.81;
-    let dx = sim.scheme.dx;
+    let dx = sim.scheme().dx;
     // The tank is [0, 1] in x with the floor at y = 0.
     let mut worst_crossing = f64::INFINITY;
     let mut p_sum = vec![0.0; n0];
@@ -140,7 +140,7 @@ fn an_escaped_particle_is_removed_and_the_rest_keep_their_state() {
     // Particles stand dx apart: a probe given another particle's state would jump by at
     // least dx, where one step moves it by a few 1e-3 dx (this one is next to a wall).
     assert!(
-        (x1 - x0).norm() < 0.1 * sim.scheme.dx,
+        (x1 - x0).norm() < 0.1 * sim.scheme().dx,
         "the probe moved from {x0:?} to {x1:?} in one step"
     );
     assert!(

@@ -30,7 +30,7 @@ fn decay(exact: bool, t: f64) -> (f64, f64) {
     );
     let mut sim = Simulation::new(&loaded).expect("case builds");
     // At dx = 0.02 the acoustic step is 13 × below the viscous limit: lagged by default.
-    assert_eq!(sim.scheme.lagged_stress, !exact, "the scheme chosen");
+    assert_eq!(sim.scheme().lagged_stress, !exact, "the scheme chosen");
     let ke0 = kinetic_energy(&sim);
     let mut dt_max: f64 = 0.0;
     sim.advance_to(t, |s| dt_max = dt_max.max(s.dt))

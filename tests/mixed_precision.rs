@@ -16,6 +16,7 @@
 mod common;
 
 use sphfsi::Simulation;
+use sphfsi::case::Precision;
 use sphfsi::math::Vec2;
 use sphfsi::particles::Boundary;
 
@@ -48,10 +49,10 @@ const WALL_STATE_TOLERANCE: f64 = 1e-5;
 fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
     let mut sim: Simulation = common::settled(name, overrides);
     assert!(
-        sim.scheme.mixed,
+        sim.scheme().mixed,
         "{name}: the mixed pass applies to this scheme"
     );
-    sim.scheme.mixed = false;
+    sim.set_precision(Precision::Double).unwrap();
     for _ in 0..steps {
         sim.advance(f64::INFINITY).unwrap();
     }
@@ -66,12 +67,12 @@ fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
     );
     let walls = sim.boundary.clone();
     sim.fluid.tau = tau0;
-    sim.scheme.mixed = true;
+    sim.set_precision(Precision::Mixed).unwrap();
     sim.refresh_rates();
     if dummy_walls {
-        compare_wall_state(name, sim.scheme.rho0, &sim.boundary, &walls, false);
+        compare_wall_state(name, sim.scheme().rho0, &sim.boundary, &walls, false);
     }
-    let g = sim.scheme.gravity;
+    let g = sim.scheme().gravity;
     let (da, sa) = relative_difference(&sim.fluid.acc, &acc, |a: Vec2| a.norm(), |a, b| a - b);
     // The acceleration less gravity: what the pair and wall terms make.
     let pair_acc: Vec<Vec2> = acc.iter().map(|a| a - g).collect();
@@ -87,7 +88,7 @@ fn compare(name: &str, overrides: &[&str], steps: usize, dummy_walls: bool) {
         sim.fluid.len()
     );
     let mut compared = vec![("acceleration less gravity", dp, sp), ("dρ/dt", dd, sd)];
-    if sim.scheme.strain() {
+    if sim.scheme().strain() {
         compared.push(("τ", dt, st));
     } else {
         assert!(st == 0.0 && sim.fluid.tau.iter().all(|t| *t == [0.0; 3]));
@@ -181,10 +182,10 @@ fn mixed_wall_state_matches_double_with_temperature() {
         ],
     );
     assert!(
-        sim.scheme.mixed,
+        sim.scheme().mixed,
         "the mixed pass applies with the energy equation"
     );
-    sim.scheme.mixed = false;
+    sim.set_precision(Precision::Double).unwrap();
     for _ in 0..500 {
         sim.advance(f64::INFINITY).unwrap();
     }
@@ -193,9 +194,9 @@ fn mixed_wall_state_matches_double_with_temperature() {
     }
     sim.refresh_rates();
     let double = sim.boundary.clone();
-    sim.scheme.mixed = true;
+    sim.set_precision(Precision::Mixed).unwrap();
     sim.refresh_rates();
-    let rho0 = sim.scheme.rho0;
+    let rho0 = sim.scheme().rho0;
     compare_wall_state("heated floating box", rho0, &sim.boundary, &double, true);
 }
 

@@ -24,7 +24,7 @@ fn check(model: &str, extra: &[&str]) -> sphfsi::Simulation {
     let mut extra = extra.to_vec();
     extra.push("scheme.precision=\"double\"");
     let sim = check_to(model, &extra, 1e-9);
-    assert!(!sim.scheme.mixed);
+    assert!(!sim.scheme().mixed);
     sim
 }
 
@@ -40,7 +40,7 @@ fn check_to(model: &str, extra: &[&str], bound: f64) -> sphfsi::Simulation {
     let o: Vec<&str> = overrides.iter().map(|s| s.as_str()).collect();
     let mut sim = common::settled("floating_box_still_water", &o);
     sim.compute_reactions = true;
-    let gravity = sim.scheme.gravity;
+    let gravity = sim.scheme().gravity;
     let total = |s: &sphfsi::Simulation| {
         let mut m = 0.0;
         let mut p = Vec2::zeros();
@@ -102,7 +102,7 @@ fn fluid_momentum_balances_wall_and_body_reactions_with_the_lagged_viscous_stres
             "walls.tank.conditions={no_slip=true, tangential_speed=0.5}",
         ],
     );
-    assert!(sim.scheme.lagged_stress, "the stress is lagged here");
+    assert!(sim.scheme().lagged_stress, "the stress is lagged here");
     let tau_max = sim.fluid.tau.iter().map(|t| t[2].abs()).fold(0.0, f64::max);
     println!("largest shear stress {tau_max:.3e} Pa");
     assert!(tau_max > 1.0, "the walls shear the fluid: {tau_max} Pa");
@@ -120,7 +120,7 @@ fn fluid_momentum_balances_wall_and_body_reactions_monaghan_kos() {
 fn fluid_momentum_balances_wall_and_body_reactions_in_mixed_precision() {
     for model in ["monaghan_kos", "adami"] {
         let sim = check_to(model, &["scheme.precision=\"mixed\""], 1e-5);
-        assert!(sim.scheme.mixed, "the mixed pass runs");
+        assert!(sim.scheme().mixed, "the mixed pass runs");
     }
 }
 

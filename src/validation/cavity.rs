@@ -95,7 +95,7 @@ fn centrelines(
         super::nu(&sim),
         u_lid * l / re,
     )?;
-    let dx = sim.scheme.dx;
+    let dx = sim.scheme().dx;
     let end = sim.case.time.end;
     let samples = 20;
     let inside = |s: f64| s * l >= dx && (1.0 - s) * l >= dx;

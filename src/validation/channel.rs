@@ -46,7 +46,7 @@ fn run(
     expect_param(ctx, "fluid.viscosity / fluid.density", nu(&sim), NU)?;
     expect_param(ctx, "fluid.blocks.0.max", block_max(&sim, 1), L)?;
     let dx_full = ctx.load(&[])?.case.discretization.dx;
-    let dx = sim.scheme.dx;
+    let dx = sim.scheme().dx;
     let label = ctx.label_channel(&sim);
     let mut transient: f64 = 0.0;
     let mut series = Vec::new();
@@ -123,6 +123,6 @@ fn row_profile(sim: &Simulation, dx: f64, scale: f64) -> Vec<(f64, f64)> {
 
 impl Context {
     fn label_channel(&self, sim: &Simulation) -> String {
-        format!("{} ({} across)", self.name, (L / sim.scheme.dx).round())
+        format!("{} ({} across)", self.name, (L / sim.scheme().dx).round())
     }
 }

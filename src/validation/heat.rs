@@ -21,7 +21,7 @@ fn initial_temperature(sim: &Simulation) -> f64 {
 
 fn diffusivity(sim: &Simulation) -> f64 {
     let e = sim.case.energy.as_ref().expect("a heat case has [energy]");
-    e.conductivity / (sim.scheme.rho0 * e.heat_capacity)
+    e.conductivity / (sim.scheme().rho0 * e.heat_capacity)
 }
 
 pub fn fixed_walls(ctx: &Context) -> Result<Report, Error> {
@@ -46,7 +46,7 @@ pub fn fixed_walls(ctx: &Context) -> Result<Report, Error> {
     let centre = Vec2::new(0.5 * L, 0.5 * L);
     let (mut centre_err, mut sph) = (0.0f64, Vec::new());
     let mut field_rows = Vec::new();
-    let target = ctx.target(0.01, sim.scheme.dx, dx_full);
+    let target = ctx.target(0.01, sim.scheme().dx, dx_full);
     let label = ctx.label(&sim, "");
     // Output every ΔFo = 0.005 up to Fo = 0.2; the series is compared from Fo = 0.01,
     // where its first 400 modes have converged.
@@ -150,7 +150,7 @@ pub fn varying_walls(ctx: &Context) -> Result<Report, Error> {
             quantity: format!("steady temperature field at Fo = {fo:.2}"),
             measure: "max |T - T_exact| / (T_max - T_min) over particles".into(),
             error: e,
-            target: Some(ctx.target(0.01, sim.scheme.dx, dx_full)),
+            target: Some(ctx.target(0.01, sim.scheme().dx, dx_full)),
         }],
         plots: vec![Plot {
             stem: ctx.name.clone(),

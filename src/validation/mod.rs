@@ -77,7 +77,7 @@ fn wall_temperature(sim: &Simulation, wall: &str, x: f64, y: f64) -> f64 {
 
 /// The kinematic viscosity of the case (m²/s).
 fn nu(sim: &Simulation) -> f64 {
-    sim.scheme.mu / sim.scheme.rho0
+    sim.scheme().mu / sim.scheme().rho0
 }
 
 /// The first fluid block's upper corner.

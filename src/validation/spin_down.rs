@@ -45,7 +45,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
     let speed = super::wall_value(&sim, "square", |c| c.tangential_speed);
     super::expect_param(ctx, "walls.square.conditions.tangential_speed", speed, U)?;
     super::expect_param(ctx, "fluid.blocks.0.max", super::block_max(&sim, 0), L)?;
-    let dx = sim.scheme.dx;
+    let dx = sim.scheme().dx;
     let half = 0.5 * L - dx;
     let s: Vec<f64> = (0..=40)
         .map(|k| -half + 2.0 * half * k as f64 / 40.0)

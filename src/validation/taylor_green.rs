@@ -38,7 +38,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
         quantity: format!("kinetic energy at t = {end}"),
         measure: "|KE/KE0 - e^(2bt)| / e^(2bt)".into(),
         error: (ke / ke_exact - 1.0).abs(),
-        target: Some(ctx.target(0.03, sim.scheme.dx, dx_full)),
+        target: Some(ctx.target(0.03, sim.scheme().dx, dx_full)),
     };
     Ok(Report {
         rows: vec![row],

@@ -1,118 +1,41 @@
-//! The fused rate pass in mixed precision (`scheme.precision = "mixed"`): the pair terms of
-//! eight fluid particles at a time, one per `f32` lane of an AVX register, summed in `f32`;
-//! and, on dummy walls, the extrapolation of the walls' state (pressure, density, no-slip
-//! velocity, wall temperature) eight dummy particles at a time the same way
-//! ([`extrapolate_wall_state_mixed`]). Everything else (the state, the integration, the
-//! walls' terms in the pass, the rigid bodies) stays `f64`.
+//! The fused rate pass in mixed precision (`scheme.precision = "mixed"`): the fluid pair
+//! terms of eight particles at a time, one per `f32` lane of an AVX register, summed in
+//! `f32`. Everything else (the state, the integration, the walls' terms, the rigid bodies)
+//! stays `f64`.
 //!
-//! The eight particles are eight consecutive ones in cell order, so they mostly sit in one
-//! or two neighbouring cells (a chunk that spans a row's end or a gap in a sparse row is
-//! split into runs of neighbouring cells) and share their candidate neighbours: the 3 × 3
-//! cell blocks of a run's cells, merged row by row into three contiguous index ranges. Each
-//! candidate `j` is read once, broadcast to the lanes, and its pair terms computed for all
-//! eight at once; a lane out of reach (`r ≥ 2h`, `j` itself, or another run's lane) gets
-//! `1/r = 0`, which zeroes every term of it (each is proportional to `∇W`), so there is no
-//! per-lane branch and no screening pass; a candidate out of every lane's reach is skipped
-//! whole. This trades the scalar pass's screening and 21 scalar pair terms a particle for
-//! about 8 candidates a particle (in reach of a lane) in eight-wide lanes.
+//! The eight particles are eight consecutive ones in cell order ([`crate::neighbors::runs`]):
+//! they share their candidate neighbours. Each candidate `j` is read once, broadcast to the
+//! lanes, and its pair terms computed for all eight at once; a lane out of reach
+//! (`r ≥ 2h`, `j` itself, or another run's lane) gets `1/r = 0`, which zeroes every term of
+//! it (each is proportional to `∇W`), so there is no per-lane branch and no screening
+//! pass; a candidate out of every lane's reach is skipped whole.
 //!
 //! What `f32` costs: positions enter relative to the run's first particle (so `x_ij` keeps
 //! 24 bits over a few cells), densities in the diffusion term as `ρ - ρ0` (so their
 //! difference keeps its digits), and each rate has a rounding error of about 10⁻⁵ of the
 //! largest pair terms it sums (the pressure terms, which cancel to `g`), orders below the
-//! discretisation error the validation measures. The dam break's validation numbers are
-//! the `f64` ones to within one printed digit; the Archimedes drafts move by their spread
-//! under rounding, up to 0.18 % of the height (the README lists them). The normal viscous
-//! stress enters as part of `σ/ρ²`, beside the pressure, so it carries the pressure's
-//! rounding: a flow whose viscous force
-//! is not far above `ε P/ρ² m |∇W|` (ε = 6·10⁻⁸) should run in `double`. DualSPHysics
-//! computes in single precision by default for the same reasons.
+//! discretisation error the validation measures (docs/validation.md compares both
+//! precisions). The normal viscous stress enters as part of `σ/ρ²`, beside the pressure,
+//! so it carries the pressure's rounding: a flow whose viscous force is not far above
+//! `ε P/ρ² m |∇W|` (ε = 6·10⁻⁸) should run in `double`. DualSPHysics computes in single
+//! precision by default for the same reasons.
 //!
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
 
-use crate::boundary::Adami2012SumsLanes;
+use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
+use crate::boundary::wall_acceleration::add_wall_acceleration;
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term_lanes};
 use crate::equations::momentum::stress_term_lanes;
 use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
 use crate::kernel::Kernel;
 use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
-use crate::neighbors::CellGrid;
+use crate::neighbors::iter::Neighbours;
+use crate::neighbors::runs::{for_each_run, gather};
 use crate::particles::{Boundary, Fluid};
-use crate::scheme::{FluidPoint, Neighbours, Scheme, add_dummy_terms, add_wall_acceleration, wall};
+use crate::scheme::Scheme;
+use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
-
-/// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
-/// the last chunk repeat its last particle, and their results are dropped).
-#[inline(always)]
-fn gather(i0: usize, len: usize, f: impl Fn(usize) -> f32) -> F8 {
-    F8::from_array(std::array::from_fn(|l| f(i0 + l.min(len - 1))))
-}
-
-/// A run of a chunk's lanes (see `for_each_run!`).
-struct Run {
-    /// The run's row of cells, and its first and last column.
-    row: usize,
-    first: usize,
-    last: usize,
-    /// The run's first particle: positions relative to it keep `f32`'s 24 bits over the
-    /// run's few cells, wherever the run is in the domain.
-    origin: Vec2,
-    /// Every lane's position relative to `origin`.
-    x: V8,
-    /// All bits set in the run's lanes, zero in the others.
-    active: F8,
-}
-
-/// Runs `$body` with `$run` bound to each run of the chunk of the particles
-/// `$i0..$i0 + $len` (the chunk's lanes) of `$pos`, which are in cell order. A run is a
-/// stretch of lanes in one row of cells with at most one empty column between two of
-/// them: its cells are a few neighbouring ones, which span the columns of its first and
-/// last lane (one run a chunk, but at a row's end or where a sparse row leaves a gap:
-/// spray, a free surface). The 3 × 3 cell blocks of a run's cells merge row by row into
-/// three contiguous ranges of candidates ([`CellGrid::row_block_ranges`]). A macro, so
-/// that the body is the caller's own loop: as a function taking a closure the rate pass
-/// ran 4.4 % slower on one thread (median of six paired runs at 20 k; its sums reached
-/// through the closure's references), and as a function returning the runs, 5.6 %.
-macro_rules! for_each_run {
-    ($grid:expr, $pos:expr, $i0:expr, $len:expr, |$run:ident| $body:block) => {{
-        let (grid, pos, i0, len): (&CellGrid, &[Vec2], usize, usize) = ($grid, $pos, $i0, $len);
-        let cells: [(usize, usize); LANES] =
-            std::array::from_fn(|l| grid.coords(pos[i0 + l.min(len - 1)]));
-        debug_assert!(
-            cells
-                .windows(2)
-                .all(|w| (w[0].1, w[0].0) <= (w[1].1, w[1].0))
-        );
-        let mut l0 = 0;
-        while l0 < LANES {
-            let row = cells[l0].1;
-            let l1 = (l0 + 1..LANES)
-                .find(|&l| cells[l].1 != row || cells[l].0 > cells[l - 1].0 + 2)
-                .unwrap_or(LANES);
-            let origin = pos[i0 + l0.min(len - 1)];
-            let $run = &Run {
-                row,
-                first: cells[l0].0,
-                last: cells[l1 - 1].0,
-                origin,
-                x: V8 {
-                    x: gather(i0, len, |i| (pos[i].x - origin.x) as f32),
-                    y: gather(i0, len, |i| (pos[i].y - origin.y) as f32),
-                },
-                active: F8::from_array(std::array::from_fn(|l| {
-                    if (l0..l1).contains(&l) {
-                        f32::from_bits(u32::MAX)
-                    } else {
-                        0.0
-                    }
-                })),
-            };
-            $body
-            l0 = l1;
-        }
-    }};
-}
 
 /// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
 /// diffusion, the velocity gradient and `τ` when `STRAIN`, the momentum equation of form
@@ -120,7 +43,7 @@ macro_rules! for_each_run {
 /// walls of model `WALL`) with the fluid pair terms in `f32` lanes; the walls' terms are
 /// the `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows.
 /// It is always fused: it records no neighbour masks.
-pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL: u8>(
+pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -247,12 +170,12 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
                     // replaced.
                     tau: if STRAIN { t[l] } else { [0.0; 3] },
                 };
-                if WALL == wall::ADAMI {
-                    add_dummy_terms::<K, STRAIN, VISC>(
+                if W::DUMMY {
+                    add_dummy_terms::<K, V, STRAIN>(
                         k, s, nb, boundary, &fi, &mut div, &mut g, pairs,
                     )
                 } else {
-                    add_wall_acceleration::<K, VISC, WALL, false>(k, s, nb, boundary, &fi, pairs)
+                    add_wall_acceleration::<K, V, W, false>(k, s, nb, boundary, &fi, pairs)
                 }
             } else {
                 pairs
@@ -272,117 +195,12 @@ pub fn rate_pass_mixed<K: Kernel, const STRAIN: bool, const VISC: u8, const WALL
         .for_each(|(c, ((d, t), a))| chunk(c, d, t, a));
 }
 
-/// [`crate::scheme::extrapolate_wall_state`] with the pair sums in `f32` lanes: the
-/// pressure (Adami Eq. 27), density, no-slip velocity and wall temperature of eight dummy
-/// particles at a time, consecutive in cell order, summed over the fluid candidates of their
-/// runs' merged cell blocks; each lane's sums then go through the `f64` formulas of
-/// [`crate::boundary::Adami2012Sums`]. The same `f32` arguments as the rate pass's hold: positions relative
-/// to the run's first particle, and sums of a few tens of positive terms (the weights, the
-/// pressures), so each extrapolated value carries about 10⁻⁶ of its size. Bounded grids
-/// only (the mixed scheme's).
-pub fn extrapolate_wall_state_mixed<K: Kernel>(
-    k: K,
-    s: &Scheme,
-    nb: Neighbours<'_>,
-    fluid: &Fluid,
-    boundary: &mut Boundary,
-) {
-    assert!(
-        s.mixed && !nb.grid.is_periodic(),
-        "the mixed extrapolation needs a bounded grid"
-    );
-    if fluid.temp.is_empty() {
-        extrapolate::<K, false>(k, s, nb, fluid, boundary);
-    } else {
-        extrapolate::<K, true>(k, s, nb, fluid, boundary);
-    }
-}
-
-/// [`extrapolate_wall_state_mixed`], with the temperature sum when `ENERGY`.
-fn extrapolate<K: Kernel, const ENERGY: bool>(
-    k: K,
-    s: &Scheme,
-    nb: Neighbours<'_>,
-    fluid: &Fluid,
-    boundary: &mut Boundary,
-) {
-    let Boundary {
-        pos,
-        vel,
-        acc,
-        pressure,
-        rho,
-        vel_ghost,
-        temp,
-        temp_ghost,
-        ..
-    } = boundary;
-    let n = pos.len();
-    let (pos, vel, acc, temp) = (&pos[..], &vel[..n], &acc[..n], &temp[..n]);
-    let nf = fluid.len();
-    let (fpos, fvel, fp, frho) = (
-        &fluid.pos[..],
-        &fluid.vel[..nf],
-        &fluid.pressure[..nf],
-        &fluid.rho[..nf],
-    );
-    // Read only with the energy equation (empty without it).
-    let ftemp = &fluid.temp[..];
-    let s2 = F8::splat((k.support() * k.support()) as f32);
-    let chunk = |c: usize, p: &mut [f64], r: &mut [f64], vg: &mut [Vec2], tg: &mut [f64]| {
-        let (i0, len) = (c * LANES, p.len());
-        let mut sums = Adami2012SumsLanes::default();
-        for_each_run!(nb.grid, pos, i0, len, |run| {
-            for range in nb
-                .grid
-                .row_block_ranges(nb.fluid, run.row, run.first, run.last)
-            {
-                let r = range;
-                let candidates = (fpos[r.clone()].iter().zip(&fvel[r.clone()]))
-                    .zip(fp[r.clone()].iter().zip(&frho[r.clone()]))
-                    .zip(r);
-                for (((&pf, &vf), (&p_f, &rho_f)), f) in candidates {
-                    let xf = pf - run.origin;
-                    let x_wf = run.x - V8::splat(xf.x as f32, xf.y as f32);
-                    let r2 = x_wf.dot(x_wf);
-                    let reach = r2.simd_lt(s2) & run.active;
-                    if reach.none() {
-                        continue;
-                    }
-                    let w = reach & k.w_lanes(r2.sqrt());
-                    sums.add(
-                        F8::splat(p_f as f32),
-                        F8::splat(rho_f as f32),
-                        V8::splat(vf.x as f32, vf.y as f32),
-                        x_wf,
-                        w,
-                    );
-                    if ENERGY {
-                        sums.add_temperature(F8::splat(ftemp[f] as f32), w);
-                    }
-                }
-            }
-        });
-        for (l, sums) in sums.to_sums().iter().take(len).enumerate() {
-            let w = i0 + l;
-            (p[l], r[l], vg[l], tg[l]) =
-                sums.wall_state(s.gravity, &s.eos, acc[w], vel[w], temp[w]);
-        }
-    };
-    pressure
-        .par_chunks_mut(LANES)
-        .zip(rho.par_chunks_mut(LANES))
-        .zip(vel_ghost.par_chunks_mut(LANES))
-        .zip(temp_ghost.par_chunks_mut(LANES))
-        .enumerate()
-        .for_each(|(c, (((p, r), vg), tg))| chunk(c, p, r, vg, tg));
-}
-
 #[cfg(test)]
 mod tests {
     //! Each lane form against its `f64` form, on pairs spread over the support: to a few
     //! `f32` roundings (ε = 6·10⁻⁸) of the term's size.
     use super::*;
+    use crate::boundary::Adami2012SumsLanes;
     use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
     use crate::equations::continuity::continuity_term;
     use crate::equations::density_diffusion::{DensityDiffusion, DiffusionModel};

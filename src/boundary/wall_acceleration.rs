@@ -1,0 +1,59 @@
+//! The walls' acceleration of one fluid particle, for either wall model: the sum over the
+//! boundary particles near it, shared by the scalar and the mixed-precision passes.
+
+use crate::boundary::dummy_terms::{FluidPoint, dummy_pair_acceleration};
+use crate::kernel::Kernel;
+use crate::math::Vec2;
+use crate::neighbors::iter::Neighbours;
+use crate::particles::Boundary;
+use crate::scheme::Scheme;
+use crate::scheme::forms::{ViscousForm, WallModel};
+
+/// `a` plus the acceleration of fluid particle `fi` due to every boundary particle near
+/// it: dummy particles (`WALL == ADAMI`) or repulsive ones (added to `a` one by one, so the
+/// sum is the same wherever it is called from).
+#[inline(always)]
+pub(crate) fn add_wall_acceleration<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
+    k: K,
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    fi: &FluidPoint,
+    mut a: Vec2,
+) -> Vec2 {
+    if !W::DUMMY {
+        return add_repulsive_acceleration(s, nb, boundary, fi.x, a);
+    }
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, fi.x) {
+        let fi = FluidPoint {
+            x: fi.x + shift,
+            ..*fi
+        };
+        for kb in range {
+            a += dummy_pair_acceleration::<K, V, KGC>(k, s, boundary, kb, &fi);
+        }
+    }
+    a
+}
+
+/// `a` plus the acceleration of a fluid particle at `x` due to every repulsive boundary
+/// particle near it (Eqs. 40–42), added one by one: the repulsive-wall sum of
+/// [`add_wall_acceleration`] (so of the scalar and the mixed-precision passes alike).
+#[inline(always)]
+fn add_repulsive_acceleration(
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    x: Vec2,
+    mut a: Vec2,
+) -> Vec2 {
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, x) {
+        let x = x + shift;
+        for kb in range {
+            a += s
+                .wall
+                .acceleration(x - boundary.pos[kb], boundary.normal[kb]);
+        }
+    }
+    a
+}

@@ -1,0 +1,355 @@
+//! The one place where the plan ([`Scheme`]) picks the compiled passes: the kernel type,
+//! the viscous form and the wall model become type parameters and the flags constants, so
+//! each pass runs with its options compiled in and none tested per pair. Only the
+//! combinations the plan can produce are instantiated.
+
+use crate::corrections::shifting;
+use crate::kernel::{CubicSpline, Kernel, KernelKind, WendlandC2};
+use crate::math::Vec2;
+use crate::neighbors::iter::{Neighbours, RowMasks};
+use crate::particles::{Boundary, Fluid};
+use crate::passes;
+use crate::profile::{PhaseTimes, lap};
+use crate::scheme::Scheme;
+use crate::scheme::forms::{
+    Dummy, Inviscid, Morris, Repulsive, StressTensor, Viscous, ViscousForm, WallModel,
+};
+use crate::{boundary, case::DensityForm};
+use std::time::Instant;
+
+/// Calls `$body` with `$k` bound to the kernel type of `$kind`.
+macro_rules! with_kernel {
+    ($kind:expr, $k:ident, $body:expr) => {
+        match $kind {
+            KernelKind::CubicSpline => {
+                type $k = CubicSpline;
+                $body
+            }
+            KernelKind::WendlandC2 => {
+                type $k = WendlandC2;
+                $body
+            }
+        }
+    };
+}
+
+/// Calls `$body` with the constant `$c` equal to the run-time flag `$flag`.
+macro_rules! with_flag {
+    ($flag:expr, $c:ident, $body:expr) => {
+        if $flag {
+            const $c: bool = true;
+            $body
+        } else {
+            const $c: bool = false;
+            $body
+        }
+    };
+}
+
+/// Calls `$body` with `$k` bound to the kernel type and `$w` to the wall model of `$s`.
+macro_rules! with_kernel_and_wall {
+    ($s:expr, $k:ident, $w:ident, $body:expr) => {
+        match $s.wall_model {
+            crate::boundary::BoundaryModel::MonaghanKos => {
+                type $w = Repulsive;
+                with_kernel!($s.kernel, $k, $body)
+            }
+            crate::boundary::BoundaryModel::Adami => {
+                type $w = Dummy;
+                with_kernel!($s.kernel, $k, $body)
+            }
+        }
+    };
+}
+
+/// Calls `$body` with `$v` bound to the viscous form `$form`.
+macro_rules! with_viscous {
+    ($form:expr, $v:ident, $body:expr) => {
+        match $form {
+            Viscous::Inviscid => {
+                type $v = Inviscid;
+                $body
+            }
+            Viscous::StressTensor => {
+                type $v = StressTensor;
+                $body
+            }
+            Viscous::Morris => {
+                type $v = Morris;
+                $body
+            }
+        }
+    };
+}
+
+/// The buffers an evaluation fills besides the particles' own fields: rebuilt by every
+/// evaluation; between evaluations `sigma` and `volume` are the reorder's scratch and hold
+/// nothing meaningful.
+#[derive(Debug, Default)]
+pub struct PassBuffers {
+    /// `σ_i/ρ_i²` of every particle.
+    pub sigma: Vec<[f64; 3]>,
+    /// `m_i/ρ_i` of every particle.
+    pub volume: Vec<f64>,
+    /// The rate pass's neighbours as bit masks, replayed by the force pass (see
+    /// [`RowMasks`]), recorded only when the force pass is a pass of its own (not
+    /// [`Scheme::fused`]), else empty; and whether every particle's fitted.
+    pub masks: Vec<RowMasks>,
+    /// Whether `masks` hold every particle's hits.
+    pub masks_valid: bool,
+    /// With a lagged stress and dummy walls, the `τ` the forces of an evaluation used
+    /// (the last evaluation's), kept for the energy pass and the wall reactions after the
+    /// fused pass has overwritten `fluid.tau`; empty otherwise.
+    pub tau_used: Vec<[f64; 3]>,
+    /// The filtered densities of a re-initialisation.
+    pub reinit: Vec<f64>,
+    /// The shifts of a shifting or packing pass.
+    pub shift: Vec<Vec2>,
+}
+
+/// What one evaluation of the rates reads and writes.
+pub struct Evaluation<'a> {
+    /// The neighbour search of the current positions.
+    pub nb: Neighbours<'a>,
+    /// The fluid (sorted by cell).
+    pub fluid: &'a mut Fluid,
+    /// The boundary (sorted by cell).
+    pub boundary: &'a mut Boundary,
+    /// The evaluation's buffers.
+    pub buffers: &'a mut PassBuffers,
+    /// The fluid's force on the boundary particles, when wanted, and whether on the
+    /// bodies' particles only (the walls' then get zero).
+    pub reactions: Option<(&'a mut Vec<Vec2>, bool)>,
+    /// The step (the kernel-gradient correction is refreshed every N).
+    pub step: u64,
+    /// Where the time goes.
+    pub phases: &'a mut PhaseTimes,
+}
+
+/// Evaluates every rate of the fluid (and the dummy walls' state and the reactions) at
+/// the current state, with the passes the plan `s` selects.
+pub fn evaluate(s: &Scheme, ev: Evaluation<'_>) {
+    with_kernel_and_wall!(s, K, W, evaluate_with::<K, W>(s, ev))
+}
+
+/// [`evaluate`] for kernel `K` and wall model `W`.
+fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
+    let k = K::new(s.h);
+    let Evaluation {
+        nb,
+        fluid,
+        boundary,
+        buffers: bf,
+        reactions,
+        step,
+        phases,
+    } = ev;
+    let mut t = Instant::now();
+    if let Some(every) = s.kgc_every
+        && step.is_multiple_of(every)
+    {
+        passes::corrections::refresh_gradient_correction(k, nb, fluid);
+        lap(&mut t, &mut phases.corrections);
+    }
+    if s.density == DensityForm::Summation {
+        passes::density::summation_density(k, nb, fluid);
+    }
+    let (strain, fused) = (s.strain(), s.fused());
+    // Pressure first: the dummy particles' pressure, density and no-slip velocity are
+    // extrapolated from the current fluid state before any pass reads them. With σ/ρ² from
+    // the pressure and the τ of the last evaluation (zero without the stress tensor), in
+    // the same loop, before the fused pass that reads it (a two-pass scheme refreshes it
+    // after its strain pass).
+    passes::density::update_pressure_volume_and_stress(
+        &s.eos,
+        fluid,
+        &mut bf.volume,
+        &mut bf.sigma,
+    );
+    lap(&mut t, &mut phases.density_strain);
+    if W::DUMMY {
+        if s.mixed {
+            boundary::extrapolation::extrapolate_wall_state_mixed(k, s, nb, fluid, boundary);
+        } else {
+            boundary::extrapolation::extrapolate_wall_state(k, s, nb, fluid, boundary);
+        }
+        lap(&mut t, &mut phases.boundaries);
+    }
+    let (xsph, kgc) = (s.xsph_epsilon > 0.0, !fluid.grad_corr.is_empty());
+    let visc_form = s.visc_form();
+    // The τ the forces use, for the passes after them that read it (the energy pass and
+    // the reactions, on dummy walls), when the fused pass is about to overwrite it.
+    if s.lagged_stress && W::DUMMY && (reactions.is_some() || s.energy.is_some()) {
+        bf.tau_used.clone_from(&fluid.tau);
+    } else {
+        bf.tau_used.clear();
+    }
+    let (vol, sg, b, m) = (&bf.volume, &bf.sigma, &*boundary, &mut bf.masks);
+    // The rate pass for viscous form `$v`, `$strain` and `$fused`, with the XSPH and
+    // kernel-gradient correction flags made constants: only the combinations that occur.
+    macro_rules! rate_pass {
+        ($v:ty, $strain:literal, $fused:literal) => {
+            with_flag!(xsph, XSPH, {
+                with_flag!(kgc, KGC, {
+                    passes::rates::rate_pass::<K, $v, W, KGC, $strain, XSPH, $fused>(
+                        k, s, nb, fluid, vol, sg, b, m,
+                    )
+                })
+            })
+        };
+    }
+    let masks_valid = if s.mixed {
+        // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
+        match (strain, visc_form) {
+            (true, _) => passes::mixed::rate_pass_mixed::<K, StressTensor, W, true>(
+                k, s, nb, fluid, vol, sg, b,
+            ),
+            (false, Viscous::StressTensor) => {
+                passes::mixed::rate_pass_mixed::<K, StressTensor, W, false>(
+                    k, s, nb, fluid, vol, sg, b,
+                )
+            }
+            _ => {
+                passes::mixed::rate_pass_mixed::<K, Inviscid, W, false>(k, s, nb, fluid, vol, sg, b)
+            }
+        }
+        false
+    } else {
+        match (strain, fused, visc_form) {
+            (true, false, _) => rate_pass!(StressTensor, true, false),
+            (true, true, _) => rate_pass!(StressTensor, true, true),
+            (false, _, Viscous::Morris) => rate_pass!(Morris, false, true),
+            (false, _, Viscous::StressTensor) => rate_pass!(StressTensor, false, true),
+            (false, _, Viscous::Inviscid) => rate_pass!(Inviscid, false, true),
+        }
+    };
+    bf.masks_valid = !fused && masks_valid;
+    if !fused {
+        passes::density::update_stress(fluid, &mut bf.sigma);
+    }
+    lap(&mut t, &mut phases.density_strain);
+    with_viscous!(visc_form, V, {
+        forces::<K, V, W>(s, k, nb, fluid, boundary, bf, reactions, phases)
+    })
+}
+
+/// The force pass (unless [`Scheme::fused`] into the rate pass), the energy pass and the
+/// reactions on the boundary particles, for viscous form `V` (the reactions use the very
+/// pair terms of the force pass).
+#[allow(clippy::too_many_arguments)]
+fn forces<K: Kernel, V: ViscousForm, W: WallModel>(
+    s: &Scheme,
+    k: K,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+    boundary: &Boundary,
+    bf: &PassBuffers,
+    reactions: Option<(&mut Vec<Vec2>, bool)>,
+    phases: &mut PhaseTimes,
+) {
+    let sg = &bf.sigma;
+    // The rate pass's hits, when they all fitted their masks.
+    let masks = bf.masks_valid.then_some(&bf.masks[..]);
+    let kgc = !fluid.grad_corr.is_empty();
+    let mut t = Instant::now();
+    if !s.fused() {
+        with_flag!(kgc, KGC, {
+            passes::forces::force_pass::<K, V, W, KGC>(k, s, nb, fluid, sg, boundary, masks)
+        });
+        lap(&mut t, &mut phases.forces);
+    }
+    // The viscous stress the forces used, when it is not the fluid's own.
+    let lagged_tau = (!bf.tau_used.is_empty()).then_some(&bf.tau_used[..]);
+    if let Some(e) = &s.energy {
+        with_flag!(kgc, KGC, {
+            passes::energy::energy_pass::<K, V, W, KGC>(k, e, nb, fluid, sg, lagged_tau, boundary)
+        });
+        lap(&mut t, &mut phases.energy);
+    }
+    if let Some((out, bodies_only)) = reactions {
+        with_flag!(kgc, KGC, {
+            boundary::reactions::boundary_reactions::<K, V, W, KGC>(
+                k,
+                s,
+                nb,
+                fluid,
+                sg,
+                lagged_tau,
+                boundary,
+                bodies_only,
+                out,
+            )
+        });
+        lap(&mut t, &mut phases.boundaries);
+    }
+}
+
+/// Shepard or MLS density re-initialisation of the plan's method into `out`.
+pub fn reinitialise_density(s: &Scheme, nb: Neighbours<'_>, fluid: &Fluid, out: &mut Vec<f64>) {
+    let Some((method, _)) = s.reinit else {
+        return;
+    };
+    with_kernel!(s.kernel, K, {
+        passes::corrections::reinitialise_density(K::new(s.h), nb, fluid, method, out)
+    });
+}
+
+/// What moves the particles in [`shift`].
+#[derive(Debug, Clone, Copy)]
+pub enum Shift {
+    /// The flow's particle shifting over a step `dt`.
+    Flow {
+        /// The shifting coefficient `A`.
+        coefficient: f64,
+        /// The step.
+        dt: f64,
+    },
+    /// One packing iteration of the settling phase.
+    Packing,
+}
+
+/// The shift of every fluid particle of kind `kind` into `out`.
+pub fn shift(
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    fluid: &Fluid,
+    boundary: &Boundary,
+    kind: Shift,
+    out: &mut Vec<Vec2>,
+) {
+    let (h, vel) = (s.h, &fluid.vel);
+    with_kernel_and_wall!(s, K, W, {
+        let k = K::new(h);
+        match kind {
+            Shift::Flow { coefficient, dt } => passes::shifting::shifting_pass::<K, W>(
+                k,
+                s,
+                nb,
+                fluid,
+                boundary,
+                out,
+                |i, g, d| shifting::shift(coefficient, h, vel[i].norm(), dt, g, d),
+            ),
+            Shift::Packing => passes::shifting::shifting_pass::<K, W>(
+                k,
+                s,
+                nb,
+                fluid,
+                boundary,
+                out,
+                |_, g, d| shifting::packing_shift(h, g, d),
+            ),
+        }
+    });
+}
+
+/// Calls `f` with the plan's kernel (for the passes outside a step: interpolation).
+pub fn with_kernel<R>(s: &Scheme, f: impl KernelFn<R>) -> R {
+    with_kernel!(s.kernel, K, f.call(K::new(s.h)))
+}
+
+/// A function generic over the kernel, for [`with_kernel`].
+pub trait KernelFn<R> {
+    /// Calls the function with kernel `k`.
+    fn call<K: Kernel>(self, k: K) -> R;
+}
