@@ -1,10 +1,15 @@
-//! sphfsi: a 2D weakly compressible SPH solver (the model of the seed paper, restated in
-//! `physics.md`) with repulsive boundary particles, coupled to rapier rigid bodies.
+//! sphfsi: a 2D weakly compressible SPH solver (the model of the seed paper, stated in
+//! `docs/physics.md`) with repulsive or dummy-particle walls, coupled to rapier rigid
+//! bodies.
 //!
-//! A case file ([`case::Case`]) is resolved once into a [`scheme::Scheme`] and an initial
-//! state; [`simulation::Simulation`] advances it; [`run::run`] drives the time loop and the
-//! output. See the README's architecture section for the whole path from a case file to a
-//! VTK frame.
+//! The modules follow the pipeline: a case file ([`case`]) is resolved once into an
+//! immutable plan ([`scheme::plan`]) and an initial state of particles ([`particles`]); each
+//! step sorts them by cell ([`neighbors`]), runs the passes the plan selects
+//! ([`scheme::dispatch`]) over the equations ([`equations`], [`kernel`]) and corrections
+//! ([`corrections`]), with the walls' terms ([`boundary`]) and the bodies ([`coupling`]),
+//! and advances them ([`integrator`]); [`simulation::Simulation`] holds the state and the
+//! step, [`run::run`] the time loop and the output ([`output`]). docs/architecture.md
+//! walks the whole path.
 #![warn(missing_docs)]
 
 pub mod boundary;

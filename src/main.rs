@@ -332,7 +332,7 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         "scheme      density {:?}, viscosity {:?}, artificial α = {}, XSPH ε = {}, reinit {:?}, KGC every {:?}, diffusion coefficient {:.3e}",
         sim.scheme().density,
         sim.scheme().viscosity,
-        sim.scheme().artificial.alpha,
+        sim.scheme().artificial_coefficients.alpha,
         sim.scheme().xsph_epsilon,
         sim.scheme().reinit,
         sim.scheme().kgc_every,

@@ -16,7 +16,7 @@ pub fn from_parry(v: parry2d_f64::math::Vector) -> Vec2 {
     Vec2::new(v.x, v.y)
 }
 
-/// Eight `f32` lanes: the mixed-precision pair loop ([`crate::lanes`]) computes the pair
+/// Eight `f32` lanes: the mixed-precision pair loop ([`crate::passes::mixed`]) computes the pair
 /// terms of eight fluid particles at once in these (one AVX register).
 pub type F8 = wide::f32x8;
 
@@ -32,13 +32,110 @@ pub fn inv_sqrt(x: F8) -> F8 {
     y * (F8::splat(1.5) - F8::splat(0.5) * x * y * y)
 }
 
-/// A vector of eight 2D vectors, one per lane.
-#[derive(Clone, Copy, Debug)]
-pub struct V8 {
-    /// x components.
-    pub x: F8,
-    /// y components.
-    pub y: F8,
+/// The arithmetic the model's formulas are written in, once: `f64` for the scalar passes
+/// and [`F8`] (eight `f32` lanes) for the mixed-precision ones. A formula generic over
+/// `Real` is the one statement of its equation; each path instantiates it.
+pub trait Real:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+    + std::ops::Neg<Output = Self>
+    + std::ops::AddAssign
+{
+    /// The constant `x` (rounded to `f32` in lanes).
+    fn c(x: f64) -> Self;
+    /// `self · a + b`: one fused rounding in lanes (the multiply-add units), two in `f64`,
+    /// whose scalar passes keep the separate products and sums they are validated with.
+    fn mul_add(self, a: Self, b: Self) -> Self;
+    /// The larger of `self` and `o` (finite values).
+    fn max(self, o: Self) -> Self;
+    /// The smaller of `self` and `o` (finite values).
+    fn min(self, o: Self) -> Self;
+    /// `yes` where `self < bound`, else `no`: a branch in `f64`, a blend in lanes.
+    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn c(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        f64::max(self, o)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        f64::min(self, o)
+    }
+    #[inline(always)]
+    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self {
+        if self < bound { yes } else { no }
+    }
+}
+
+impl Real for F8 {
+    #[inline(always)]
+    fn c(x: f64) -> Self {
+        F8::splat(x as f32)
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        wide::f32x8::mul_add(self, a, b)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        self.fast_max(o)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        self.fast_min(o)
+    }
+    #[inline(always)]
+    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self {
+        wide::Select::select(self.simd_lt(bound), yes, no)
+    }
+}
+
+/// A 2D vector of [`Real`]s: the vectors of the generic formulas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Xy<T> {
+    /// x component.
+    pub x: T,
+    /// y component.
+    pub y: T,
+}
+
+/// Eight 2D vectors, one per lane.
+pub type V8 = Xy<F8>;
+
+impl<T: Real> Xy<T> {
+    /// `(x, y)`.
+    #[inline(always)]
+    pub fn new(x: T, y: T) -> Self {
+        Self { x, y }
+    }
+
+    /// The dot product `x·o.x + y·o.y`.
+    #[inline(always)]
+    pub fn dot(self, o: Self) -> T {
+        self.x.mul_add(o.x, self.y * o.y)
+    }
+
+    /// `self · s`.
+    #[inline(always)]
+    pub fn scale(self, s: T) -> Self {
+        Self {
+            x: self.x * s,
+            y: self.y * s,
+        }
+    }
 }
 
 impl V8 {
@@ -50,24 +147,34 @@ impl V8 {
             y: F8::splat(y),
         }
     }
+}
 
-    /// The dot product, lane by lane.
+impl From<Vec2> for Xy<f64> {
     #[inline(always)]
-    pub fn dot(self, o: Self) -> F8 {
-        self.x.mul_add(o.x, self.y * o.y)
+    fn from(v: Vec2) -> Self {
+        Self { x: v.x, y: v.y }
     }
+}
 
-    /// `s · self`, lane by lane.
+impl From<Xy<f64>> for Vec2 {
     #[inline(always)]
-    pub fn scale(self, s: F8) -> Self {
+    fn from(v: Xy<f64>) -> Self {
+        Vec2::new(v.x, v.y)
+    }
+}
+
+impl<T: Real> std::ops::Add for Xy<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
         Self {
-            x: self.x * s,
-            y: self.y * s,
+            x: self.x + o.x,
+            y: self.y + o.y,
         }
     }
 }
 
-impl std::ops::Sub for V8 {
+impl<T: Real> std::ops::Sub for Xy<T> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
@@ -78,7 +185,7 @@ impl std::ops::Sub for V8 {
     }
 }
 
-impl std::ops::Neg for V8 {
+impl<T: Real> std::ops::Neg for Xy<T> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
@@ -89,7 +196,7 @@ impl std::ops::Neg for V8 {
     }
 }
 
-impl std::ops::AddAssign for V8 {
+impl<T: Real> std::ops::AddAssign for Xy<T> {
     #[inline(always)]
     fn add_assign(&mut self, o: Self) {
         self.x += o.x;

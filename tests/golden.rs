@@ -48,8 +48,9 @@ impl Digest {
     }
 }
 
-/// The digest of a simulation's whole state.
-fn digest(sim: &Simulation) -> u64 {
+/// The digests of a simulation's whole state and of its interpolation at a few points
+/// (the probes'), apart so that a change of either shows as such.
+fn digest(sim: &Simulation) -> (u64, u64) {
     let mut d = Digest::default();
     let f = &sim.fluid;
     d.word(f.id.len() as u64);
@@ -86,7 +87,9 @@ fn digest(sim: &Simulation) -> u64 {
     d.f(sim.time);
     d.f(sim.dt);
     d.word(sim.step);
+    let state = d.0;
     // The interpolation of the probes, at a few points across the fluid.
+    let mut d = Digest::default();
     let (lo, hi) = sim.domain;
     let points: Vec<Vec2> = (1..8).map(|q| lo + (hi - lo) * (q as f64 / 8.0)).collect();
     for s in sim.interpolate(&points).into_iter().flatten() {
@@ -95,7 +98,7 @@ fn digest(sim: &Simulation) -> u64 {
         d.f(s.density);
         d.f(s.temperature);
     }
-    d.0
+    (state, d.0)
 }
 
 /// One configuration: a case, its overrides, steps, whether it settles first and whether
@@ -276,7 +279,7 @@ fn configs() -> Vec<Config> {
     ]
 }
 
-fn run(cfg: &Config) -> u64 {
+fn run(cfg: &Config) -> (u64, u64) {
     let mut overrides: Vec<&str> = cfg.overrides.to_vec();
     // Short settling phases: the digest is of the code path, not of the physics.
     let short = "settling.duration=0.02";
@@ -301,7 +304,16 @@ const DIGESTS: &str = "tests/golden/digests.txt";
 
 #[test]
 fn every_pass_combination_gives_the_checked_in_bits() {
-    let got: BTreeMap<&str, u64> = configs().iter().map(|c| (c.name, run(c))).collect();
+    let got: BTreeMap<String, u64> = configs()
+        .iter()
+        .flat_map(|c| {
+            let (state, probes) = run(c);
+            [
+                (format!("{}.state", c.name), state),
+                (format!("{}.probes", c.name), probes),
+            ]
+        })
+        .collect();
     let path = common::crate_path(DIGESTS);
     if std::env::var_os("SPHFSI_BLESS").is_some() {
         let mut text = String::from("# name digest (tests/golden.rs; SPHFSI_BLESS=1 rewrites)\n");
@@ -313,22 +325,25 @@ fn every_pass_combination_gives_the_checked_in_bits() {
         return;
     }
     let text = std::fs::read_to_string(&path).expect("tests/golden/digests.txt");
-    let want: BTreeMap<&str, u64> = text
+    let want: BTreeMap<String, u64> = text
         .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .map(|l| {
             let (n, d) = l.split_once(' ').expect("name digest");
-            (n, u64::from_str_radix(d.trim(), 16).expect("hex digest"))
+            (
+                n.to_string(),
+                u64::from_str_radix(d.trim(), 16).expect("hex digest"),
+            )
         })
         .collect();
     let differ: Vec<&str> = got
         .iter()
         .filter(|(n, d)| want.get(*n) != Some(d))
-        .map(|(n, _)| *n)
+        .map(|(n, _)| n.as_str())
         .collect();
     assert!(
         differ.is_empty() && want.len() == got.len(),
-        "results moved in: {differ:?} (of {} configurations)",
+        "results moved in: {differ:?} (of {} digests)",
         got.len()
     );
 }

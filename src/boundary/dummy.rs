@@ -14,34 +14,72 @@
 
 use crate::boundary::sampling::Side;
 use crate::equations::eos::Eos;
-use crate::math::{F8, LANES, V8, Vec2};
+use crate::math::{F8, LANES, Real, Vec2, Xy};
 
-/// Running sums of the pressure extrapolation at one dummy particle.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Adami2012Sums {
-    w: f64,
-    pw: f64,
-    rho_r: Vec2,
-    vw: Vec2,
-    tw: f64,
+/// Running sums of the pressure extrapolation at one dummy particle (Adami Eq. 27, the
+/// no-slip velocity of Eqs. 22–23 and the thermal mirror), in the arithmetic of a path:
+/// `f64`, or eight dummy particles at once in `f32` lanes, whose sums
+/// [`Adami2012Sums::to_sums`] hands to the one `f64` [`Adami2012Sums::wall_state`].
+#[derive(Debug, Clone, Copy)]
+pub struct Adami2012Sums<T = f64> {
+    w: T,
+    pw: T,
+    rho_r: Xy<T>,
+    vw: Xy<T>,
+    tw: T,
 }
 
-impl Adami2012Sums {
-    /// Adds fluid neighbour `f` at `x_wf = x_w - x_f`.
+impl<T: Real> Default for Adami2012Sums<T> {
+    fn default() -> Self {
+        let zero = T::c(0.0);
+        Self {
+            w: zero,
+            pw: zero,
+            rho_r: Xy::new(zero, zero),
+            vw: Xy::new(zero, zero),
+            tw: zero,
+        }
+    }
+}
+
+/// [`Adami2012Sums`] of eight dummy particles, one per `f32` lane.
+pub type Adami2012SumsLanes = Adami2012Sums<F8>;
+
+impl<T: Real> Adami2012Sums<T> {
+    /// Adds fluid neighbour `f` at `x_wf = x_w - x_f` with kernel weight `w` (zero in the
+    /// lanes out of its reach).
     #[inline(always)]
-    pub fn add(&mut self, p_f: f64, rho_f: f64, v_f: Vec2, x_wf: Vec2, w: f64) {
+    pub fn add(&mut self, p_f: T, rho_f: T, v_f: Xy<T>, x_wf: Xy<T>, w: T) {
         self.w += w;
-        self.pw += p_f * w;
-        self.rho_r += (rho_f * w) * x_wf;
-        self.vw += w * v_f;
+        self.pw = p_f.mul_add(w, self.pw);
+        self.rho_r += x_wf.scale(rho_f * w);
+        self.vw += v_f.scale(w);
     }
 
     /// Adds fluid neighbour `f`'s temperature (energy equation on).
     #[inline(always)]
-    pub fn add_temperature(&mut self, t_f: f64, w: f64) {
-        self.tw += w * t_f;
+    pub fn add_temperature(&mut self, t_f: T, w: T) {
+        self.tw = t_f.mul_add(w, self.tw);
     }
+}
 
+impl Adami2012Sums<F8> {
+    /// Each lane's sums, in `f64`.
+    pub fn to_sums(&self) -> [Adami2012Sums; LANES] {
+        let [w, pw, tw] = [self.w, self.pw, self.tw].map(|v| v.to_array());
+        let [rx, ry, vx, vy] =
+            [self.rho_r.x, self.rho_r.y, self.vw.x, self.vw.y].map(|v| v.to_array());
+        std::array::from_fn(|l| Adami2012Sums {
+            w: w[l].into(),
+            pw: pw[l].into(),
+            rho_r: Xy::new(rx[l].into(), ry[l].into()),
+            vw: Xy::new(vx[l].into(), vy[l].into()),
+            tw: tw[l].into(),
+        })
+    }
+}
+
+impl Adami2012Sums {
     /// The temperature a heated wall shows the conduction sum, `2 T_wall - T̃` (the
     /// thermal counterpart of [`Self::no_slip_velocity`]); `T_wall` without fluid
     /// neighbours.
@@ -61,7 +99,7 @@ impl Adami2012Sums {
         if self.w <= 0.0 {
             return v_wall;
         }
-        2.0 * v_wall - self.vw / self.w
+        2.0 * v_wall - Vec2::from(self.vw) / self.w
     }
 
     /// The dummy particle's state for the passes, from these sums: its pressure (for body
@@ -94,64 +132,7 @@ impl Adami2012Sums {
         if self.w <= 0.0 {
             return 0.0;
         }
-        ((self.pw + (g - a_w).dot(&self.rho_r)) / self.w).max(0.0)
-    }
-}
-
-/// [`Adami2012Sums`] of eight dummy particles at once, one per `f32` lane (the
-/// mixed-precision extrapolation, [`crate::lanes`]): the same pair terms of Eq. 27 and of
-/// the no-slip and thermal mirrors, then [`Self::to_sums`] hands each lane's sums to the
-/// `f64` formulas.
-#[derive(Debug, Clone, Copy)]
-pub struct Adami2012SumsLanes {
-    w: F8,
-    pw: F8,
-    rho_r: V8,
-    vw: V8,
-    tw: F8,
-}
-
-impl Default for Adami2012SumsLanes {
-    fn default() -> Self {
-        Self {
-            w: F8::ZERO,
-            pw: F8::ZERO,
-            rho_r: V8::splat(0.0, 0.0),
-            vw: V8::splat(0.0, 0.0),
-            tw: F8::ZERO,
-        }
-    }
-}
-
-impl Adami2012SumsLanes {
-    /// Adds fluid neighbour `f` at `x_wf = x_w - x_f` of each lane, with `w` zero in the
-    /// lanes out of its reach.
-    #[inline(always)]
-    pub fn add(&mut self, p_f: F8, rho_f: F8, v_f: V8, x_wf: V8, w: F8) {
-        self.w += w;
-        self.pw = p_f.mul_add(w, self.pw);
-        self.rho_r += x_wf.scale(rho_f * w);
-        self.vw += v_f.scale(w);
-    }
-
-    /// Adds fluid neighbour `f`'s temperature (energy equation on).
-    #[inline(always)]
-    pub fn add_temperature(&mut self, t_f: F8, w: F8) {
-        self.tw = t_f.mul_add(w, self.tw);
-    }
-
-    /// Each lane's sums, in `f64`.
-    pub fn to_sums(&self) -> [Adami2012Sums; LANES] {
-        let [w, pw, tw] = [self.w, self.pw, self.tw].map(|v| v.to_array());
-        let [rx, ry, vx, vy] =
-            [self.rho_r.x, self.rho_r.y, self.vw.x, self.vw.y].map(|v| v.to_array());
-        std::array::from_fn(|l| Adami2012Sums {
-            w: w[l].into(),
-            pw: pw[l].into(),
-            rho_r: Vec2::new(rx[l].into(), ry[l].into()),
-            vw: Vec2::new(vx[l].into(), vy[l].into()),
-            tw: tw[l].into(),
-        })
+        ((self.pw + (g - a_w).dot(&self.rho_r.into())) / self.w).max(0.0)
     }
 }
 

@@ -4,7 +4,7 @@
 //! velocity gradient.
 
 use crate::equations::continuity::continuity_term;
-use crate::equations::momentum::stress_term;
+use crate::equations::momentum::momentum_pair;
 use crate::equations::morris_viscosity::morris_term;
 use crate::equations::strain_rate::add_velocity_gradient_term;
 use crate::kernel::Kernel;
@@ -47,8 +47,8 @@ pub(crate) fn dummy_stress<V: ViscousForm>(b: &Boundary, w: usize, tau_i: [f64; 
 
 /// Acceleration of fluid particle `i` due to dummy particle `w`: the momentum pair term
 /// (Eq. 29 with `σ_w = -p_w 1`, plus on a no-slip wall the fluid's own viscous stress
-/// (`VISC == STRESS`) or the Morris term with the wall's no-slip velocity
-/// (`VISC == MORRIS`)), artificial viscosity and the backstop.
+/// (`V = StressTensor`) or the Morris term with the wall's no-slip velocity
+/// (`V = Morris`)), artificial viscosity and the backstop.
 #[inline(always)]
 pub(crate) fn dummy_pair_acceleration<K: Kernel, V: ViscousForm, const KGC: bool>(
     k: K,
@@ -91,9 +91,18 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
     let v_iw = vi - b.vel[w];
     let rho_mean = 0.5 * (rhoi + rho_w);
     let s_w = dummy_stress::<V>(b, w, fi.tau);
-    let mut a = stress_term(m_w, si, s_w, grad)
-        + s.artificial
-            .term(k.h(), m_w, s.c0, rho_mean, v_iw, x_iw, r2, grad);
+    let v_dot_x = v_iw.dot(&x_iw);
+    let mut a: Vec2 = momentum_pair(
+        &s.artificial,
+        m_w,
+        si,
+        s_w,
+        rho_mean,
+        v_dot_x,
+        r2,
+        grad.into(),
+    )
+    .into();
     if V::MORRIS {
         let v_ghost = vi - b.vel_ghost[w];
         a += morris_term(
@@ -108,24 +117,37 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
             grad,
         );
     }
-    // Backstop (Monaghan 1994's Lennard-Jones form): a fluid particle closer than dx/2 to a
-    // dummy particle, or to one of the massless particles on the surface itself, is
-    // crossing the wall surface, which extrapolated pressure alone does not prevent where a
-    // gap closes (a body landing on a floor) or the dummy lattice is coarse (corners). Zero
-    // in normal contact, where the fluid stands dx/2 off the surface.
-    // The surface particles (massless) act from dx/4, the dummy layers from dx/2.
+    a + backstop(s, m_w, x_iw, r2, r)
+}
+
+/// The backstop's strength `D` over `c0²`: Monaghan (1994) takes `D` of the order of the
+/// square of the largest flow speed, which is `c0/10` in a weakly compressible flow
+/// (Mach 0.1), so `D = (c0/10)²`.
+pub const BACKSTOP_STRENGTH: f64 = 0.01;
+
+/// The backstop between a fluid particle and dummy particle `w` of mass `m_w`, `x_iw`
+/// apart: Monaghan (1994)'s Lennard-Jones form `D [(r0/r)⁴ - (r0/r)²] x_iw/r²`, repulsive
+/// only inside `r0`. A fluid particle closer than dx/2 to a dummy particle, or than dx/4
+/// to one of the massless particles on the surface itself, is crossing the wall surface,
+/// which the extrapolated pressure alone does not prevent where a gap closes (a body
+/// landing on a floor) or the dummy lattice is coarse (corners). Zero in normal contact,
+/// where the fluid stands dx/2 off the surface.
+#[inline(always)]
+fn backstop(s: &Scheme, m_w: f64, x_iw: Vec2, r2: f64, r: f64) -> Vec2 {
     let r0 = if m_w > 0.0 { 0.5 } else { 0.25 } * s.dx;
     if r < r0 {
         let q = r0 / r;
-        a += (0.01 * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw;
+        (BACKSTOP_STRENGTH * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw
+    } else {
+        Vec2::zeros()
     }
-    a
 }
 
 /// The dummy particles' share of the rates of a fluid particle at `xi` with velocity `vi`
 /// and kernel-gradient correction `li`: added to the continuity sum `div` (with the wall's
 /// velocity) and, when `STRAIN`, to the velocity gradient `g` (with the no-slip ghost
-/// velocity). The one wall loop of the rate pass and of the mixed pass ([`crate::lanes`]).
+/// velocity). The one wall loop of the rate pass and of the mixed pass
+/// ([`crate::passes::mixed`]).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn add_dummy_rates<K: Kernel, const KGC: bool, const STRAIN: bool>(
@@ -159,18 +181,19 @@ pub(crate) fn add_dummy_pair_rates<const STRAIN: bool>(
     g: &mut [f64; 4],
 ) {
     let vol = boundary.mass[w] / boundary.rho[w];
-    *div += continuity_term(vol, vi - boundary.vel[w], grad);
+    *div += continuity_term(vol, (vi - boundary.vel[w]).into(), grad.into());
     if STRAIN {
         // A no-slip wall shears the fluid near it (free-slip: weight 0).
         let v_wi = boundary.vel_ghost[w] - vi;
-        add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi, grad);
+        add_velocity_gradient_term(g, vol * boundary.no_slip[w], v_wi.into(), grad.into());
     }
 }
 
 /// [`add_dummy_rates`] and the dummy walls' [`add_wall_acceleration`] in one loop over
 /// the dummy particles near fluid particle `fi`: one distance and one kernel gradient a
 /// pair, where the two walk them apart. Returns `a` plus the walls' acceleration. Without
-/// kernel-gradient correction: the wall terms of the mixed pass ([`crate::lanes`]).
+/// kernel-gradient correction: the wall terms of the mixed pass
+/// ([`crate::passes::mixed`]).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn add_dummy_terms<K: Kernel, V: ViscousForm, const STRAIN: bool>(

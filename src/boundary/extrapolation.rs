@@ -52,7 +52,13 @@ pub fn extrapolate_wall_state<K: Kernel>(
                     let d2 = x_wf.norm_squared();
                     if d2 < s2 {
                         let wk = k.w(d2.sqrt());
-                        sums.add(fluid.pressure[f], fluid.rho[f], fluid.vel[f], x_wf, wk);
+                        sums.add(
+                            fluid.pressure[f],
+                            fluid.rho[f],
+                            fluid.vel[f].into(),
+                            x_wf.into(),
+                            wk,
+                        );
                         if energy {
                             sums.add_temperature(fluid.temp[f], wk);
                         }
@@ -63,7 +69,7 @@ pub fn extrapolate_wall_state<K: Kernel>(
         });
 }
 
-/// [`crate::scheme::extrapolate_wall_state`] with the pair sums in `f32` lanes: the
+/// [`extrapolate_wall_state`] with the pair sums in `f32` lanes: the
 /// pressure (Adami Eq. 27), density, no-slip velocity and wall temperature of eight dummy
 /// particles at a time, consecutive in cell order, summed over the fluid candidates of their
 /// runs' merged cell blocks; each lane's sums then go through the `f64` formulas of

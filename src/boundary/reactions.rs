@@ -14,7 +14,7 @@ use rayon::prelude::*;
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
 /// reaction is exact whichever wall model is chosen. `sigma` and `lagged_tau` as in
-/// [`energy_pass`]. With `bodies_only`, the particles of the walls (`OwnerKind::Wall`)
+/// [`crate::passes::energy::energy_pass`]. With `bodies_only`, the particles of the walls (`OwnerKind::Wall`)
 /// get zero: the coupling reads only the bodies' reactions (every body's, fixed, driven
 /// or free), and the walls' particles are most of the boundary (the main job's tank).
 #[allow(clippy::too_many_arguments)]
@@ -34,8 +34,8 @@ pub fn boundary_reactions<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bo
     out.resize(boundary.len(), Vec2::zeros());
     // Jobs of at most 64 particles: in cell order a body's particles are a few short
     // stretches between the walls' (which cost nothing here), and rayon's halves alone
-    // left them to one thread. Main job to 1 s on two threads, three pairs: this loop
-    // 0.275–0.288 → 0.236–0.267 s (16: 0.292–0.294 s, the jobs' own cost).
+    // left them to one thread; smaller jobs cost more in their own overhead than they
+    // share (docs/performance.md).
     out.par_iter_mut()
         .enumerate()
         .with_max_len(64)

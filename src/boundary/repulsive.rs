@@ -1,4 +1,4 @@
-//! Monaghan & Kos (1999) repulsive boundary force (Eqs. 40–42, as corrected in physics.md).
+//! Monaghan & Kos (1999) repulsive boundary force (Eqs. 40–42, as corrected in docs/physics.md).
 //!
 //! A boundary particle `k` with unit normal `n_k` pushes fluid particle `i` with the
 //! acceleration `B(ψ, ξ) n_k`, `B = Γ(ξ) χ(ψ)`, where `ξ = (x_i - x_k)·n_k` is the normal

@@ -10,7 +10,7 @@ use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 
 /// `a` plus the acceleration of fluid particle `fi` due to every boundary particle near
-/// it: dummy particles (`WALL == ADAMI`) or repulsive ones (added to `a` one by one, so the
+/// it: dummy particles (`W = Dummy`) or repulsive ones (added to `a` one by one, so the
 /// sum is the same wherever it is called from).
 #[inline(always)]
 pub(crate) fn add_wall_acceleration<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(

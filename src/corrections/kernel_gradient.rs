@@ -2,7 +2,7 @@
 //! `L_i = M_i⁻¹`, `M_i = Σ_j (m_j/ρ_j) ∇_iW_ij ⊗ (x_j - x_i)`, so that the gradient of any linear
 //! field is exact: `Σ_j V_j (f_j - f_i) L_i ∇_iW_ij = ∇f`.
 //!
-//! NOTE: physics.md writes the outer product as `(x_j - x_i) ⊗ ∇_iW_ij`, the transpose of
+//! NOTE: docs/physics.md writes the outer product as `(x_j - x_i) ⊗ ∇_iW_ij`, the transpose of
 //! `M_i`; the two agree only where `M_i` is symmetric (a regular lattice). The order here is
 //! the one that makes the linear-field gradient exact (see `tests/kernels.rs`).
 

@@ -1,10 +1,10 @@
-//! Monaghan (1992) artificial viscosity: for `v_ij·x_ij < 0`,
+//! Monaghan (1992) artificial viscosity (Eq. 30): for `v_ij·x_ij < 0`,
 //! `Π_ij = (-α c̄_ij μ_ij + β μ_ij²)/ρ̄_ij`, `μ_ij = h v_ij·x_ij / (r² + 0.01 h²)`, entering the
-//! momentum sum as `-m_j Π_ij ∇_i W_ij` (physics.md, Section 2.7).
+//! momentum sum as `-m_j Π_ij ∇_i W_ij` (docs/physics.md).
 
-use crate::math::{F8, V8, Vec2};
+use crate::math::{F8, Real, Xy};
 
-/// Coefficients of the artificial viscosity.
+/// Coefficients of the artificial viscosity, as the case gives them.
 #[derive(Debug, Clone, Copy)]
 pub struct Monaghan1992Viscosity {
     /// Linear (bulk) coefficient α.
@@ -14,62 +14,52 @@ pub struct Monaghan1992Viscosity {
 }
 
 impl Monaghan1992Viscosity {
-    /// One neighbour's contribution `-m_j Π_ij ∇_i W_ij` (zero for separating pairs).
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn term(
-        &self,
-        h: f64,
-        m_j: f64,
-        c_mean: f64,
-        rho_mean: f64,
-        v_ij: Vec2,
-        x_ij: Vec2,
-        r2: f64,
-        grad_w: Vec2,
-    ) -> Vec2 {
-        // hv = h v_ij·x_ij for approaching pairs and 0 for separating ones (Π = 0), without
-        // a branch: which way a neighbour moves is a coin toss for the branch predictor.
-        let hv = h * v_ij.dot(&x_ij).min(0.0);
-        let d = r2 + 0.01 * h * h;
-        // Π = (-α c̄ μ + β μ²)/ρ̄ with μ = hv/d, over a single division.
-        let pi = hv * (self.beta * hv - self.alpha * c_mean * d) / (d * d * rho_mean);
-        -m_j * pi * grad_w
-    }
-
-    /// The term's constants in `f32` lanes for the smoothing length `h` and the sound
-    /// speed `c` (a weakly compressible pair's mean), for [`ArtificialViscosityLanes::term`].
-    pub fn lanes(&self, h: f64, c: f64) -> ArtificialViscosityLanes {
-        ArtificialViscosityLanes {
-            h: F8::splat(h as f32),
-            eta2: F8::splat((0.01 * h * h) as f32),
-            alpha_c: F8::splat((self.alpha * c) as f32),
-            beta: F8::splat(self.beta as f32),
+    /// The term for smoothing length `h` and the sound speed `c` (a weakly compressible
+    /// pair's mean).
+    pub fn resolve(&self, h: f64, c: f64) -> ArtificialViscosity<f64> {
+        ArtificialViscosity {
+            h,
+            eta2: 0.01 * h * h,
+            alpha_c: self.alpha * c,
+            beta: self.beta,
         }
     }
 }
 
-/// [`Monaghan1992Viscosity`] in eight `f32` lanes ([`crate::lanes`]), its constants
-/// broadcast once a pass.
+/// The artificial viscosity's constants in the arithmetic of a path.
 #[derive(Debug, Clone, Copy)]
-pub struct ArtificialViscosityLanes {
-    h: F8,
+pub struct ArtificialViscosity<T> {
+    h: T,
     /// `0.01 h²`.
-    eta2: F8,
+    eta2: T,
     /// `α c̄`.
-    alpha_c: F8,
-    beta: F8,
+    alpha_c: T,
+    beta: T,
 }
 
-impl ArtificialViscosityLanes {
-    /// [`Monaghan1992Viscosity::term`] in eight lanes, with `v_ij·x_ij` (`v_dot_x`) shared
-    /// with the continuity term.
+impl ArtificialViscosity<f64> {
+    /// The constants in `f32` lanes, made once a pass.
+    pub fn lanes(&self) -> ArtificialViscosity<F8> {
+        ArtificialViscosity {
+            h: F8::c(self.h),
+            eta2: F8::c(self.eta2),
+            alpha_c: F8::c(self.alpha_c),
+            beta: F8::c(self.beta),
+        }
+    }
+}
+
+impl<T: Real> ArtificialViscosity<T> {
+    /// One neighbour's contribution `-m_j Π_ij ∇_i W_ij` (zero for separating pairs), with
+    /// `v_ij·x_ij` (`v_dot_x`), which the continuity term shares.
     #[inline(always)]
-    pub fn term(&self, m_j: F8, rho_mean: F8, v_dot_x: F8, r2: F8, grad_w: V8) -> V8 {
-        let hv = self.h * v_dot_x.fast_min(F8::ZERO);
-        let d = self.eta2 + r2;
-        let num = hv * (self.beta * hv - self.alpha_c * d);
-        let pi = num / (d * d * rho_mean);
+    pub fn term(&self, m_j: T, rho_mean: T, v_dot_x: T, r2: T, grad_w: Xy<T>) -> Xy<T> {
+        // hv = h v_ij·x_ij for approaching pairs and 0 for separating ones (Π = 0), without
+        // a branch: which way a neighbour moves is a coin toss for the branch predictor.
+        let hv = self.h * v_dot_x.min(T::c(0.0));
+        let d = r2 + self.eta2;
+        // Π = (-α c̄ μ + β μ²)/ρ̄ with μ = hv/d, over a single division.
+        let pi = hv * (self.beta * hv - self.alpha_c * d) / (d * d * rho_mean);
         grad_w.scale(-m_j * pi)
     }
 }

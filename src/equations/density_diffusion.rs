@@ -7,7 +7,7 @@
 //!   difference between the two particles, so that a fluid at rest under gravity does not
 //!   diffuse (here linearised in `g z / c0²`, which is below the Mach-number error of WCSPH).
 
-use crate::math::{F8, V8, Vec2};
+use crate::math::{F8, Real, Vec2, Xy};
 use serde::{Deserialize, Serialize};
 
 /// Which density-diffusion term.
@@ -20,13 +20,13 @@ pub enum DiffusionModel {
     Fourtakas,
 }
 
-/// A resolved density-diffusion term.
+/// A resolved density-diffusion term, in the arithmetic of a path.
 #[derive(Debug, Clone, Copy)]
-pub struct DensityDiffusion {
+pub struct DensityDiffusion<T = f64> {
     /// `2 δ h c0` (m²/s).
-    pub coefficient: f64,
-    /// `ρ0 g / c0²` (kg/m⁴·m... per metre of height): zero for Molteni–Colagrossi.
-    pub hydrostatic: Vec2,
+    pub coefficient: T,
+    /// `ρ0 g / c0²` (kg/m⁴): zero for Molteni–Colagrossi.
+    pub hydrostatic: Xy<T>,
 }
 
 impl DensityDiffusion {
@@ -38,52 +38,44 @@ impl DensityDiffusion {
         };
         Self {
             coefficient: 2.0 * delta * h * c0,
-            hydrostatic,
+            hydrostatic: hydrostatic.into(),
         }
     }
 
+    /// No diffusion.
+    pub fn off() -> Self {
+        Self {
+            coefficient: 0.0,
+            hydrostatic: Xy::new(0.0, 0.0),
+        }
+    }
+
+    /// The term's constants in `f32` lanes (made once a pass).
+    pub fn lanes(&self) -> DensityDiffusion<F8> {
+        DensityDiffusion {
+            coefficient: F8::c(self.coefficient),
+            hydrostatic: Xy::new(F8::c(self.hydrostatic.x), F8::c(self.hydrostatic.y)),
+        }
+    }
+}
+
+impl<T: Real> DensityDiffusion<T> {
     /// One neighbour's contribution, with `x_ij = x_i - x_j`, `inv_r2 = 1/|x_ij|²` and the
-    /// uncorrected `∇_i W_ij`.
+    /// uncorrected `∇_i W_ij`. The densities enter only by their difference, so a path may
+    /// give them less `ρ0` (the lanes do, so that the difference keeps its digits in `f32`).
     #[inline(always)]
     pub fn term(
         &self,
-        rho_i: f64,
-        rho_j: f64,
-        volume_j: f64,
-        x_ij: Vec2,
-        inv_r2: f64,
-        grad_w: Vec2,
-    ) -> f64 {
+        rho_i: T,
+        rho_j: T,
+        volume_j: T,
+        x_ij: Xy<T>,
+        inv_r2: T,
+        grad_w: Xy<T>,
+    ) -> T {
         // Δρ^H_ji = ρ0 g·(x_j - x_i)/c0² = -hydrostatic·x_ij
-        let drho = (rho_j - rho_i) + self.hydrostatic.dot(&x_ij);
+        let drho = (rho_j - rho_i) + self.hydrostatic.dot(x_ij);
         // x_ji·∇_iW = -x_ij·∇_iW ≥ 0
-        self.coefficient * drho * (-x_ij.dot(&grad_w)) * inv_r2 * volume_j
-    }
-
-    /// The term's constants in `f32` lanes, for [`DiffusionLanes::term`] (made once a pass).
-    pub fn lanes(&self) -> DiffusionLanes {
-        DiffusionLanes {
-            coefficient: F8::splat(self.coefficient as f32),
-            hydrostatic: V8::splat(self.hydrostatic.x as f32, self.hydrostatic.y as f32),
-        }
-    }
-}
-
-/// [`DensityDiffusion`] in eight `f32` lanes ([`crate::lanes`]): its constants broadcast once
-/// a pass (in the pair loop they were converted and broadcast at every candidate).
-#[derive(Debug, Clone, Copy)]
-pub struct DiffusionLanes {
-    coefficient: F8,
-    hydrostatic: V8,
-}
-
-impl DiffusionLanes {
-    /// [`DensityDiffusion::term`] in eight lanes, with the densities as `ρ - ρ0` (their
-    /// difference keeps its digits in `f32`), for the mixed pass's uncorrected gradient
-    /// `∇W = F x_ij` (`grad_factor` = F), where `x_ij·∇W / r² = F`.
-    #[inline(always)]
-    pub fn term(&self, drho_i: F8, drho_j: F8, volume_j: F8, x_ij: V8, grad_factor: F8) -> F8 {
-        let drho = (drho_j - drho_i) + self.hydrostatic.dot(x_ij);
-        self.coefficient * drho * (-grad_factor) * volume_j
+        self.coefficient * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
     }
 }

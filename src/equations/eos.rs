@@ -112,7 +112,7 @@ impl Eos {
             Eos::Morris1997 { c } => p / (c * c),
             // Zero, as `powf` would give it, without `powf`: the dummy particles with no
             // fluid near them (most of a tank's) and those by the free surface have p = 0,
-            // and their densities were 4 % of the main job's step.
+            // and `powf` is the dearest operation of their extrapolation.
             Eos::Tait { rho0, .. } if p == 0.0 => rho0,
             Eos::Tait { rho0, gamma, b, .. } => rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma),
         }
@@ -127,7 +127,7 @@ impl Eos {
     }
 
     /// Density whose pressure is the hydrostatic `ρ0 g depth` above the EOS's own zero
-    /// (Eq. 43 as corrected in physics.md): Tait `ρ0 (1 + ρ0 g d / B)^{1/γ}`, Morris
+    /// (Eq. 43 as corrected in docs/physics.md): Tait `ρ0 (1 + ρ0 g d / B)^{1/γ}`, Morris
     /// `ρ0 + ρ0 g d / c²`.
     pub fn hydrostatic_density(&self, rho0: f64, g: f64, depth: f64) -> f64 {
         match *self {

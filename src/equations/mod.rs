@@ -1,8 +1,9 @@
-//! The conservation equations of `physics.md`, one physical term per file.
+//! The equations of the model (docs/physics.md), one physical term per file.
 //!
 //! Each file holds the pair (or per-particle) formula of one term as a small `#[inline]`
-//! function with its equation number; the neighbour loops that sum them live in
-//! [`crate::scheme`], so a term is written once and the loops stay free of options.
+//! function with its equation number; the neighbour loops that sum them are the passes
+//! ([`crate::passes`], and the walls' in [`crate::boundary`]). A formula that both the `f64`
+//! and the mixed-precision passes use is written once, generic over [`crate::math::Real`].
 
 pub mod artificial_viscosity;
 pub mod continuity;

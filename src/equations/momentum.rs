@@ -1,7 +1,8 @@
 //! Momentum with the full stress tensor (Eq. 29):
 //! `dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j²) · ∇_i W_ij + F`, `σ = -P 1 + τ` (Eq. 35).
 
-use crate::math::{F8, V8, Vec2};
+use super::artificial_viscosity::ArtificialViscosity;
+use crate::math::{Real, Xy};
 
 /// `σ/ρ²` of one particle as `(xx, yy, xy)`: the per-particle factor of Eq. 29.
 #[inline(always)]
@@ -14,30 +15,34 @@ pub fn stress_over_rho2(pressure: f64, tau: [f64; 3], rho: f64) -> [f64; 3] {
     ]
 }
 
-/// One neighbour's contribution `m_j (σ_i/ρ_i² + σ_j/ρ_j²) · ∇_i W_ij`.
+/// One neighbour's contribution `m_j (σ_i/ρ_i² + σ_j/ρ_j²) · ∇_i W_ij` (Eq. 29).
 #[inline(always)]
-pub fn stress_term(m_j: f64, s_i: [f64; 3], s_j: [f64; 3], grad_w: Vec2) -> Vec2 {
+pub fn stress_term<T: Real>(m_j: T, s_i: [T; 3], s_j: [T; 3], grad_w: Xy<T>) -> Xy<T> {
     let xx = s_i[0] + s_j[0];
     let yy = s_i[1] + s_j[1];
     let xy = s_i[2] + s_j[2];
-    m_j * Vec2::new(xx * grad_w.x + xy * grad_w.y, xy * grad_w.x + yy * grad_w.y)
-}
-
-/// The pressure-only form `-m_j (P_i/ρ_i² + P_j/ρ_j²) ∇_i W_ij` (σ = -P 1), used when the
-/// viscous stress is not part of the scheme.
-#[inline(always)]
-pub fn pressure_term(m_j: f64, p_i_over_rho2: f64, p_j_over_rho2: f64, grad_w: Vec2) -> Vec2 {
-    -m_j * (p_i_over_rho2 + p_j_over_rho2) * grad_w
-}
-
-/// [`stress_term`] in eight `f32` lanes ([`crate::lanes`]).
-#[inline(always)]
-pub fn stress_term_lanes(m_j: F8, s_i: [F8; 3], s_j: [F8; 3], grad_w: V8) -> V8 {
-    let xx = s_i[0] + s_j[0];
-    let yy = s_i[1] + s_j[1];
-    let xy = s_i[2] + s_j[2];
-    V8 {
+    Xy {
         x: m_j * xx.mul_add(grad_w.x, xy * grad_w.y),
         y: m_j * xy.mul_add(grad_w.x, yy * grad_w.y),
     }
+}
+
+/// One neighbour's term of the momentum equation: the stress term (Eq. 29) and the
+/// artificial viscosity (Eq. 30), for a neighbour of mass `m_j` and `σ_j/ρ_j²` `s_j`,
+/// the pair's mean density `rho_mean`, `v_ij·x_ij` (`v_dot_x`) and `r²`. The one sum of
+/// the pair term, for fluid and dummy neighbours and in both precisions (the Morris term,
+/// `f64` only, is added beside it).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn momentum_pair<T: Real>(
+    av: &ArtificialViscosity<T>,
+    m_j: T,
+    s_i: [T; 3],
+    s_j: [T; 3],
+    rho_mean: T,
+    v_dot_x: T,
+    r2: T,
+    grad_w: Xy<T>,
+) -> Xy<T> {
+    stress_term(m_j, s_i, s_j, grad_w) + av.term(m_j, rho_mean, v_dot_x, r2, grad_w)
 }

@@ -1,33 +1,71 @@
 use super::Kernel;
-use crate::math::F8;
+use crate::math::{F8, Real};
 use std::f64::consts::PI;
 
-/// Monaghan's cubic B-spline (Monaghan & Lattanzio 1985), support `2h`,
+/// Monaghan's cubic B-spline (Monaghan & Lattanzio 1985; the paper's Eq. 5), support `2h`,
 /// 2D normalisation `σ = 10 / (7 π h²)`:
 /// `W = σ (1 - 3/2 q² + 3/4 q³)` for `q < 1`, `σ (2 - q)³ / 4` for `1 ≤ q < 2`.
 #[derive(Debug, Clone, Copy)]
 pub struct CubicSpline {
     h: f64,
-    inv_h: f64,
-    sigma: f64,
-    /// `1/h`, `σ/h` and `σ` in `f32` lanes, for [`Kernel::grad_factor_lanes`] and
-    /// [`Kernel::w_lanes`] (made once here: in the pair loop they were converted and
-    /// broadcast at every candidate).
-    lanes: [F8; 3],
+    c: Constants<f64>,
+    /// The constants in `f32` lanes, made once here rather than broadcast in a pair loop.
+    lanes: Constants<F8>,
+}
+
+/// The kernel's constants in the arithmetic of a path.
+#[derive(Debug, Clone, Copy)]
+struct Constants<T> {
+    inv_h: T,
+    sigma: T,
+    sigma_over_h: T,
+}
+
+impl Constants<f64> {
+    fn of(h: f64) -> Self {
+        let (inv_h, sigma) = (1.0 / h, 10.0 / (7.0 * PI * h * h));
+        Self {
+            inv_h,
+            sigma,
+            sigma_over_h: sigma * inv_h,
+        }
+    }
+}
+
+/// `W(r)`, the one statement of the kernel for both paths.
+#[inline(always)]
+fn w<T: Real>(c: &Constants<T>, r: T) -> T {
+    let q = r * c.inv_h;
+    let (one, two) = (T::c(1.0), T::c(2.0));
+    let t = two - q;
+    let inner = c.sigma * (one - T::c(1.5) * q * q + T::c(0.75) * q * q * q);
+    let outer = c.sigma * T::c(0.25) * t * t * t;
+    q.if_below(one, inner, q.if_below(two, outer, T::c(0.0)))
+}
+
+/// `(dW/dr)/r` given `r` and `1/r`, the one statement of the kernel's gradient. W = σ/4
+/// [(2-q)₊³ - 4 (1-q)₊³], so dW/dq = σ [3 (1-q)₊² - 0.75 (2-q)₊²]: one expression for both
+/// pieces, without a branch on q < 1 (which goes either way at random from one neighbour
+/// to the next, and is mispredicted a quarter of the time).
+#[inline(always)]
+fn grad_factor<T: Real>(c: &Constants<T>, r: T, inv_r: T) -> T {
+    let q = r * c.inv_h;
+    let t1 = (T::c(1.0) - q).max(T::c(0.0));
+    let t2 = (T::c(2.0) - q).max(T::c(0.0));
+    c.sigma_over_h * (T::c(3.0) * t1 * t1 - T::c(0.75) * t2 * t2) * inv_r
 }
 
 impl Kernel for CubicSpline {
     fn new(h: f64) -> Self {
-        let (inv_h, sigma) = (1.0 / h, 10.0 / (7.0 * PI * h * h));
+        let c = Constants::of(h);
         Self {
             h,
-            inv_h,
-            sigma,
-            lanes: [
-                F8::splat(inv_h as f32),
-                F8::splat((sigma * inv_h) as f32),
-                F8::splat(sigma as f32),
-            ],
+            c,
+            lanes: Constants {
+                inv_h: F8::c(c.inv_h),
+                sigma: F8::c(c.sigma),
+                sigma_over_h: F8::c(c.sigma_over_h),
+            },
         }
     }
     #[inline(always)]
@@ -40,54 +78,23 @@ impl Kernel for CubicSpline {
     }
     #[inline(always)]
     fn w(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q < 1.0 {
-            self.sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
-        } else if q < 2.0 {
-            let t = 2.0 - q;
-            self.sigma * 0.25 * t * t * t
-        } else {
-            0.0
-        }
+        w(&self.c, r)
     }
     #[inline(always)]
     fn grad_factor(&self, r: f64, inv_r: f64) -> f64 {
-        // W = σ/4 [(2-q)₊³ - 4 (1-q)₊³], so dW/dq = σ [3 (1-q)₊² - 0.75 (2-q)₊²]: one
-        // expression for both pieces, without a branch on q < 1 (which goes either way at
-        // random from one neighbour to the next and is mispredicted a quarter of the time).
-        let q = r * self.inv_h;
-        let t1 = (1.0 - q).max(0.0);
-        let t2 = (2.0 - q).max(0.0);
-        self.sigma * self.inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) * inv_r
+        grad_factor(&self.c, r, inv_r)
     }
     #[inline(always)]
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
-        let [inv_h, sigma_over_h, _] = self.lanes;
-        let q = r * inv_h;
-        let t1 = (F8::ONE - q).fast_max(F8::ZERO);
-        let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
-        let poly = F8::splat(3.0) * t1 * t1 - F8::splat(0.75) * t2 * t2;
-        sigma_over_h * poly * inv_r
+        grad_factor(&self.lanes, r, inv_r)
     }
     #[inline(always)]
     fn w_lanes(&self, r: F8) -> F8 {
-        // W = σ [(2-q)₊³/4 - (1-q)₊³]: both pieces in one expression, as for the gradient.
-        let [inv_h, _, sigma] = self.lanes;
-        let q = r * inv_h;
-        let t1 = (F8::ONE - q).fast_max(F8::ZERO);
-        let t2 = (F8::splat(2.0) - q).fast_max(F8::ZERO);
-        sigma * (F8::splat(0.25) * t2 * t2 * t2 - t1 * t1 * t1)
+        w(&self.lanes, r)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q < 1.0 {
-            self.sigma * self.inv_h * (-3.0 * q + 2.25 * q * q)
-        } else if q < 2.0 {
-            let t = 2.0 - q;
-            -self.sigma * self.inv_h * 0.75 * t * t
-        } else {
-            0.0
-        }
+        // The gradient factor times r, with 1/r = 1.
+        self.grad_factor(r, 1.0)
     }
 }

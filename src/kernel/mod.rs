@@ -2,6 +2,8 @@
 //!
 //! Each kernel is a small `Copy` value that knows its smoothing length, so the pair loops are
 //! generic over [`Kernel`] and monomorphised once per case: no dynamic dispatch per pair.
+//! Each kernel states `W` and its gradient once, generic over [`crate::math::Real`], for the
+//! `f64` and the `f32`-lane paths.
 
 use crate::math::F8;
 
@@ -29,11 +31,11 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     fn grad_factor(&self, r: f64, inv_r: f64) -> f64 {
         self.dw_dr(r) * inv_r
     }
-    /// [`Self::grad_factor`] in eight `f32` lanes, for the mixed-precision pair loop
-    /// ([`crate::lanes`]); `inv_r` is zero in the lanes out of reach, and so is the result.
+    /// [`Self::grad_factor`] in eight `f32` lanes (the same formula), for the
+    /// mixed-precision passes, which zero the lanes out of reach themselves.
     fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8;
-    /// [`Self::w`] in eight `f32` lanes, for the mixed-precision extrapolation of the
-    /// dummy walls' state ([`crate::lanes`]); zero for `r >= support`.
+    /// [`Self::w`] in eight `f32` lanes (the same formula), for the mixed-precision
+    /// extrapolation of the dummy walls' state; zero for `r >= support`.
     fn w_lanes(&self, r: F8) -> F8;
 }
 

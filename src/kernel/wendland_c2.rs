@@ -1,5 +1,5 @@
 use super::Kernel;
-use crate::math::F8;
+use crate::math::{F8, Real};
 use std::f64::consts::PI;
 
 /// Wendland C2 (Wendland 1995), support `2h`, 2D normalisation `α = 7 / (4 π h²)`:
@@ -8,25 +8,60 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy)]
 pub struct WendlandC2 {
     h: f64,
-    inv_h: f64,
-    alpha: f64,
-    /// `1/(2h)`, `-5 α/h²` and `α` in `f32` lanes, for [`Kernel::grad_factor_lanes`] and
-    /// [`Kernel::w_lanes`] (made once here, not at every candidate of the pair loop).
-    lanes: [F8; 3],
+    c: Constants<f64>,
+    /// The constants in `f32` lanes, made once here rather than broadcast in a pair loop.
+    lanes: Constants<F8>,
+}
+
+/// The kernel's constants in the arithmetic of a path.
+#[derive(Debug, Clone, Copy)]
+struct Constants<T> {
+    inv_h: T,
+    alpha: T,
+    /// `-5 α/h²`, the gradient's factor.
+    grad: T,
+}
+
+impl Constants<f64> {
+    fn of(h: f64) -> Self {
+        let (inv_h, alpha) = (1.0 / h, 7.0 / (4.0 * PI * h * h));
+        Self {
+            inv_h,
+            alpha,
+            grad: -5.0 * alpha * inv_h * inv_h,
+        }
+    }
+}
+
+/// `W(r)`, the one statement of the kernel for both paths.
+#[inline(always)]
+fn w<T: Real>(c: &Constants<T>, r: T) -> T {
+    let q = r * c.inv_h;
+    let t = T::c(1.0) - T::c(0.5) * q;
+    let t2 = t * t;
+    let inside = c.alpha * t2 * t2 * T::c(2.0).mul_add(q, T::c(1.0));
+    q.if_below(T::c(2.0), inside, T::c(0.0))
+}
+
+/// `(dW/dr)/r`, the one statement of the kernel's gradient: dW/dr carries a factor
+/// q = r/h, so it needs no 1/r (a lane out of reach is zeroed by the pass).
+#[inline(always)]
+fn grad_factor<T: Real>(c: &Constants<T>, r: T) -> T {
+    let t = (T::c(1.0) - T::c(0.5) * r * c.inv_h).max(T::c(0.0));
+    c.grad * t * t * t
 }
 
 impl Kernel for WendlandC2 {
     fn new(h: f64) -> Self {
-        let (inv_h, alpha) = (1.0 / h, 7.0 / (4.0 * PI * h * h));
+        let c = Constants::of(h);
         Self {
             h,
-            inv_h,
-            alpha,
-            lanes: [
-                F8::splat((0.5 * inv_h) as f32),
-                F8::splat((-5.0 * alpha * inv_h * inv_h) as f32),
-                F8::splat(alpha as f32),
-            ],
+            c,
+            lanes: Constants {
+                inv_h: F8::c(c.inv_h),
+                alpha: F8::c(c.alpha),
+                grad: F8::c(c.grad),
+            },
         }
     }
     #[inline(always)]
@@ -39,45 +74,22 @@ impl Kernel for WendlandC2 {
     }
     #[inline(always)]
     fn w(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q < 2.0 {
-            let t = 1.0 - 0.5 * q;
-            let t2 = t * t;
-            self.alpha * t2 * t2 * (2.0 * q + 1.0)
-        } else {
-            0.0
-        }
+        w(&self.c, r)
     }
     #[inline(always)]
     fn grad_factor(&self, r: f64, _inv_r: f64) -> f64 {
-        // dW/dr carries a factor q = r/h, so (dW/dr)/r needs no 1/r.
-        let t = (1.0 - 0.5 * r * self.inv_h).max(0.0);
-        -5.0 * self.alpha * self.inv_h * self.inv_h * t * t * t
+        grad_factor(&self.c, r)
     }
     #[inline(always)]
-    fn grad_factor_lanes(&self, r: F8, inv_r: F8) -> F8 {
-        // As the f64 form, no 1/r; `inv_r` only zeroes the lanes out of reach.
-        let [half_inv_h, c, _] = self.lanes;
-        let t = (F8::ONE - half_inv_h * r).fast_max(F8::ZERO);
-        c * t * t * t * (inv_r.simd_gt(F8::ZERO) & F8::ONE)
+    fn grad_factor_lanes(&self, r: F8, _inv_r: F8) -> F8 {
+        grad_factor(&self.lanes, r)
     }
     #[inline(always)]
     fn w_lanes(&self, r: F8) -> F8 {
-        // With s = r/(2h): W = α (1 - s)₊⁴ (1 + 4 s).
-        let [half_inv_h, _, alpha] = self.lanes;
-        let s = half_inv_h * r;
-        let t = (F8::ONE - s).fast_max(F8::ZERO);
-        let t2 = t * t;
-        alpha * t2 * t2 * F8::splat(4.0).mul_add(s, F8::ONE)
+        w(&self.lanes, r)
     }
     #[inline(always)]
     fn dw_dr(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q < 2.0 {
-            let t = 1.0 - 0.5 * q;
-            -5.0 * self.alpha * self.inv_h * q * t * t * t
-        } else {
-            0.0
-        }
+        self.grad_factor(r, 1.0 / r) * r
     }
 }

@@ -49,8 +49,8 @@ pub(crate) const CHUNK: usize = 64;
 /// two candidates in three of a 3 × 3 cell block are out of reach, and a per-candidate
 /// branch on that is mispredicted often enough to cost more than the pair term itself.
 /// The same screening as [`for_each_block`], kept apart on purpose: built on a [`Block`],
-/// this costs 5 % more instructions a step (zeroing and filling the block's x and y
-/// arrays, measured with cachegrind on the dam break), and it runs the hot rate pass.
+/// it would zero and fill the block's x and y arrays, more instructions in the hot rate
+/// pass than the block form saves there.
 #[inline(always)]
 pub(crate) fn for_each_within(
     ranges: NeighbourRanges,
@@ -66,8 +66,8 @@ pub(crate) fn for_each_within(
 /// The hits of a particle's neighbour ranges as bit masks, one `u32` per range (bit `q`:
 /// candidate `range.start + q` is within the support), recorded by the rate pass and
 /// replayed by the force pass of the same evaluation, which then does not screen the
-/// candidates again (the screening was a fifth of the step, measured with perf). 12 bytes a
-/// particle; only when the force pass is a pass of its own (see [`Scheme::fused`]).
+/// candidates again (the screening is a large share of a pass). 12 bytes a
+/// particle; only when the force pass is a pass of its own (see [`crate::scheme::Scheme::fused`]).
 pub type RowMasks = [u32; 3];
 
 /// [`for_each_within`], recording the hits in `masks` when `record` (a constant where it

@@ -32,10 +32,11 @@ pub(crate) struct Run {
 /// them: its cells are a few neighbouring ones, which span the columns of its first and
 /// last lane (one run a chunk, but at a row's end or where a sparse row leaves a gap:
 /// spray, a free surface). The 3 × 3 cell blocks of a run's cells merge row by row into
-/// three contiguous ranges of candidates ([`CellGrid::row_block_ranges`]). A macro, so
-/// that the body is the caller's own loop: as a function taking a closure the rate pass
-/// ran 4.4 % slower on one thread (median of six paired runs at 20 k; its sums reached
-/// through the closure's references), and as a function returning the runs, 5.6 %.
+/// three contiguous ranges of candidates
+/// ([`crate::neighbors::CellGrid::row_block_ranges`]). A macro, so that the body is the
+/// caller's own loop: as a function taking a closure, the pass's sums are reached through
+/// the closure's references and it runs slower (docs/performance.md), as it does with a
+/// function returning the runs.
 macro_rules! for_each_run {
     ($grid:expr, $pos:expr, $i0:expr, $len:expr, |$run:ident| $body:block) => {{
         let (grid, pos, i0, len): (&$crate::neighbors::CellGrid, &[$crate::math::Vec2], usize, usize) = ($grid, $pos, $i0, $len);

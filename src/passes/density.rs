@@ -46,7 +46,7 @@ pub fn update_pressure_volume_and_stress(
     sigma: &mut Vec<[f64; 3]>,
 ) {
     // The default equation of state matched here, once, so that the loop has no branch
-    // and vectorises (1682 particles, one thread: 13.1–13.5 → 7.5 µs a step).
+    // and vectorises.
     match eos.tait7_constants() {
         Some((rho0, b)) => pressure_volume_and_stress(fluid, volume, sigma, |r| tait7(r, rho0, b)),
         None => pressure_volume_and_stress(fluid, volume, sigma, |r| eos.pressure(r)),

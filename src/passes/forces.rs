@@ -3,7 +3,7 @@
 
 use crate::boundary::dummy_terms::FluidPoint;
 use crate::boundary::wall_acceleration::add_wall_acceleration;
-use crate::equations::momentum::stress_term;
+use crate::equations::momentum::momentum_pair;
 use crate::equations::morris_viscosity::morris_term;
 use crate::kernel::Kernel;
 use crate::math::Vec2;
@@ -15,9 +15,10 @@ use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
 
-/// The acceleration of fluid particle `i` due to fluid neighbour `j` (Eq. 29 with the
-/// stress tensor `σ/ρ²` of both, artificial viscosity, and the Morris term when
-/// `VISC == MORRIS`): the one pair term of [`force_pass`] and of the fused [`rate_pass`].
+/// The acceleration of fluid particle `i` due to fluid neighbour `j`: the momentum pair
+/// term ([`momentum_pair`]: Eq. 29 with the stress tensor `σ/ρ²` of both, and the
+/// artificial viscosity) and the Morris term with `V = Morris`; the fluid pair term of
+/// [`force_pass`] and of the fused rate pass ([`crate::passes::rates`]).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn pair_acceleration<V: ViscousForm>(
@@ -33,20 +34,30 @@ pub(crate) fn pair_acceleration<V: ViscousForm>(
     r2: f64,
     grad: Vec2,
 ) -> Vec2 {
-    let mut t = stress_term(m_j, s_i, s_j, grad);
-    t += s
-        .artificial
-        .term(h, m_j, s.c0, 0.5 * (rho_i + rho_j), v_ij, x_ij, r2, grad);
+    let rho_mean = 0.5 * (rho_i + rho_j);
+    let v_dot_x = v_ij.dot(&x_ij);
+    let mut t: Vec2 = momentum_pair(
+        &s.artificial,
+        m_j,
+        s_i,
+        s_j,
+        rho_mean,
+        v_dot_x,
+        r2,
+        grad.into(),
+    )
+    .into();
     if V::MORRIS {
         t += morris_term(s.mu, h, m_j, rho_i, rho_j, v_ij, x_ij, r2, grad);
     }
     t
 }
 
-/// Second pass (when not fused into [`rate_pass`]): acceleration from the stress tensor
-/// (Eq. 29), artificial viscosity, Morris viscosity (when `VISC == MORRIS`), repulsive
+/// Second pass (when not fused into [`crate::passes::rates::rate_pass`]): acceleration from the stress tensor
+/// (Eq. 29), artificial viscosity, Morris viscosity (with `V = Morris`), repulsive
 /// walls (Eqs. 40–42) and gravity. `sigma` holds `σ_i/ρ_i²` of every particle (see
-/// [`stress_over_rho2`]); `KGC` as in [`rate_pass`].
+/// [`crate::equations::momentum::stress_over_rho2`]); `KGC` as in
+/// [`crate::passes::rates::rate_pass`].
 pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
     k: K,
     s: &Scheme,

@@ -25,9 +25,9 @@
 
 use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
 use crate::boundary::wall_acceleration::add_wall_acceleration;
-use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term_lanes};
-use crate::equations::momentum::stress_term_lanes;
-use crate::equations::strain_rate::{add_velocity_gradient_term_lanes, viscous_stress};
+use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term};
+use crate::equations::momentum::momentum_pair;
+use crate::equations::strain_rate::{add_velocity_gradient_term, viscous_stress};
 use crate::kernel::Kernel;
 use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
 use crate::neighbors::iter::Neighbours;
@@ -37,12 +37,12 @@ use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
 
-/// The fused rate pass of [`crate::scheme::rate_pass`] (continuity with density
+/// The fused rate pass of [`crate::passes::rates::rate_pass`] (continuity with density
 /// diffusion, the velocity gradient and `τ` when `STRAIN`, the momentum equation of form
-/// `VISC` with the lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity, and the
-/// walls of model `WALL`) with the fluid pair terms in `f32` lanes; the walls' terms are
-/// the `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows.
-/// It is always fused: it records no neighbour masks.
+/// `V` with the lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity, and the
+/// walls of model `W`) with the fluid pair terms in `f32` lanes; the walls' terms are the
+/// `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows. It is
+/// always fused: it records no neighbour masks.
 pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bool>(
     k: K,
     s: &Scheme,
@@ -52,8 +52,9 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     sigma: &[[f64; 3]],
     boundary: &Boundary,
 ) {
-    // Bounded grids only: the merged ranges would leave a periodic one (a hard check,
-    // once a pass, as `Scheme::mixed` is a public field).
+    // Bounded grids only: the merged ranges would leave a periodic one. The plan allows
+    // the mixed pass on bounded grids alone (`Scheme::mixed_obstacle`); the passes are
+    // public, so the check is kept, once a pass.
     assert!(
         s.mixed && !nb.grid.is_periodic(),
         "the mixed pass needs a bounded grid"
@@ -75,7 +76,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     let s2 = F8::splat((k.support() * k.support()) as f32);
     let half = F8::splat(0.5);
     // The terms' constants in lanes, once a pass.
-    let (diffusion, artificial) = (s.diffusion.lanes(), s.artificial.lanes(k.h(), s.c0));
+    let (diffusion, artificial) = (s.diffusion.lanes(), s.artificial.lanes());
     let chunk = |c: usize, d: &mut [f64], t: &mut [[f64; 3]], a: &mut [Vec2]| {
         let (i0, len) = (c * LANES, d.len());
         let vi = V8 {
@@ -124,26 +125,26 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                         continue;
                     }
                     let inv_r = reach & inv_sqrt(r2);
-                    // ∇W = F x_ij: F alone serves the continuity and diffusion terms.
-                    let f = k.grad_factor_lanes(r2 * inv_r, inv_r);
+                    // ∇W = F x_ij, zero out of reach.
+                    let f = reach & k.grad_factor_lanes(r2 * inv_r, inv_r);
                     let grad = x_ij.scale(f);
                     let volj = F8::splat(vol_j as f32);
                     let v_ij = vi - V8::splat(vj.x as f32, vj.y as f32);
                     let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
                     let v_dot_x = v_ij.dot(x_ij);
-                    diff += diffusion.term(dri, drj, volj, x_ij, f);
+                    diff += diffusion.term(dri, drj, volj, x_ij, inv_r * inv_r, grad);
                     if STRAIN {
                         // The continuity sum is then -tr G, after the loop: one sum (and
                         // one register of the sixteen) fewer.
-                        add_velocity_gradient_term_lanes(&mut g, volj, -v_ij, grad);
+                        add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
                     } else {
-                        div += continuity_term_lanes(volj, v_dot_x, f);
+                        div += continuity_term(volj, v_ij, grad);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));
-                    acc += stress_term_lanes(mj, si, sj, grad);
-                    acc += artificial.term(mj, half * (rhoi + rhoj), v_dot_x, r2, grad);
+                    let rho_mean = half * (rhoi + rhoj);
+                    acc += momentum_pair(&artificial, mj, si, sj, rho_mean, v_dot_x, r2, grad);
                 }
             }
         });
@@ -197,15 +198,13 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
 
 #[cfg(test)]
 mod tests {
-    //! Each lane form against its `f64` form, on pairs spread over the support: to a few
-    //! `f32` roundings (ε = 6·10⁻⁸) of the term's size.
+    //! Each formula in `f32` lanes against the same formula in `f64`, on pairs spread over
+    //! the support: to a few `f32` roundings (ε = 6·10⁻⁸) of the term's size.
     use super::*;
     use crate::boundary::Adami2012SumsLanes;
     use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
-    use crate::equations::continuity::continuity_term;
     use crate::equations::density_diffusion::{DensityDiffusion, DiffusionModel};
     use crate::equations::momentum::stress_term;
-    use crate::equations::strain_rate::add_velocity_gradient_term;
     use crate::kernel::{CubicSpline, WendlandC2};
 
     const H: f64 = 0.013;
@@ -242,9 +241,6 @@ mod tests {
             |l| k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm()),
             "∇W/r",
         );
-        // Out of reach: 1/r = 0 gives 0.
-        let zero = k.grad_factor_lanes(F8::ZERO, F8::ZERO);
-        assert!(zero.to_array().iter().all(|&x| x == 0.0));
         close(k.w_lanes(r), |l| k.w(p[l].0.norm()), "W");
         // At and past the support, W is zero.
         let beyond = k.w_lanes(lanes(|l| k.support() * (1.0 + 0.1 * l as f64)));
@@ -307,7 +303,7 @@ mod tests {
             lanes_sums.add_temperature(F8::splat(tf(q) as f32), w);
             for (l, e) in exact.iter_mut().enumerate() {
                 let wk = k.w(x_wf(l, q).norm());
-                e.add(pf(q), rhof(q), vf(l, q), x_wf(l, q), wk);
+                e.add(pf(q), rhof(q), vf(l, q).into(), x_wf(l, q).into(), wk);
                 e.add_temperature(tf(q), wk);
             }
         }
@@ -340,7 +336,6 @@ mod tests {
         let p = pairs();
         let factor = |l: usize| k.grad_factor(p[l].0.norm(), 1.0 / p[l].0.norm());
         let grad = |l: usize| p[l].0 * factor(l);
-        let fl = lanes(factor);
         let gl = V8 {
             x: lanes(|l| grad(l).x),
             y: lanes(|l| grad(l).y),
@@ -355,8 +350,12 @@ mod tests {
         };
         let vol = 1.0e-4;
         let v_dot_x = lanes(|l| p[l].1.dot(&p[l].0));
-        let c = continuity_term_lanes(F8::splat(vol as f32), v_dot_x, fl);
-        close(c, |l| continuity_term(vol, p[l].1, grad(l)), "continuity");
+        let c = continuity_term(F8::splat(vol as f32), vl, gl);
+        close(
+            c,
+            |l| continuity_term(vol, p[l].1.into(), grad(l).into()),
+            "continuity",
+        );
 
         let d = DensityDiffusion::new(
             DiffusionModel::Fourtakas,
@@ -373,17 +372,27 @@ mod tests {
             F8::splat(0.5),
             F8::splat(vol as f32),
             xl,
-            fl,
+            lanes(inv_r2),
+            gl,
         );
-        let exact = |l: usize| d.term(rho_i(l), rho_j, vol, p[l].0, inv_r2(l), grad(l));
+        let exact = |l: usize| {
+            d.term(
+                rho_i(l),
+                rho_j,
+                vol,
+                p[l].0.into(),
+                inv_r2(l),
+                grad(l).into(),
+            )
+        };
         close(dl, exact, "density diffusion");
 
         let mut g = [F8::ZERO; 4];
-        add_velocity_gradient_term_lanes(&mut g, F8::splat(vol as f32), vl, gl);
+        add_velocity_gradient_term(&mut g, F8::splat(vol as f32), vl, gl);
         for (q, gq) in g.iter().enumerate() {
             let exact = |l: usize| {
                 let mut e = [0.0; 4];
-                add_velocity_gradient_term(&mut e, vol, p[l].1, grad(l));
+                add_velocity_gradient_term(&mut e, vol, p[l].1.into(), grad(l).into());
                 e[q]
             };
             close(*gq, exact, "velocity gradient");
@@ -391,28 +400,27 @@ mod tests {
 
         let (m, si, sj) = (0.1, [-0.02, -0.021, 1e-6], [-0.019, -0.02, -2e-6]);
         let splat3 = |s: [f64; 3]| s.map(|x| F8::splat(x as f32));
-        let st = stress_term_lanes(F8::splat(m as f32), splat3(si), splat3(sj), gl);
-        close(st.x, |l| stress_term(m, si, sj, grad(l)).x, "stress term x");
-        close(st.y, |l| stress_term(m, si, sj, grad(l)).y, "stress term y");
+        let st = stress_term(F8::splat(m as f32), splat3(si), splat3(sj), gl);
+        let exact = |l: usize| stress_term(m, si, sj, grad(l).into());
+        close(st.x, |l| exact(l).x, "stress term x");
+        close(st.y, |l| exact(l).y, "stress term y");
 
         let av = Monaghan1992Viscosity {
             alpha: 0.1,
             beta: 0.2,
         };
         let r2 = lanes(|l| p[l].0.norm_squared());
+        let av = av.resolve(H, 62.6);
         let a = av
-            .lanes(H, 62.6)
+            .lanes()
             .term(F8::splat(m as f32), F8::splat(1000.0), v_dot_x, r2, gl);
         let exact = |l: usize| {
             av.term(
-                H,
                 m,
-                62.6,
                 1000.0,
-                p[l].1,
-                p[l].0,
+                p[l].1.dot(&p[l].0),
                 p[l].0.norm_squared(),
-                grad(l),
+                grad(l).into(),
             )
         };
         close(a.x, |l| exact(l).x, "artificial viscosity x");

@@ -3,7 +3,8 @@
 //! from it ([`density`]), the corrections due this step ([`corrections`]), the rates with
 //! the forces fused in ([`rates`], or [`mixed`] in `f32` lanes), the forces on their own
 //! ([`forces`]), the energy ([`energy`]) and, after the step, particle shifting
-//! ([`shifting`]). The walls' terms in these passes live in [`crate::boundary`].
+//! ([`shifting`]); and, outside the step, the fields at arbitrary points
+//! ([`interpolation`]). The walls' terms in these passes live in [`crate::boundary`].
 //!
 //! Every pass is a gather: particle `i` reads its neighbours and writes only its own
 //! entries, so each is a plain rayon `par_iter` with no locks and a result independent of
@@ -15,6 +16,7 @@ pub mod corrections;
 pub mod density;
 pub mod energy;
 pub mod forces;
+pub mod interpolation;
 pub mod mixed;
 pub mod rates;
 pub mod shifting;

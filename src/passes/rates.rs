@@ -22,14 +22,14 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// stress (Eq. 36, when `STRAIN`), XSPH correction (Eq. 39, when `XSPH`); `KGC` applies the
 /// kernel-gradient correction `L_i` (off: the gradient is used as it is, not multiplied by
 /// an identity matrix in every pair).
-/// `volume` holds `m_j/ρ_j` of every particle (see [`update_pressure_volume_and_stress`]).
+/// `volume` holds `m_j/ρ_j` of every particle (see
+/// [`crate::passes::density::update_pressure_volume_and_stress`]).
 ///
-/// With `FORCES` a viscosity form (`visc::NONE`, `STRESS` or `MORRIS`) the same pass also
-/// computes the acceleration, as [`force_pass`] would, from `sigma` (`σ_j/ρ_j²` of every
+/// With `FUSED` the same pass also computes the acceleration of viscous form `V`, as
+/// [`crate::passes::forces::force_pass`] would, from `sigma` (`σ_j/ρ_j²` of every
 /// particle, ready before the pass: see [`Scheme::fused`]); one screening and one walk of
-/// the neighbours instead of two. With `visc::APART` it records the neighbours in `masks`
-/// for the force pass, and returns whether they all fitted (else the force pass screens
-/// again).
+/// the neighbours instead of two. Without, it records the neighbours in `masks` for the
+/// force pass, and returns whether they all fitted (else the force pass screens again).
 #[allow(clippy::too_many_arguments)]
 pub fn rate_pass<
     K: Kernel,
@@ -88,8 +88,8 @@ pub fn rate_pass<
         let mut a = s.gravity;
         let si = if fused { sigma[i] } else { [0.0; 3] };
         // A closure per pair, not the block form of the force pass: the block form
-        // made this pass slower (more instructions, measured with cachegrind), as
-        // its gathers outweigh what the compiler vectorises here.
+        // takes more instructions here, as its gathers outweigh what the compiler
+        // vectorises of this pass's few terms a pair.
         let ranges = nb.grid.neighbour_ranges(nb.fluid, xi);
         let fits = for_each_within_recording(
             !fused,
@@ -103,12 +103,17 @@ pub fn rate_pass<
                 let grad = corrected(grad0);
                 let volj = volume[j];
                 let v_ij = vi - vel[j];
-                div += continuity_term(volj, v_ij, grad);
-                diff += s
-                    .diffusion
-                    .term(rhoi, rho[j], volj, x_ij, inv_r * inv_r, grad0);
+                div += continuity_term(volj, v_ij.into(), grad.into());
+                diff += (s.diffusion).term(
+                    rhoi,
+                    rho[j],
+                    volj,
+                    x_ij.into(),
+                    inv_r * inv_r,
+                    grad0.into(),
+                );
                 if STRAIN {
-                    add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
+                    add_velocity_gradient_term(&mut g, volj, (-v_ij).into(), grad.into());
                 }
                 if XSPH {
                     xs += xsph_term(mass[j], rhoi, rho[j], -v_ij, k.w(r));

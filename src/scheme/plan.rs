@@ -5,7 +5,7 @@
 use crate::boundary::{BoundaryModel, MonaghanKos1999};
 use crate::case::{Case, DensityForm, LoadedCase, Precision, ViscosityModel};
 use crate::corrections::ReinitMethod;
-use crate::equations::artificial_viscosity::Monaghan1992Viscosity;
+use crate::equations::artificial_viscosity::{ArtificialViscosity, Monaghan1992Viscosity};
 use crate::equations::density_diffusion::DensityDiffusion;
 use crate::equations::eos::Eos;
 use crate::equations::heat_conduction::harmonic_conductivity;
@@ -48,8 +48,10 @@ pub struct Scheme {
     pub density: DensityForm,
     /// Physical viscosity.
     pub viscosity: ViscosityModel,
-    /// Artificial viscosity (α = β = 0 when off).
-    pub artificial: Monaghan1992Viscosity,
+    /// Artificial viscosity's coefficients (α = β = 0 when off).
+    pub artificial_coefficients: Monaghan1992Viscosity,
+    /// Artificial viscosity for this `h` and `c0`.
+    pub artificial: ArtificialViscosity<f64>,
     /// XSPH ε (0 when off).
     pub xsph_epsilon: f64,
     /// Density diffusion (coefficient 0 when off).
@@ -82,7 +84,7 @@ pub struct Scheme {
     /// no-slip shear uses the same lagged `τ_i`. The lagged term is first order in `dt`
     /// (the rest of the scheme second).
     pub lagged_stress: bool,
-    /// The fluid pair terms run in `f32` lanes ([`crate::lanes`]): `scheme.precision` is
+    /// The fluid pair terms run in `f32` lanes ([`crate::passes::mixed`]): `scheme.precision` is
     /// `auto` or `mixed` and [`Scheme::mixed_obstacle`] finds nothing against it.
     pub mixed: bool,
 }
@@ -132,10 +134,7 @@ impl Scheme {
             });
         let diffusion = match &s.density_diffusion {
             Some(d) => DensityDiffusion::new(d.model, d.delta, h, c0, rho0, gravity),
-            None => DensityDiffusion {
-                coefficient: 0.0,
-                hydrostatic: Vec2::zeros(),
-            },
+            None => DensityDiffusion::off(),
         };
         let mut scheme = Self {
             kernel: case.discretization.kernel,
@@ -148,7 +147,8 @@ impl Scheme {
             gravity,
             density: s.density,
             viscosity: s.viscosity,
-            artificial,
+            artificial_coefficients: artificial,
+            artificial: artificial.resolve(h, c0),
             xsph_epsilon: s.xsph.as_ref().map_or(0.0, |x| x.epsilon),
             diffusion,
             reinit: s.density_reinit.as_ref().map(|r| (r.method, r.every)),
@@ -178,7 +178,7 @@ impl Scheme {
         scheme
     }
 
-    /// What keeps the mixed-precision pass ([`crate::lanes`]) from computing this scheme,
+    /// What keeps the mixed-precision pass ([`crate::passes::mixed`]) from computing this scheme,
     /// if anything: it is the one-pass scheme with continuity density, no XSPH, no
     /// kernel-gradient correction, no Morris term, on a bounded domain (either wall model).
     pub fn mixed_obstacle(&self, case: &Case) -> Option<&'static str> {
@@ -218,7 +218,7 @@ impl Scheme {
         self.viscosity == ViscosityModel::StressTensor && self.mu > 0.0
     }
 
-    /// The viscous form of the momentum equation, a [`visc`] constant: Morris with a
+    /// The viscous form of the momentum equation, a [`Viscous`]: Morris with a
     /// viscosity, the stress tensor (τ is zero without a viscosity), or none.
     pub fn visc_form(&self) -> Viscous {
         match self.viscosity {

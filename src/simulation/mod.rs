@@ -2,35 +2,24 @@
 
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, Field, LoadedCase, Precision};
+use crate::case::{Case, DensityForm, Field, LoadedCase};
 use crate::coupling::rapier::RapierCoupling;
-use crate::coupling::{BodyState, Coupling, NoBodies};
-use crate::diagnostics::{self, Diagnostics, StepScan, check_state};
+use crate::coupling::{Coupling, NoBodies};
+use crate::diagnostics::{self, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::integrator::{final_kick, kick_drift_predict};
-use crate::kernel::Kernel;
 use crate::math::Vec2;
 use crate::neighbors::iter::Neighbours;
 use crate::neighbors::{CellGrid, CellIndex};
 use crate::particles::{Boundary, Fluid, Lent, PermuteScratch, Rates};
-use crate::passes;
 use crate::profile::{PhaseTimes, lap};
 use crate::scheme::Scheme;
 use crate::scheme::dispatch::{self, Evaluation, PassBuffers, Shift};
 use std::time::Instant;
 
-/// Fields interpolated at a point (see [`Simulation::interpolate`]).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Sample {
-    /// Velocity (m/s).
-    pub velocity: Vec2,
-    /// Pressure (Pa).
-    pub pressure: f64,
-    /// Density (kg/m³).
-    pub density: f64,
-    /// Temperature (0 without the energy equation).
-    pub temperature: f64,
-}
+pub use crate::passes::interpolation::Sample;
+mod queries;
+mod settling;
 
 /// The state of a run and everything needed to advance it.
 pub struct Simulation {
@@ -384,60 +373,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// The damped settling phase of `[settling]` (nothing without it): advances with the
-    /// velocities damped, then removes the settling-only walls and restarts the clock and
-    /// the step count at zero with the fluid at rest.
-    pub fn settle(&mut self) -> Result<(), RunError> {
-        self.settle_unless(|| false)
-    }
-
-    /// [`Simulation::settle`], stopping with [`RunError::Interrupted`] as soon as
-    /// `interrupted()` is true (Ctrl-C during a long settling phase).
-    pub fn settle_unless(&mut self, interrupted: impl Fn() -> bool) -> Result<(), RunError> {
-        let Some(spec) = self.case.settling.clone() else {
-            return Ok(());
-        };
-        let tau = spec.damping_time.unwrap_or(spec.duration / 20.0);
-        self.bodies_frozen = true;
-        while self.time < spec.duration {
-            if interrupted() {
-                // Settling time counts below zero: the run had not started.
-                return Err(RunError::Interrupted {
-                    time: self.time - spec.duration,
-                    step: self.step,
-                });
-            }
-            let dt = self.dt.min(spec.duration - self.time);
-            self.advance(dt)?;
-            if spec.packing {
-                let mut t = Instant::now();
-                self.move_by(Shift::Packing);
-                lap(&mut t, &mut self.phases.corrections);
-            }
-            let damp = (-dt / tau).exp();
-            for v in &mut self.fluid.vel {
-                *v *= damp;
-            }
-        }
-        let owners = self.boundary.owners.clone();
-        self.boundary
-            .retain_owners(|o| !owners[o as usize].settling_only);
-        self.sort_boundary();
-        for v in &mut self.fluid.vel {
-            *v = Vec2::zeros();
-        }
-        // A lagged viscous stress belongs to the damped settling flow, not to the fluid at
-        // rest that starts the run.
-        self.fluid.tau.iter_mut().for_each(|t| *t = [0.0; 3]);
-        self.time = 0.0;
-        self.step = 0;
-        self.bodies_frozen = false;
-        self.coupling.set_time(0.0);
-        self.evaluate();
-        self.dt = self.next_dt();
-        Ok(())
-    }
-
     /// Advances until `t_end` (landing on it exactly), calling `each_step` after every step.
     pub fn advance_to(
         &mut self,
@@ -499,169 +434,5 @@ impl Simulation {
         // The cell index must not name removed particles.
         self.sort_fluid(Rates::Reorder);
         Ok(())
-    }
-
-    /// The fluid's fields at `points` by SPH interpolation (Eq. 11), made first-order
-    /// consistent by a moving-least-squares fit `f(x_j) ≈ a + b·(x_j - x)` with the kernel
-    /// weights `V_j W` (`a` is the value), so a point near a wall, whose support holds fluid
-    /// on one side only, is not biased towards the interior as a Shepard average would be.
-    /// Where the fit is singular (one or two neighbours) the Shepard average is used.
-    /// `None` where no fluid particle is within the kernel support.
-    pub fn interpolate(&self, points: &[Vec2]) -> Vec<Option<Sample>> {
-        struct Interpolate<'a>(&'a Simulation, &'a [Vec2]);
-        impl dispatch::KernelFn<Vec<Option<Sample>>> for Interpolate<'_> {
-            fn call<K: Kernel>(self, k: K) -> Vec<Option<Sample>> {
-                self.0.interpolate_with(k, self.1)
-            }
-        }
-        dispatch::with_kernel(&self.scheme, Interpolate(self, points))
-    }
-
-    fn interpolate_with<K: Kernel>(&self, k: K, points: &[Vec2]) -> Vec<Option<Sample>> {
-        use rayon::prelude::*;
-        let s2 = k.support() * k.support();
-        let f = &self.fluid;
-        let (grid, index) = (&self.grid, &self.fluid_index);
-        let energy = !f.temp.is_empty();
-        points
-            .par_iter()
-            .map(|&p| {
-                use nalgebra::{Matrix3, Vector3};
-                // Moment matrix and the weighted sums of each field times [1, dx, dy].
-                let mut m = Matrix3::<f64>::zeros();
-                let mut sums = [Vector3::<f64>::zeros(); 5];
-                for (range, shift) in grid.neighbour_ranges(index, p) {
-                    let xp = p + shift;
-                    for j in range {
-                        let d = f.pos[j] - xp;
-                        let r2 = d.norm_squared();
-                        if r2 < s2 {
-                            let w = f.mass[j] / f.rho[j] * k.w(r2.sqrt());
-                            let basis = Vector3::new(1.0, d.x, d.y);
-                            m += w * basis * basis.transpose();
-                            let t = if energy { f.temp[j] } else { 0.0 };
-                            let values = [f.vel[j].x, f.vel[j].y, f.pressure[j], f.rho[j], t];
-                            for (s, v) in sums.iter_mut().zip(values) {
-                                *s += (w * v) * basis;
-                            }
-                        }
-                    }
-                }
-                if m[(0, 0)] <= 0.0 {
-                    return None;
-                }
-                // The value is the first component of M⁻¹ sums: the first row of M⁻¹
-                // (from M⁻¹ᵀ e₀, M symmetric) dotted with each field's sums.
-                let row = m
-                    .try_inverse()
-                    .filter(|inv| {
-                        inv.iter().all(|x| x.is_finite())
-                            && m.determinant().abs() > 1e-12 * m[(0, 0)].powi(3) * k.h().powi(4)
-                    })
-                    .map(|inv| inv.row(0).transpose())
-                    .unwrap_or_else(|| Vector3::new(1.0 / m[(0, 0)], 0.0, 0.0));
-                let v = sums.map(|s| row.dot(&s));
-                Some(Sample {
-                    velocity: Vec2::new(v[0], v[1]),
-                    pressure: v[2],
-                    density: v[3],
-                    temperature: v[4],
-                })
-            })
-            .collect()
-    }
-
-    /// Pressure from the current (full-step) density, for output.
-    pub fn refresh_pressure(&mut self) {
-        passes::density::update_pressure(&self.scheme.eos, &mut self.fluid);
-    }
-
-    /// Evaluates every rate again at the current state (positions, velocities, densities,
-    /// and the lagged `τ` where the scheme lags it), replacing the last step's rates; the
-    /// time does not advance. For comparing schemes on one state. Like a step's evaluation,
-    /// it re-sorts the fluid by cell (particle indices may change; `Fluid::id` does not),
-    /// replaces the lagged `τ` with the new one, and recomputes the forces on the bodies.
-    pub fn refresh_rates(&mut self) {
-        self.evaluate();
-    }
-
-    /// Runs the pair passes in `precision` from the next evaluation on, with the plan
-    /// rebuilt from the case for it: for comparing the two precisions on one state.
-    /// Refused (as in a case file) where mixed precision is not available.
-    pub fn set_precision(&mut self, precision: Precision) -> Result<(), CaseError> {
-        let mut loaded = LoadedCase {
-            case: self.case.clone(),
-            text: String::new(),
-            source: String::new(),
-            origin: format!("{} (precision set by the caller)", self.case.name),
-        };
-        loaded.case.scheme.precision = precision;
-        self.scheme = Scheme::for_run(&loaded)?;
-        self.case = loaded.case;
-        Ok(())
-    }
-
-    /// The plan of the scheme this run follows.
-    pub fn scheme(&self) -> &Scheme {
-        &self.scheme
-    }
-
-    /// The bodies' states (empty without bodies).
-    pub fn bodies(&self) -> Vec<BodyState> {
-        self.coupling.bodies()
-    }
-
-    /// The walls' geometry.
-    pub fn walls(&self) -> &[WallGeometry] {
-        &self.walls
-    }
-
-    /// Fluid particles inside a body or a solid wall, and the first of them.
-    pub fn fluid_inside_solids(&self) -> (usize, Option<Vec2>) {
-        use crate::math::to_parry;
-        use parry2d_f64::math::Pose;
-        let shapes: Vec<(parry2d_f64::shape::SharedShape, Pose)> = self
-            .bodies()
-            .iter()
-            .map(|b| {
-                let shape = self.case.bodies[&b.name]
-                    .shape
-                    .parry()
-                    .expect("validated shape");
-                (shape, Pose::new(to_parry(b.position), b.angle))
-            })
-            .chain(
-                self.walls
-                    .iter()
-                    .filter(|w| w.solid)
-                    .map(|w| (w.shape.clone(), w.pose)),
-            )
-            .collect();
-        let inside: Vec<Vec2> = self
-            .fluid
-            .pos
-            .iter()
-            .copied()
-            .filter(|&p| {
-                shapes
-                    .iter()
-                    .any(|(s, pose)| s.contains_point(pose, to_parry(p)))
-            })
-            .collect();
-        (inside.len(), inside.first().copied())
-    }
-
-    /// The diagnostics of the current state.
-    pub fn diagnostics(&self) -> Diagnostics {
-        let mut d = Diagnostics::measure(
-            &self.fluid,
-            self.scheme.gravity,
-            self.scheme.dx,
-            self.left_wall_x,
-        );
-        d.time = self.time;
-        d.step = self.step;
-        d.dt = self.dt;
-        d
     }
 }
