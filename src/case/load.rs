@@ -1,0 +1,58 @@
+//! Reading a case: the file's text, `--set` overrides, parsing and validation.
+
+use super::{Case, apply_overrides};
+use crate::error::CaseError;
+use std::path::Path;
+
+/// A case read from a file, with its resolved TOML text (overrides applied).
+#[derive(Debug, Clone)]
+pub struct LoadedCase {
+    /// The case.
+    pub case: Case,
+    /// The resolved TOML text (written to `case.toml` in the output folder).
+    pub text: String,
+    /// The file's own text, in which error messages find the line of a key.
+    pub source: String,
+    /// Where it came from, for messages.
+    pub origin: String,
+}
+
+impl Case {
+    /// Reads a case file, applies `--set` overrides and validates it.
+    pub fn load(path: &Path, overrides: &[String]) -> Result<LoadedCase, CaseError> {
+        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let origin = path.display().to_string();
+        Self::from_text(&text, &origin, overrides)
+    }
+
+    /// Parses case text, applies overrides and validates it.
+    pub fn from_text(
+        text: &str,
+        origin: &str,
+        overrides: &[String],
+    ) -> Result<LoadedCase, CaseError> {
+        let source = text.to_string();
+        let (text, origin) = if overrides.is_empty() {
+            (text.to_string(), origin.to_string())
+        } else {
+            (
+                apply_overrides(text, overrides)?,
+                format!("{origin} (with --set overrides)"),
+            )
+        };
+        let case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
+            origin: origin.clone(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        case.validate(&source, &origin)?;
+        Ok(LoadedCase {
+            case,
+            text,
+            source,
+            origin,
+        })
+    }
+}
