@@ -5,13 +5,14 @@
 //!
 //! The schema: [`Case`] and its small tables here, the fluid's in `fluid.rs`, the walls' in
 //! `walls.rs`, the bodies' and joints' in `bodies.rs`, the scheme's options in
-//! `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` checks it and `build.rs`
-//! builds the initial state.
+//! `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` checks it, `limits.rs`
+//! refuses what the machine cannot hold, and `build.rs` builds the initial state.
 
 mod bodies;
 mod build;
 mod field;
 mod fluid;
+mod limits;
 mod load;
 mod locate;
 mod overrides;
@@ -23,13 +24,16 @@ pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
 pub use build::{BodyGeometry, InitialState, WallGeometry};
 pub use field::{Field, FieldSpec};
 pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
+#[allow(unused_imports)]
+pub(crate) use limits::check_cell_grid;
+pub(crate) use limits::machine_memory;
 pub use load::LoadedCase;
 pub use overrides::apply_overrides;
 pub use scheme_spec::{
     ArtificialViscositySpec, DensityDiffusionSpec, DensityForm, KernelGradientSpec, Precision,
     ReinitSpec, SchemeSpec, ShiftingSpec, ViscosityModel, XsphSpec,
 };
-pub(crate) use validate::{invalid, machine_memory};
+pub(crate) use validate::invalid;
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};
 
 use crate::kernel::KernelKind;

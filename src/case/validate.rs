@@ -1,11 +1,8 @@
 //! Checks that a parsed case is possible and consistent, naming the key and its line.
 
-use super::bodies::BodyShape;
 use super::locate::line_of;
 use super::{Case, WallSpec};
-use crate::boundary::BoundaryModel;
 use crate::error::CaseError;
-use crate::particles::Fluid;
 
 /// Builds [`CaseError::Invalid`] for `key`, with its line in `text`.
 pub(crate) fn invalid(
@@ -53,28 +50,6 @@ fn in_range(
             format!("must be between {lo} and {hi}, got {v}"),
         ))
     }
-}
-
-/// The most output times a run may have (`time.end / time.output_interval`).
-const MAX_FRAMES: f64 = 1e6;
-
-/// Bytes a boundary particle takes, for refusing a case the machine cannot hold: its
-/// sixteen fields (212 B), their reorder scratch, its cell index entries and reaction,
-/// with room for the samples the build makes on the way. An upper estimate, not a count.
-const BOUNDARY_BYTES: u64 = 512;
-
-/// Physical memory of the machine (bytes), from /proc/meminfo; 24 GiB if unknown.
-pub fn machine_memory() -> u64 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("MemTotal:"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|kb| kb.parse::<u64>().ok())
-        })
-        .map(|kb| kb * 1024)
-        .unwrap_or(24 << 30)
 }
 
 impl Case {
@@ -264,90 +239,6 @@ impl Case {
         Ok(())
     }
 
-    /// Number of lattice points the fluid blocks will hold at spacing `dx` (before removal
-    /// of particles too close to walls).
-    pub fn lattice_count(&self) -> u64 {
-        let dx = self.discretization.dx;
-        self.fluid
-            .blocks
-            .iter()
-            .map(|b| {
-                let nx = ((b.max[0] - b.min[0]) / dx + 1e-9).floor().max(0.0) as u64;
-                let ny = ((b.max[1] - b.min[1]) / dx + 1e-9).floor().max(0.0) as u64;
-                nx * ny
-            })
-            .sum()
-    }
-
-    /// An upper estimate of the boundary particles the walls and bodies give, and the
-    /// key and outline length (m) of the longest of them: on either side of every metre
-    /// of outline, a line of particles dx/2 apart on walls and dx/4 apart on bodies (the
-    /// repulsive particles, or the surface of dummy-particle walls) and, on dummy-particle
-    /// walls, the layers, each dx apart; and at every vertex, on either side, the end
-    /// points of its segments' lines and a square of `(layers + 1)²` corner particles.
-    /// Used to refuse a case the machine cannot hold before the walls are sampled.
-    pub fn boundary_estimate(&self) -> (u64, Option<(String, f64)>) {
-        let dx = self.discretization.dx;
-        let layers = match self.boundary.model {
-            BoundaryModel::MonaghanKos => 0.0,
-            BoundaryModel::Adami => f64::from(self.dummy_layers()),
-        };
-        let (wall_per_metre, body_per_metre) =
-            (2.0 * (layers + 2.0) / dx, 2.0 * (layers + 4.0) / dx);
-        let per_vertex = 2.0 * (4.0 + (layers + 1.0) * (layers + 1.0));
-        let dist = |a: &[f64; 2], b: &[f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
-        let path = |pts: &[[f64; 2]], closed: bool| {
-            let open: f64 = pts.windows(2).map(|w| dist(&w[0], &w[1])).sum();
-            match (closed, pts.first(), pts.last()) {
-                (true, Some(a), Some(b)) => open + dist(a, b),
-                _ => open,
-            }
-        };
-        // (key, outline length, particles a metre, vertices)
-        let walls = self.walls.iter().map(|(name, w)| {
-            let (length, vertices) = match w {
-                WallSpec::Polyline { points, closed, .. } => (path(points, *closed), points.len()),
-                WallSpec::Box { half_extents, .. } => {
-                    (4.0 * (half_extents[0] + half_extents[1]), 4)
-                }
-                WallSpec::Segment { a, b, .. } => (dist(a, b), 2),
-            };
-            (format!("walls.{name}"), length, wall_per_metre, vertices)
-        });
-        let bodies = self.bodies.iter().map(|(name, b)| {
-            // A curved outline counts as a few vertices: its sampling rounds up once.
-            let (length, vertices) = match &b.shape {
-                BodyShape::Box { half_extents } => (4.0 * (half_extents[0] + half_extents[1]), 4),
-                BodyShape::Ball { radius } => (std::f64::consts::TAU * radius, 2),
-                BodyShape::Capsule {
-                    half_height,
-                    radius,
-                } => (std::f64::consts::TAU * radius + 4.0 * half_height, 4),
-                BodyShape::ConvexPolygon { points } | BodyShape::Polygon { points } => {
-                    (path(points, true), points.len())
-                }
-            };
-            (format!("bodies.{name}"), length, body_per_metre, vertices)
-        });
-        let outlines: Vec<(String, f64, f64, usize)> = walls.chain(bodies).collect();
-        let total: f64 = outlines
-            .iter()
-            .map(|o| o.1 * o.2 + per_vertex * o.3 as f64)
-            .sum();
-        let longest = outlines
-            .into_iter()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(key, length, ..)| (key, length));
-        // A float beyond u64 saturates; a NaN one (which the validation refuses before
-        // this, as a non-finite coordinate) counts as too many.
-        let count = if total.is_nan() {
-            u64::MAX
-        } else {
-            total.ceil() as u64
-        };
-        (count, longest)
-    }
-
     /// Checks every key that can be checked without building the particles.
     pub(crate) fn validate(&self, text: &str, origin: &str) -> Result<(), CaseError> {
         let o = origin;
@@ -514,23 +405,7 @@ impl Case {
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;
-        // Each output time is landed on by a step of its own and, with the ParaView series
-        // on, writes a frame: an interval typed a thousand times too small would fill the
-        // disk with files. (The CSV rows alone, `output.vtk = false`, may be as dense as
-        // the user likes.)
-        let frames = t.end / t.output_interval;
-        if self.output.vtk && frames > MAX_FRAMES {
-            return Err(invalid(
-                text,
-                o,
-                "time.output_interval",
-                format!(
-                    "{} s over time.end = {} s would write {frames:.3e} frames (and end a step \
-                     at each); at most {MAX_FRAMES:.0e} with output.vtk = true",
-                    t.output_interval, t.end
-                ),
-            ));
-        }
+        self.check_frames(text, o)?;
         in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;
         in_range(text, o, "time.viscous_factor", t.viscous_factor, 1e-6, 1.0)?;
@@ -671,52 +546,6 @@ impl Case {
         if self.fluid.body_force.iter().any(|v| !v.is_finite()) {
             return Err(invalid(text, o, "fluid.body_force", "must be finite"));
         }
-        // Refuse a spacing the machine cannot hold before allocating anything.
-        let n = self.lattice_count();
-        let per_particle = Fluid::bytes_per_particle(
-            self.energy.is_some(),
-            self.scheme.kernel_gradient_correction.is_some(),
-            self.scheme.xsph.is_some(),
-        );
-        let need = n.saturating_mul(per_particle as u64);
-        let (nb, longest) = self.boundary_estimate();
-        let need_boundary = nb.saturating_mul(BOUNDARY_BYTES);
-        let have = machine_memory();
-        if need.saturating_add(need_boundary) <= have / 10 * 8 {
-            return Ok(());
-        }
-        let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
-        // Named by the larger part: the longest outline, or the spacing of the fluid.
-        let err = match longest {
-            Some((key, length)) if need_boundary > need => invalid(
-                text,
-                o,
-                &key,
-                format!(
-                    "its outline is {length:.4e} m long: with dx = {} the walls and bodies give \
-                     about {nb:.3e} boundary particles, which need about {:.1} GiB (the fluid \
-                     {:.1} GiB); this machine has {:.1} GiB",
-                    d.dx,
-                    gib(need_boundary),
-                    gib(need),
-                    gib(have)
-                ),
-            ),
-            _ => invalid(
-                text,
-                o,
-                "discretization.dx",
-                format!(
-                    "dx = {} gives {n} fluid particles, which need about {:.1} GiB (and the \
-                     walls' and bodies' boundary particles up to {:.1} GiB more); this machine \
-                     has {:.1} GiB",
-                    d.dx,
-                    gib(need),
-                    gib(need_boundary),
-                    gib(have)
-                ),
-            ),
-        };
-        Err(err)
+        self.check_memory(text, o)
     }
 }
