@@ -1,13 +1,10 @@
 //! Rigid bodies and joints in the case file (`[bodies.<name>]`, `[joints.<name>]`), their
 //! parry shapes and their outlines in the body frame.
 
-use super::validate::invalid;
 use crate::boundary::sampling::{Sample, Side, box_corners, sample_polyline};
-use crate::error::CaseError;
 use crate::math::{Vec2, to_parry};
 use parry2d_f64::shape::SharedShape;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 
 /// A rigid body.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -397,7 +394,7 @@ impl BodyShape {
     }
 
     /// The size that must be positive, for validation.
-    fn check(&self) -> Result<(), String> {
+    pub(super) fn check(&self) -> Result<(), String> {
         let bad = |v: f64| !(v.is_finite() && v > 0.0);
         match self {
             BodyShape::Box { half_extents: h } if bad(h[0]) || bad(h[1]) => {
@@ -449,110 +446,4 @@ fn arc(c: Vec2, r: f64, a0: f64, a1: f64, spacing: f64, include_end: bool) -> Ve
             }
         })
         .collect()
-}
-
-/// Checks the bodies and joints of a case.
-pub(crate) fn validate(
-    bodies: &BTreeMap<String, BodySpec>,
-    joints: &BTreeMap<String, JointSpec>,
-    text: &str,
-    origin: &str,
-) -> Result<(), CaseError> {
-    for (name, b) in bodies {
-        let key = format!("bodies.{name}");
-        b.shape
-            .check()
-            .map_err(|m| invalid(text, origin, &format!("{key}.shape"), m))?;
-        match (b.density, b.mass) {
-            (Some(_), Some(_)) => {
-                return Err(invalid(
-                    text,
-                    origin,
-                    &format!("{key}.mass"),
-                    "give density or mass, not both",
-                ));
-            }
-            (Some(d), None) if !(d.is_finite() && d > 0.0) => {
-                return Err(invalid(
-                    text,
-                    origin,
-                    &format!("{key}.density"),
-                    format!("must be a positive number, got {d}"),
-                ));
-            }
-            (None, Some(m)) if !(m.is_finite() && m > 0.0) => {
-                return Err(invalid(
-                    text,
-                    origin,
-                    &format!("{key}.mass"),
-                    format!("must be a positive number, got {m}"),
-                ));
-            }
-            (None, None) if b.kind == BodyKind::Dynamic => {
-                return Err(invalid(
-                    text,
-                    origin,
-                    &key,
-                    "a dynamic body needs `density` (kg/m³) or `mass` (kg/m)",
-                ));
-            }
-            _ => {}
-        }
-        if b.kind == BodyKind::Kinematic && b.motion.is_none() {
-            return Err(invalid(
-                text,
-                origin,
-                &key,
-                "a kinematic body needs a `motion`, e.g. motion = { type = \"oscillation\", amplitude = [0.1, 0.0], period = 1.0 }",
-            ));
-        }
-        if let Some(MotionSpec::Oscillation { period, .. }) = &b.motion
-            && !(period.is_finite() && *period > 0.0)
-        {
-            return Err(invalid(
-                text,
-                origin,
-                &format!("{key}.motion"),
-                "period must be positive",
-            ));
-        }
-        if !(b.friction >= 0.0 && (0.0..=1.0).contains(&b.restitution)) {
-            return Err(invalid(
-                text,
-                origin,
-                &format!("{key}.friction"),
-                "friction must be ≥ 0 and restitution in [0, 1]",
-            ));
-        }
-    }
-    for (name, j) in joints {
-        let (b1, b2) = match j {
-            JointSpec::Revolute { body1, body2, .. }
-            | JointSpec::Prismatic { body1, body2, .. } => (body1, body2),
-        };
-        for (k, b) in [("body1", Some(b1)), ("body2", b2.as_ref())] {
-            if let Some(b) = b
-                && !bodies.contains_key(b)
-            {
-                return Err(invalid(
-                    text,
-                    origin,
-                    &format!("joints.{name}.{k}"),
-                    format!("names an unknown body `{b}`"),
-                ));
-            }
-        }
-        if let JointSpec::Prismatic { axis, .. } = j
-            && axis[0] == 0.0
-            && axis[1] == 0.0
-        {
-            return Err(invalid(
-                text,
-                origin,
-                &format!("joints.{name}.axis"),
-                "must not be zero",
-            ));
-        }
-    }
-    Ok(())
 }

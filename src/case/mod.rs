@@ -5,7 +5,8 @@
 //!
 //! The schema: [`Case`] and its small tables here, the fluid's in `fluid.rs`, the walls' in
 //! `walls.rs`, the bodies' and joints' in `bodies.rs`, the scheme's options in
-//! `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` checks it, `limits.rs`
+//! `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` and
+//! `validate_solids.rs` check it, `limits.rs`
 //! refuses what the machine cannot hold, and `build.rs` builds the initial state.
 
 mod bodies;
@@ -18,6 +19,7 @@ mod locate;
 mod overrides;
 mod scheme_spec;
 mod validate;
+mod validate_solids;
 mod walls;
 
 pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};

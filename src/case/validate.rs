@@ -1,7 +1,7 @@
 //! Checks that a parsed case is possible and consistent, naming the key and its line.
 
+use super::Case;
 use super::locate::line_of;
-use super::{Case, WallSpec};
 use crate::error::CaseError;
 
 /// Builds [`CaseError::Invalid`] for `key`, with its line in `text`.
@@ -19,7 +19,7 @@ pub(crate) fn invalid(
     }
 }
 
-fn positive(text: &str, origin: &str, key: &str, v: f64) -> Result<(), CaseError> {
+pub(super) fn positive(text: &str, origin: &str, key: &str, v: f64) -> Result<(), CaseError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
@@ -53,94 +53,6 @@ fn in_range(
 }
 
 impl Case {
-    /// A periodic axis needs at least three neighbour cells across its period, fluid inside
-    /// the period, no wall across it (only walls that run along the axis may reach the
-    /// seam) and no rigid bodies (rapier does not know the seam).
-    fn validate_periodic(&self, text: &str, o: &str) -> Result<(), CaseError> {
-        let support = 2.0 * self.h();
-        for (a, axis) in ["x", "y"].iter().enumerate() {
-            let Some((lo, hi)) = self.periodic.axes()[a] else {
-                continue;
-            };
-            let key = format!("periodic.{axis}");
-            if !(lo.is_finite() && hi.is_finite() && hi > lo) {
-                return Err(invalid(
-                    text,
-                    o,
-                    &key,
-                    format!("must be [lo, hi] with hi > lo, got [{lo}, {hi}]"),
-                ));
-            }
-            if hi - lo < 3.0 * support {
-                return Err(invalid(
-                    text,
-                    o,
-                    &key,
-                    format!(
-                        "the period {} m is shorter than three kernel supports (3 × 2h = {} m)",
-                        hi - lo,
-                        3.0 * support
-                    ),
-                ));
-            }
-            let cells = (hi - lo) / self.discretization.dx;
-            if (cells - cells.round()).abs() > 1e-6 * cells.max(1.0) {
-                return Err(invalid(
-                    text,
-                    o,
-                    &key,
-                    format!(
-                        "the period {} m is not a whole number of particle spacings (dx = {} m): the lattice would not close across the seam",
-                        hi - lo,
-                        self.discretization.dx
-                    ),
-                ));
-            }
-            if let Some(name) = self.bodies.keys().next() {
-                return Err(invalid(
-                    text,
-                    o,
-                    &format!("bodies.{name}"),
-                    format!("rigid bodies are not supported with a periodic axis ({key})"),
-                ));
-            }
-            let eps = 1e-9 * (hi - lo);
-            for (i, b) in self.fluid.blocks.iter().enumerate() {
-                if b.min[a] < lo - eps || b.max[a] > hi + eps {
-                    return Err(invalid(
-                        text,
-                        o,
-                        &format!("fluid.blocks.{i}"),
-                        format!(
-                            "the block spans {axis} = [{}, {}], outside the period [{lo}, {hi}] of {key}",
-                            b.min[a], b.max[a]
-                        ),
-                    ));
-                }
-            }
-            for w in super::build::wall_geometry(self) {
-                let pts = &w.outline;
-                let nseg = if w.closed { pts.len() } else { pts.len() - 1 };
-                for s in 0..nseg {
-                    let (p, q) = (pts[s], pts[(s + 1) % pts.len()]);
-                    let along = (p[1 - a] - q[1 - a]).abs() <= eps;
-                    let reaches = p[a].min(q[a]) <= lo + eps || p[a].max(q[a]) >= hi - eps;
-                    if !along && reaches {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("walls.{}", w.name),
-                            format!(
-                                "the wall crosses the periodic boundary of {key}: on a periodic axis a wall must run along the axis or lie inside the period [{lo}, {hi}]"
-                            ),
-                        ));
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
     /// The settling phase needs a positive duration and damping time; packing needs
     /// dummy-particle walls, whose lattice continues the fluid's (a line of repulsive
     /// particles is no volume: packing would pull the fluid into it).
@@ -159,82 +71,6 @@ impl Case {
                 "settling.packing",
                 "packing needs dummy-particle walls: set boundary.model = \"adami\"",
             ));
-        }
-        Ok(())
-    }
-
-    /// Wall conditions must be possible: no-slip and heated walls need dummy particles (a
-    /// single line of repulsive particles does not fill the kernel support, so it cannot
-    /// carry a viscous or heat flux), a wall velocity needs no-slip and must be tangential,
-    /// a wall temperature needs the energy equation.
-    fn validate_wall_conditions(&self, text: &str, o: &str) -> Result<(), CaseError> {
-        use crate::boundary::BoundaryModel;
-        let adami = self.boundary.model == BoundaryModel::Adami;
-        let geometry = super::build::wall_geometry(self);
-        for (w, g) in self.walls.values().zip(&geometry) {
-            let c = w.conditions();
-            let key = format!("walls.{}.conditions", g.name);
-            if c.no_slip && !adami {
-                return Err(invalid(
-                    text,
-                    o,
-                    &format!("{key}.no_slip"),
-                    "a no-slip wall needs dummy-particle walls: set boundary.model = \"adami\"",
-                ));
-            }
-            let moving = c.velocity != [0.0, 0.0] || c.tangential_speed != 0.0;
-            if c.velocity.iter().any(|v| !v.is_finite()) || !c.tangential_speed.is_finite() {
-                return Err(invalid(text, o, &key, "the wall velocity must be finite"));
-            }
-            if moving && !c.no_slip {
-                let which = if c.velocity != [0.0, 0.0] {
-                    "velocity"
-                } else {
-                    "tangential_speed"
-                };
-                return Err(invalid(
-                    text,
-                    o,
-                    &format!("{key}.{which}"),
-                    "a wall velocity acts through the viscous stress only: set no_slip = true",
-                ));
-            }
-            let vel = crate::math::Vec2::new(c.velocity[0], c.velocity[1]);
-            if vel.norm() > 0.0 {
-                let pts = &g.outline;
-                let nseg = if g.closed { pts.len() } else { pts.len() - 1 };
-                for s in 0..nseg {
-                    let t = (pts[(s + 1) % pts.len()] - pts[s]).normalize();
-                    if (vel.x * t.y - vel.y * t.x).abs() > 1e-9 * vel.norm() {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.velocity"),
-                            "the velocity is not along the wall (it would pump fluid through it); for a tank use tangential_speed",
-                        ));
-                    }
-                }
-            }
-            if let Some(t) = &c.temperature {
-                t.compile(&["x", "y", "t"])
-                    .map_err(|m| invalid(text, o, &format!("{key}.temperature"), m))?;
-                if self.energy.is_none() {
-                    return Err(invalid(
-                        text,
-                        o,
-                        &format!("{key}.temperature"),
-                        "a wall temperature needs the energy equation: add an [energy] table",
-                    ));
-                }
-                if !adami {
-                    return Err(invalid(
-                        text,
-                        o,
-                        &format!("{key}.temperature"),
-                        "a heated wall needs dummy-particle walls: set boundary.model = \"adami\"",
-                    ));
-                }
-            }
         }
         Ok(())
     }
@@ -326,82 +162,8 @@ impl Case {
                 "is required when there is no gravity (it cannot be derived from sqrt(2 g H))",
             ));
         }
-        for (name, w) in &self.walls {
-            let key = format!("walls.{name}");
-            match w {
-                WallSpec::Polyline { points, .. } => {
-                    if points.len() < 2 {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.points"),
-                            "a polyline needs at least two points",
-                        ));
-                    }
-                    if points.iter().flatten().any(|v| !v.is_finite()) {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.points"),
-                            "has a non-finite coordinate",
-                        ));
-                    }
-                    if points.windows(2).any(|p| p[0] == p[1]) {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.points"),
-                            "two consecutive points coincide",
-                        ));
-                    }
-                }
-                WallSpec::Box {
-                    center,
-                    half_extents,
-                    angle,
-                    ..
-                } => {
-                    positive(
-                        text,
-                        o,
-                        &format!("{key}.half_extents"),
-                        half_extents[0].min(half_extents[1]),
-                    )?;
-                    if center.iter().any(|v| !v.is_finite()) {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.center"),
-                            "has a non-finite coordinate",
-                        ));
-                    }
-                    if !angle.is_finite() {
-                        return Err(invalid(text, o, &format!("{key}.angle"), "must be finite"));
-                    }
-                }
-                WallSpec::Segment { a, b, .. } => {
-                    for (end, p) in [("a", a), ("b", b)] {
-                        if p.iter().any(|v| !v.is_finite()) {
-                            return Err(invalid(
-                                text,
-                                o,
-                                &format!("{key}.{end}"),
-                                "has a non-finite coordinate",
-                            ));
-                        }
-                    }
-                    if a == b {
-                        return Err(invalid(
-                            text,
-                            o,
-                            &format!("{key}.b"),
-                            "a segment needs two distinct end points",
-                        ));
-                    }
-                }
-            }
-        }
-        super::bodies::validate(&self.bodies, &self.joints, text, o)?;
+        self.validate_wall_shapes(text, o)?;
+        super::validate_solids::validate_bodies(&self.bodies, &self.joints, text, o)?;
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;
