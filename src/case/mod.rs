@@ -4,10 +4,10 @@
 //! Units are SI throughout; every key is documented in the README's case-file reference.
 //!
 //! The schema: [`Case`] and its small tables here, the fluid's in `fluid.rs`, the walls' in
-//! `walls.rs`, the bodies' and joints' in `bodies.rs`, the scheme's options in
-//! `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` and
-//! `validate_solids.rs` check it, `limits.rs`
-//! refuses what the machine cannot hold, and `build.rs` builds the initial state.
+//! `walls.rs`, the bodies' and joints' in `bodies.rs` (their shapes in `shapes.rs`), the
+//! scheme's options in `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` and
+//! `validate_solids.rs` check it, `limits.rs` refuses what the machine cannot hold, and
+//! `build.rs` builds the initial state.
 
 mod bodies;
 mod build;
@@ -18,6 +18,7 @@ mod load;
 mod locate;
 mod overrides;
 mod scheme_spec;
+mod shapes;
 mod validate;
 mod validate_solids;
 mod walls;
