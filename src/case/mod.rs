@@ -7,12 +7,15 @@
 //! `walls.rs`, the bodies' and joints' in `bodies.rs` (their shapes in `shapes.rs`), the
 //! scheme's options in `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` and
 //! `validate_solids.rs` check it, `limits.rs` refuses what the machine cannot hold, and
-//! `build.rs` builds the initial state.
+//! `build.rs` builds the initial state: the walls' and bodies' shapes from `geometry.rs`,
+//! their particles in `build_boundary.rs`, then the fluid lattice and the domain.
 
 mod bodies;
 mod build;
+mod build_boundary;
 mod field;
 mod fluid;
+mod geometry;
 mod limits;
 mod load;
 mod locate;
@@ -24,9 +27,10 @@ mod validate_solids;
 mod walls;
 
 pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
-pub use build::{BodyGeometry, InitialState, WallGeometry};
+pub use build::InitialState;
 pub use field::{Field, FieldSpec};
 pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
+pub use geometry::{BodyGeometry, WallGeometry};
 #[allow(unused_imports)]
 pub(crate) use limits::check_cell_grid;
 pub(crate) use limits::machine_memory;

@@ -97,7 +97,7 @@ impl Case {
     pub(super) fn validate_wall_conditions(&self, text: &str, o: &str) -> Result<(), CaseError> {
         use crate::boundary::BoundaryModel;
         let adami = self.boundary.model == BoundaryModel::Adami;
-        let geometry = super::build::wall_geometry(self);
+        let geometry = super::geometry::wall_geometry(self);
         for (w, g) in self.walls.values().zip(&geometry) {
             let c = w.conditions();
             let key = format!("walls.{}.conditions", g.name);
@@ -231,7 +231,7 @@ impl Case {
                     ));
                 }
             }
-            for w in super::build::wall_geometry(self) {
+            for w in super::geometry::wall_geometry(self) {
                 let pts = &w.outline;
                 let nseg = if w.closed { pts.len() } else { pts.len() - 1 };
                 for s in 0..nseg {
