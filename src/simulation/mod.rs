@@ -89,40 +89,14 @@ impl Simulation {
         if scheme.xsph_epsilon > 0.0 {
             fluid.enable_xsph();
         }
-        // A domain far larger than the fluid would have the sort allocate terabytes (and
-        // abort): refused here, where the default domain is known. The cell index may take
-        // up to 40 % of the machine's memory (a 100 m flume at dx = 2 mm: 2.3 GB).
-        let cells = CellGrid::cells_needed(domain_min, domain_max, 2.0 * scheme.h);
-        let bytes = cells * CellGrid::BYTES_PER_CELL;
-        let have = crate::case::machine_memory() as f64;
-        if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have {
-            let given = if case.domain.is_some() {
-                "`domain.min`/`domain.max`"
-            } else {
-                "the default: the box of the walls and the fluid, padded on every side by a \
-                 quarter of its longest side"
-            };
-            let gib = |b: f64| b / (1u64 << 30) as f64;
-            return Err(crate::case::invalid(
-                &loaded.source,
-                &loaded.origin,
-                "domain",
-                format!(
-                    "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m ({given}) needs {cells:.3e} \
-                     neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index; this machine \
-                     has {:.1} GiB (and a grid at most {:.3e} cells): give a `[domain]` that \
-                     just holds the flow, or a larger dx",
-                    domain_min.x,
-                    domain_max.x,
-                    domain_min.y,
-                    domain_max.y,
-                    2.0 * scheme.h,
-                    gib(bytes),
-                    gib(have),
-                    CellGrid::MAX_CELLS
-                ),
-            ));
-        }
+        crate::case::check_cell_grid(
+            &case,
+            &loaded.source,
+            &loaded.origin,
+            domain_min,
+            domain_max,
+            2.0 * scheme.h,
+        )?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)
