@@ -4,13 +4,12 @@
 //! velocity gradient.
 
 use crate::equations::continuity::continuity_term;
-use crate::equations::momentum::momentum_pair;
-use crate::equations::morris_viscosity::morris_term;
 use crate::equations::strain_rate::add_velocity_gradient_term;
 use crate::kernel::Kernel;
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::iter::{Neighbours, for_each_wall_neighbour};
 use crate::particles::Boundary;
+use crate::passes::forces::{ViscousPartner, momentum_acceleration};
 use crate::scheme::Scheme;
 use crate::scheme::forms::ViscousForm;
 
@@ -89,34 +88,25 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
     let (vi, rhoi, si) = (fi.v, fi.rho, fi.sigma);
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
     let v_iw = vi - b.vel[w];
-    let rho_mean = 0.5 * (rhoi + rho_w);
     let s_w = dummy_stress::<V>(b, w, fi.tau);
-    let v_dot_x = v_iw.dot(&x_iw);
-    let mut a: Vec2 = momentum_pair(
-        &s.artificial,
+    let viscous = ViscousPartner {
+        mass: m_w * b.no_slip[w],
+        v_ij: vi - b.vel_ghost[w],
+    };
+    let a = momentum_acceleration::<V>(
+        s,
+        k.h(),
         m_w,
         si,
         s_w,
-        rho_mean,
-        v_dot_x,
+        rhoi,
+        rho_w,
+        v_iw,
+        viscous,
+        x_iw,
         r2,
-        grad.into(),
-    )
-    .into();
-    if V::MORRIS {
-        let v_ghost = vi - b.vel_ghost[w];
-        a += morris_term(
-            s.mu,
-            k.h(),
-            m_w * b.no_slip[w],
-            rhoi,
-            rho_w,
-            v_ghost,
-            x_iw,
-            r2,
-            grad,
-        );
-    }
+        grad,
+    );
     a + backstop(s, m_w, x_iw, r2, r)
 }
 

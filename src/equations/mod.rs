@@ -15,3 +15,6 @@ pub mod momentum;
 pub mod morris_viscosity;
 pub mod strain_rate;
 pub mod summation;
+
+#[cfg(test)]
+mod lanes_tests;

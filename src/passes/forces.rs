@@ -17,7 +17,7 @@ use rayon::prelude::*;
 
 /// The acceleration of fluid particle `i` due to fluid neighbour `j`: the momentum pair
 /// term ([`momentum_pair`]: Eq. 29 with the stress tensor `σ/ρ²` of both, and the
-/// artificial viscosity) and the Morris term with `V = Morris`; the fluid pair term of
+/// artificial viscosity) and, with `V = Morris`, the Morris term; the fluid pair term of
 /// [`force_pass`] and of the fused rate pass ([`crate::passes::rates`]).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -34,9 +34,45 @@ pub(crate) fn pair_acceleration<V: ViscousForm>(
     r2: f64,
     grad: Vec2,
 ) -> Vec2 {
-    let rho_mean = 0.5 * (rho_i + rho_j);
-    let v_dot_x = v_ij.dot(&x_ij);
-    let mut t: Vec2 = momentum_pair(
+    let viscous = ViscousPartner { mass: m_j, v_ij };
+    momentum_acceleration::<V>(
+        s, h, m_j, s_i, s_j, rho_i, rho_j, v_ij, viscous, x_ij, r2, grad,
+    )
+}
+
+/// What the Morris term of a pair sees of the neighbour: its mass and the relative
+/// velocity (a fluid neighbour's own; a dummy particle's weighted by its wall's no-slip
+/// weight and seen with its no-slip velocity).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ViscousPartner {
+    /// The mass in the Morris term.
+    pub(crate) mass: f64,
+    /// `v_i - v_j` in the Morris term.
+    pub(crate) v_ij: Vec2,
+}
+
+/// The one `f64` momentum pair sum: [`momentum_pair`] (Eq. 29 and the artificial viscosity
+/// with the pair's `v_ij`) and, with `V = Morris`, the Morris term of `viscous`; for a fluid
+/// neighbour ([`pair_acceleration`]) and a dummy particle
+/// ([`crate::boundary::dummy_terms`]) alike.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn momentum_acceleration<V: ViscousForm>(
+    s: &Scheme,
+    h: f64,
+    m_j: f64,
+    s_i: [f64; 3],
+    s_j: [f64; 3],
+    rho_i: f64,
+    rho_j: f64,
+    v_ij: Vec2,
+    viscous: ViscousPartner,
+    x_ij: Vec2,
+    r2: f64,
+    grad: Vec2,
+) -> Vec2 {
+    let (rho_mean, v_dot_x) = (0.5 * (rho_i + rho_j), v_ij.dot(&x_ij));
+    let pair = momentum_pair(
         &s.artificial,
         m_j,
         s_i,
@@ -45,16 +81,17 @@ pub(crate) fn pair_acceleration<V: ViscousForm>(
         v_dot_x,
         r2,
         grad.into(),
-    )
-    .into();
+    );
+    let mut t: Vec2 = pair.into();
     if V::MORRIS {
-        t += morris_term(s.mu, h, m_j, rho_i, rho_j, v_ij, x_ij, r2, grad);
+        let (m, v) = (viscous.mass, viscous.v_ij);
+        t += morris_term(s.mu, h, m, rho_i, rho_j, v, x_ij, r2, grad);
     }
     t
 }
 
-/// Second pass (when not fused into [`crate::passes::rates::rate_pass`]): acceleration from the stress tensor
-/// (Eq. 29), artificial viscosity, Morris viscosity (with `V = Morris`), repulsive
+/// Second pass (when not fused into [`crate::passes::rates::rate_pass`]): acceleration
+/// from the stress tensor (Eq. 29), artificial viscosity, Morris viscosity (with `V = Morris`), repulsive
 /// walls (Eqs. 40–42) and gravity. `sigma` holds `σ_i/ρ_i²` of every particle (see
 /// [`crate::equations::momentum::stress_over_rho2`]); `KGC` as in
 /// [`crate::passes::rates::rate_pass`].
