@@ -38,11 +38,15 @@ pub struct Diagnostics {
     pub rho_max: f64,
     /// Largest pressure (Pa).
     pub p_max: f64,
+    /// `Σ m v`, x component (kg/s per metre of depth).
+    pub momentum_x: f64,
+    /// `Σ m v`, y component (kg/s per metre of depth).
+    pub momentum_y: f64,
 }
 
 impl Diagnostics {
     /// CSV header, in field order.
-    pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max";
+    pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max,momentum_x,momentum_y";
 
     /// Measures `fluid`.
     pub fn measure(fluid: &Fluid, gravity: Vec2, dx: f64, left_wall_x: f64) -> Self {
@@ -59,6 +63,8 @@ impl Diagnostics {
             let (m, x, v) = (fluid.mass[i], fluid.pos[i], fluid.vel[i]);
             d.fluid_mass += m;
             d.kinetic_energy += 0.5 * m * v.norm_squared();
+            d.momentum_x += m * v.x;
+            d.momentum_y += m * v.y;
             d.potential_energy -= m * gravity.dot(&x);
             d.max_speed = d.max_speed.max(v.norm());
             d.front_x = d.front_x.max(x.x + 0.5 * dx);
@@ -78,7 +84,7 @@ impl Diagnostics {
     /// The CSV row, in [`Diagnostics::HEADER`] order.
     pub fn csv_row(&self) -> String {
         format!(
-            "{:.9e},{},{:.6e},{},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+            "{:.9e},{},{:.6e},{},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
             self.time,
             self.step,
             self.dt,
@@ -91,7 +97,9 @@ impl Diagnostics {
             self.column_height,
             self.rho_min,
             self.rho_max,
-            self.p_max
+            self.p_max,
+            self.momentum_x,
+            self.momentum_y
         )
     }
 }

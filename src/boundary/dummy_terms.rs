@@ -171,7 +171,7 @@ pub(crate) fn add_dummy_pair_rates<const STRAIN: bool>(
     g: &mut [f64; 4],
 ) {
     let vol = boundary.mass[w] / boundary.rho[w];
-    *div += continuity_term(vol, (vi - boundary.vel[w]).into(), grad.into());
+    *div += continuity_term(vol, (vi - boundary.vel[w]).dot(&grad));
     if STRAIN {
         // A no-slip wall shears the fluid near it (free-slip: weight 0).
         let v_wi = boundary.vel_ghost[w] - vi;

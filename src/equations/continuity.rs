@@ -1,13 +1,15 @@
 //! Mass conservation in continuity form (Eq. 26):
 //! `dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`.
 
-use crate::math::{Real, Xy};
+use crate::math::Real;
 
-/// One neighbour's contribution to `Σ_j (m_j/ρ_j) v_ij · ∇_i W_ij`; the sum is multiplied by
-/// `ρ_i` once per particle.
+/// One neighbour's contribution `(m_j/ρ_j) v_ij · ∇_i W_ij` to the sum, which is multiplied
+/// by `ρ_i` once per particle, given `v_ij · ∇_i W_ij` (`v_dot_grad`): a pass whose
+/// gradient is the uncorrected `F x_ij` gives it as `F (v_ij · x_ij)`, sharing `v_ij · x_ij`
+/// with the artificial viscosity.
 #[inline(always)]
-pub fn continuity_term<T: Real>(volume_j: T, v_ij: Xy<T>, grad_w: Xy<T>) -> T {
-    volume_j * v_ij.dot(grad_w)
+pub fn continuity_term<T: Real>(volume_j: T, v_dot_grad: T) -> T {
+    volume_j * v_dot_grad
 }
 
 /// Eq. 26's sum `Σ_j V_j v_ij · ∇W_ij` from the velocity gradient of the same pass,

@@ -60,9 +60,11 @@ impl DensityDiffusion {
 }
 
 impl<T: Real> DensityDiffusion<T> {
-    /// One neighbour's contribution, with `x_ij = x_i - x_j`, `inv_r2 = 1/|x_ij|²` and the
-    /// uncorrected `∇_i W_ij`. The densities enter only by their difference, so a path may
-    /// give them less `ρ0` (the lanes do, so that the difference keeps its digits in `f32`).
+    /// One neighbour's contribution, with `x_ij = x_i - x_j`, `x_ij·∇_iW_ij` (`x_dot_grad`,
+    /// of the uncorrected gradient) and `1/r²` (`inv_r2`): a pass whose gradient is
+    /// `F x_ij` may give their product, `F`, and 1. The densities enter only by their
+    /// difference, so a path may give them less `ρ0` (the lanes do, so that the difference
+    /// keeps its digits in `f32`).
     #[inline(always)]
     pub fn term(
         &self,
@@ -70,12 +72,12 @@ impl<T: Real> DensityDiffusion<T> {
         rho_j: T,
         volume_j: T,
         x_ij: Xy<T>,
+        x_dot_grad: T,
         inv_r2: T,
-        grad_w: Xy<T>,
     ) -> T {
         // Δρ^H_ji = ρ0 g·(x_j - x_i)/c0² = -hydrostatic·x_ij
         let drho = (rho_j - rho_i) + self.hydrostatic.dot(x_ij);
         // x_ji·∇_iW = -x_ij·∇_iW ≥ 0
-        self.coefficient * drho * (-x_ij.dot(grad_w)) * inv_r2 * volume_j
+        self.coefficient * drho * (-x_dot_grad) * inv_r2 * volume_j
     }
 }

@@ -154,10 +154,10 @@ fn pair_terms_match() {
     };
     let vol = 1.0e-4;
     let v_dot_x = lanes(|l| p[l].1.dot(&p[l].0));
-    let c = continuity_term(F8::splat(vol as f32), vl, gl);
+    let c = continuity_term(F8::splat(vol as f32), vl.dot(gl));
     close(
         c,
-        |l| continuity_term(vol, p[l].1.into(), grad(l).into()),
+        |l| continuity_term(vol, p[l].1.dot(&grad(l))),
         "continuity",
     );
 
@@ -176,8 +176,8 @@ fn pair_terms_match() {
         F8::splat(0.5),
         F8::splat(vol as f32),
         xl,
+        xl.dot(gl),
         lanes(inv_r2),
-        gl,
     );
     let exact = |l: usize| {
         d.term(
@@ -185,8 +185,8 @@ fn pair_terms_match() {
             rho_j,
             vol,
             p[l].0.into(),
+            p[l].0.dot(&grad(l)),
             inv_r2(l),
-            grad(l).into(),
         )
     };
     close(dl, exact, "density diffusion");

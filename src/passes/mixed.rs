@@ -133,13 +133,14 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
                     let v_dot_x = v_ij.dot(x_ij);
-                    diff += diffusion.term(dri, drj, volj, x_ij, inv_r * inv_r, grad);
+                    // x_ij·∇W/r² = F.
+                    diff += diffusion.term(dri, drj, volj, x_ij, f, F8::ONE);
                     if STRAIN {
                         // The continuity sum is then -tr G, after the loop: one sum (and
                         // one register of the sixteen) fewer.
                         add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
                     } else {
-                        div += continuity_term(volj, v_ij, grad);
+                        div += continuity_term(volj, f * v_dot_x);
                     }
                     let mj = F8::splat(m_j as f32);
                     let sj = s_j.map(|v| F8::splat(v as f32));

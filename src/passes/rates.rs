@@ -103,15 +103,10 @@ pub fn rate_pass<
                 let grad = corrected(grad0);
                 let volj = volume[j];
                 let v_ij = vi - vel[j];
-                div += continuity_term(volj, v_ij.into(), grad.into());
-                diff += (s.diffusion).term(
-                    rhoi,
-                    rho[j],
-                    volj,
-                    x_ij.into(),
-                    inv_r * inv_r,
-                    grad0.into(),
-                );
+                div += continuity_term(volj, v_ij.dot(&grad));
+                let x_dot_grad = x_ij.dot(&grad0);
+                let (rho_j, x) = (rho[j], x_ij.into());
+                diff += (s.diffusion).term(rhoi, rho_j, volj, x, x_dot_grad, inv_r * inv_r);
                 if STRAIN {
                     add_velocity_gradient_term(&mut g, volj, (-v_ij).into(), grad.into());
                 }
