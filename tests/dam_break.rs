@@ -1,6 +1,6 @@
 //! The seed paper's dam break against Martin & Moyce (1952), n² = 2 (Table 2):
 //! surge front `Z = front_x / a` against `T = t sqrt(2g/a)`, a = 1 m, at the paper's
-//! ~1700 particles and at dx/2.
+//! ~1700 particles and at dx/2, on the case's repulsive walls and on dummy walls.
 
 mod common;
 
@@ -10,8 +10,10 @@ const A: f64 = 1.0;
 const G: f64 = 9.81;
 
 /// (T, Z) of the simulated front every 0.01 s up to T = 3.05.
-fn front(dx: &str) -> Vec<(f64, f64)> {
-    let mut sim = common::settled("dam_break", &[&format!("discretization.dx={dx}")]);
+fn front(dx: &str, model: &str) -> Vec<(f64, f64)> {
+    let dx = format!("discretization.dx={dx}");
+    let model = format!("boundary.model=\"{model}\"");
+    let mut sim = common::settled("dam_break", &[&dx, &model]);
     let scale = (2.0 * G / A).sqrt();
     let mut out = vec![(0.0, sim.diagnostics().front_x / A)];
     let mut t = 0.0;
@@ -29,14 +31,19 @@ struct Runs {
     fine: Vec<(f64, f64)>,
 }
 
-/// Both resolutions, run once for all tests of this file.
-fn runs() -> &'static Runs {
-    static RUNS: OnceLock<Runs> = OnceLock::new();
-    RUNS.get_or_init(|| Runs {
-        coarse: front("0.034482758620689655"), // 1/29 m: 29 × 58 = 1682 particles
-        fine: front("0.017241379310344827"),   // dx/2: 6728 particles
+/// Both resolutions on wall model `model`, run once for all tests of this file.
+fn runs(model: &'static str) -> &'static Runs {
+    static REPULSIVE: OnceLock<Runs> = OnceLock::new();
+    static DUMMY: OnceLock<Runs> = OnceLock::new();
+    let cell = if model == "adami" { &DUMMY } else { &REPULSIVE };
+    cell.get_or_init(|| Runs {
+        coarse: front("0.034482758620689655", model), // 1/29 m: 29 × 58 = 1682 particles
+        fine: front("0.017241379310344827", model),   // dx/2: 6728 particles
     })
 }
+
+const REPULSIVE: &str = "monaghan_kos";
+const DUMMY: &str = "adami";
 
 fn experiment() -> Vec<(f64, f64)> {
     common::reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
@@ -70,8 +77,9 @@ fn front_slope(pts: &[(f64, f64)]) -> f64 {
     common::slope(&window)
 }
 
-fn report() -> (f64, f64, f64, f64, f64, f64) {
-    let r = runs();
+fn report(model: &'static str) -> (f64, f64, f64, f64, f64, f64) {
+    let r = runs(model);
+    println!("walls: {model}");
     let exp_slope = front_slope(&experiment());
     let (sc, sf) = (front_slope(&r.coarse), front_slope(&r.fine));
     let (rc, rf) = (rms_deviation(&r.coarse, 0.0), rms_deviation(&r.fine, 0.0));
@@ -105,7 +113,7 @@ fn report() -> (f64, f64, f64, f64, f64, f64) {
 
 #[test]
 fn dam_break_front_follows_martin_moyce_and_converges() {
-    let (_, _, _, rc, rf, diff) = report();
+    let (_, _, _, rc, rf, diff) = report(REPULSIVE);
     assert!(
         rc <= 0.12,
         "RMS deviation at 1682 particles {:.1} % > 12 %",
@@ -123,19 +131,38 @@ fn dam_break_front_follows_martin_moyce_and_converges() {
     );
 }
 
-/// The issue's slope target (within 3 % of the experiment's dZ/dT at both resolutions) is
-/// not met yet: see the README's validation table for the measured numbers. Run with
-/// `cargo test --release --test dam_break -- --ignored`.
-#[test]
-#[ignore = "target not met at 1682 particles: dZ/dT is 7.6 % below the experiment (dx/2: 2.5 % below, met)"]
-fn dam_break_front_slope_within_3_percent() {
-    let (exp, sc, sf, ..) = report();
+/// dZ/dT over 1.5 ≤ T ≤ 3 within 3 % of the experiment's at both resolutions.
+fn slope_within_3_percent(model: &'static str) {
+    let (exp, sc, sf, ..) = report(model);
     assert!(
         (sc / exp - 1.0).abs() <= 0.03,
-        "1682 particles: dZ/dT {sc:.4} vs {exp:.4}"
+        "{model}, 1682 particles: dZ/dT {sc:.4} vs {exp:.4}"
     );
     assert!(
         (sf / exp - 1.0).abs() <= 0.03,
-        "6728 particles: dZ/dT {sf:.4} vs {exp:.4}"
+        "{model}, 6728 particles: dZ/dT {sf:.4} vs {exp:.4}"
     );
+}
+
+/// On dummy walls the front's speed is held to the experiment's and the two resolutions to
+/// each other; the RMS deviation against the table as it stands is reported (it counts the
+/// experiment's finite release against a front that starts at once: docs/validation.md).
+#[test]
+fn dam_break_front_slope_within_3_percent_on_dummy_walls() {
+    slope_within_3_percent(DUMMY);
+    let (.., diff) = report(DUMMY);
+    assert!(
+        diff <= 0.03,
+        "dummy walls: the two resolutions differ by {:.1} % > 3 %",
+        100.0 * diff
+    );
+}
+
+/// Not met on repulsive walls: the fluid stands off them by 1.5–2.5 dx (the repulsive-wall
+/// issue); docs/validation.md has the measured numbers. Run with
+/// `cargo test --release --test dam_break -- --ignored`.
+#[test]
+#[ignore = "target not met on repulsive walls at 1682 particles: dZ/dT 7.6 % below the experiment (dx/2: 2.5 % below, met)"]
+fn dam_break_front_slope_within_3_percent() {
+    slope_within_3_percent(REPULSIVE);
 }

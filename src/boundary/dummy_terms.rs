@@ -87,7 +87,7 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
 ) -> Vec2 {
     let (vi, rhoi, si) = (fi.v, fi.rho, fi.sigma);
     let (rho_w, m_w) = (b.rho[w], b.mass[w]);
-    let v_iw = vi - b.vel[w];
+    let v_iw = artificial_viscosity_velocity(b, w, vi - b.vel[w]);
     let s_w = dummy_stress::<V>(b, w, fi.tau);
     let viscous = ViscousPartner {
         mass: m_w * b.no_slip[w],
@@ -108,6 +108,21 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
         grad,
     );
     a + backstop(s, m_w, x_iw, r2, r)
+}
+
+/// The relative velocity `v_i - v_w` the artificial viscosity sees at dummy particle `w`.
+/// A no-slip wall: all of it. A free-slip wall carries no shear, so the artificial
+/// viscosity, which acts on every approach of two particles, would otherwise brake a flow
+/// along it as a floor friction: there the dummy particle takes the fluid particle's own
+/// tangential velocity, and only the approach normal to the wall, `((v_i - v_w)·n) n`, is
+/// damped. This is the free-slip ghost velocity of the ghost-particle walls (the fluid's
+/// tangential velocity, the wall's normal one: Colagrossi & Landrini 2003; Marrone et al.
+/// 2011), taken pair by pair; Adami, Hu & Adams (2012) omit the viscous interaction of a
+/// free-slip wall likewise. Blended by the wall's no-slip weight, without a branch.
+#[inline(always)]
+fn artificial_viscosity_velocity(b: &Boundary, w: usize, v_iw: Vec2) -> Vec2 {
+    let (no_slip, n) = (b.no_slip[w], b.normal[w]);
+    no_slip * v_iw + ((1.0 - no_slip) * v_iw.dot(&n)) * n
 }
 
 /// The backstop's strength `D` over `c0²`: Monaghan (1994) takes `D` of the order of the
