@@ -107,7 +107,7 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
         r2,
         grad,
     );
-    a + backstop(s, m_w, x_iw, r2, r)
+    add_backstop(s, m_w, x_iw, r2, r, a)
 }
 
 /// The relative velocity `v_i - v_w` the artificial viscosity sees at dummy particle `w`.
@@ -118,11 +118,16 @@ pub(crate) fn dummy_pair_terms<K: Kernel, V: ViscousForm>(
 /// damped. This is the free-slip ghost velocity of the ghost-particle walls (the fluid's
 /// tangential velocity, the wall's normal one: Colagrossi & Landrini 2003; Marrone et al.
 /// 2011), taken pair by pair; Adami, Hu & Adams (2012) omit the viscous interaction of a
-/// free-slip wall likewise. Blended by the wall's no-slip weight, without a branch.
+/// free-slip wall likewise. The branch goes the same way for every wall particle of one
+/// wall, and a fluid particle's wall neighbours are mostly of one wall.
 #[inline(always)]
 fn artificial_viscosity_velocity(b: &Boundary, w: usize, v_iw: Vec2) -> Vec2 {
-    let (no_slip, n) = (b.no_slip[w], b.normal[w]);
-    no_slip * v_iw + ((1.0 - no_slip) * v_iw.dot(&n)) * n
+    if b.no_slip[w] > 0.0 {
+        v_iw
+    } else {
+        let n = b.normal[w];
+        v_iw.dot(&n) * n
+    }
 }
 
 /// The backstop's strength `D` over `c0²`: Monaghan (1994) takes `D` of the order of the
@@ -130,22 +135,21 @@ fn artificial_viscosity_velocity(b: &Boundary, w: usize, v_iw: Vec2) -> Vec2 {
 /// (Mach 0.1), so `D = (c0/10)²`.
 pub const BACKSTOP_STRENGTH: f64 = 0.01;
 
-/// The backstop between a fluid particle and dummy particle `w` of mass `m_w`, `x_iw`
-/// apart: Monaghan (1994)'s Lennard-Jones form `D [(r0/r)⁴ - (r0/r)²] x_iw/r²`, repulsive
+/// `a` plus the backstop between a fluid particle and dummy particle `w` of mass `m_w`,
+/// `x_iw` apart: Monaghan (1994)'s Lennard-Jones form `D [(r0/r)⁴ - (r0/r)²] x_iw/r²`, repulsive
 /// only inside `r0`. A fluid particle closer than dx/2 to a dummy particle, or than dx/4
 /// to one of the massless particles on the surface itself, is crossing the wall surface,
 /// which the extrapolated pressure alone does not prevent where a gap closes (a body
 /// landing on a floor) or the dummy lattice is coarse (corners). Zero in normal contact,
 /// where the fluid stands dx/2 off the surface.
 #[inline(always)]
-fn backstop(s: &Scheme, m_w: f64, x_iw: Vec2, r2: f64, r: f64) -> Vec2 {
+fn add_backstop(s: &Scheme, m_w: f64, x_iw: Vec2, r2: f64, r: f64, mut a: Vec2) -> Vec2 {
     let r0 = if m_w > 0.0 { 0.5 } else { 0.25 } * s.dx;
     if r < r0 {
         let q = r0 / r;
-        (BACKSTOP_STRENGTH * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw
-    } else {
-        Vec2::zeros()
+        a += (BACKSTOP_STRENGTH * s.c0 * s.c0 * (q.powi(4) - q * q) / r2) * x_iw;
     }
+    a
 }
 
 /// The dummy particles' share of the rates of a fluid particle at `xi` with velocity `vi`
