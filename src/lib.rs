@@ -30,6 +30,7 @@ pub mod profile;
 pub mod run;
 pub mod scheme;
 pub mod simulation;
+pub mod sweep;
 pub mod validation;
 
 pub use case::{Case, LoadedCase};

@@ -18,6 +18,7 @@ use crate::scheme::dispatch::{self, Evaluation, PassBuffers, Shift};
 use std::time::Instant;
 
 pub use crate::passes::interpolation::Sample;
+pub use queries::ESTIMATED_RATE;
 mod queries;
 mod settling;
 

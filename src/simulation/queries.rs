@@ -14,7 +14,24 @@ use crate::passes;
 use crate::passes::interpolation::Sample;
 use crate::scheme::{Scheme, dispatch};
 
+/// Particle-steps per second assumed by the cost estimates of `sphfsi check` and
+/// `sphfsi sweep --plan`: the throughput on a 2-core machine (see the README's
+/// Performance: 9-11 M for the dam break on two threads, 4.5 M for the floating box with its
+/// dummy walls), the lower one, for every case.
+pub const ESTIMATED_RATE: f64 = 4.0e6;
+
 impl Simulation {
+    /// The number of steps to the end time at the first time step: the estimate behind
+    /// the cost that `sphfsi check` prints.
+    pub fn estimated_steps(&self) -> f64 {
+        (self.case.time.end / self.dt).ceil()
+    }
+
+    /// Estimated fluid particle-steps of the whole run.
+    pub fn estimated_cost(&self) -> f64 {
+        self.estimated_steps() * self.fluid.len() as f64
+    }
+
     /// The fluid's fields at `points` (see [`passes::interpolation`]); `None` where no
     /// fluid particle is within the kernel support.
     pub fn interpolate(&self, points: &[Vec2]) -> Vec<Option<Sample>> {
