@@ -1,4 +1,6 @@
-//! The `sphfsi` command line: run, check and list cases.
+//! The `sphfsi` command line: run, check, sweep and list cases.
+
+mod sweep_cmd;
 
 use clap::{Parser, Subcommand};
 use sphfsi::case::{Case, Precision};
@@ -73,6 +75,44 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Run a case over a grid (or zip) of values of some of its keys, N runs at a time;
+    /// writes one folder per run and summary.csv. A second sweep skips the finished runs.
+    #[command(after_help = sweep_cmd::SWEEP_EXIT_CODES)]
+    Sweep {
+        /// The sweep file (TOML), or a case file with --vary.
+        sweep: PathBuf,
+        /// Vary a key of the case over values, e.g. --vary discretization.dx=0.04,0.02
+        /// (repeatable; makes SWEEP a case file).
+        #[arg(long = "vary", value_name = "KEY=V1,V2,...")]
+        vary: Vec<String>,
+        /// Pair the --vary lists value by value instead of taking every combination.
+        #[arg(long)]
+        zip: bool,
+        /// Override a key in every run (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Runs at a time [default: cores / threads].
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Output folder [default: out/sweeps/<sweep name>/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Threads of each run [default: cores / jobs, 1 if neither is given].
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No line per finished run.
+        #[arg(long)]
+        quiet: bool,
+        /// Print the runs, their folders and expected costs; run nothing.
+        #[arg(long)]
+        plan: bool,
+        /// Only the runs whose index % N == K (e.g. a Slurm array task).
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Build summary.csv from the finished run folders; run nothing.
+        #[arg(long)]
+        collect: bool,
+    },
     /// List the cases in a folder.
     List {
         /// The folder.
@@ -108,6 +148,31 @@ fn dispatch(cli: Cli) -> ExitCode {
         } => cmd_run(&case, out, &set, quiet),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
+        Command::Sweep {
+            sweep,
+            vary,
+            zip,
+            set,
+            jobs,
+            out,
+            threads,
+            quiet,
+            plan,
+            shard,
+            collect,
+        } => sweep_cmd::cmd_sweep(sweep_cmd::Args {
+            sweep,
+            vary,
+            zip,
+            set,
+            jobs,
+            out,
+            threads,
+            quiet,
+            plan,
+            shard,
+            collect,
+        }),
         Command::Validate {
             names,
             quick,
@@ -286,12 +351,9 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         Err(e) => return bad_input(&e),
     };
     let c = &loaded.case;
-    let steps = (c.time.end / sim.dt).ceil();
+    let steps = sim.estimated_steps();
     let n = sim.fluid.len();
-    // Rough cost from the throughput on a 2-core machine (see the README's Performance:
-    // 9-11 M particle-steps/s for the dam break on two threads, 4.5 M for the floating box
-    // with its dummy walls): the lower one, for every case.
-    let rate = 4.0e6;
+    let rate = sphfsi::simulation::ESTIMATED_RATE;
     // Whole numbers as they are (a small one to a tenth), and an absurd count (a
     // viscosity typed 1e300) in powers of ten.
     let count = |x: f64| {

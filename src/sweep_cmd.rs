@@ -1,0 +1,208 @@
+//! `sphfsi sweep`: the command-line side of [`sphfsi::sweep`]: friendly messages, the
+//! plan's table and the exit codes.
+
+use sphfsi::Simulation;
+use sphfsi::simulation::ESTIMATED_RATE;
+use sphfsi::sweep::expand::parse_shard;
+use sphfsi::sweep::runner::{self, Options, Prepared};
+use sphfsi::sweep::summary::{Row, Status};
+use sphfsi::sweep::{Mode, Sweep, SweepError};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+pub const SWEEP_EXIT_CODES: &str = "Exit codes:
+  0    every run is done (or the plan was printed)
+  1    some run failed, diverged or is not finished (see summary.csv)
+  2    the sweep itself is bad: the file, a key or value to vary, a run whose case would be
+       invalid, --shard, or the output folder (nothing was run)
+  130  interrupted (Ctrl-C); finished runs are kept and skipped by the next sweep";
+
+/// The arguments of `sphfsi sweep`.
+pub struct Args {
+    pub sweep: PathBuf,
+    pub vary: Vec<String>,
+    pub zip: bool,
+    pub set: Vec<String>,
+    pub jobs: Option<usize>,
+    pub out: Option<PathBuf>,
+    pub threads: Option<usize>,
+    pub quiet: bool,
+    pub plan: bool,
+    pub shard: Option<String>,
+    pub collect: bool,
+}
+
+fn bad(e: &SweepError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(2)
+}
+
+pub fn cmd_sweep(a: Args) -> ExitCode {
+    let sweep = if a.vary.is_empty() {
+        if a.zip {
+            eprintln!("error: --zip is for an inline sweep (a case file with --vary)");
+            return ExitCode::from(2);
+        }
+        Sweep::load(&a.sweep).map(|mut s| {
+            s.set.extend(inline_set(&a.set));
+            s
+        })
+    } else {
+        let mode = if a.zip { Mode::Zip } else { Mode::Grid };
+        Sweep::inline(&a.sweep, &a.vary, &a.set, mode)
+    };
+    let sweep = match sweep {
+        Ok(s) => s,
+        Err(e) => return bad(&e),
+    };
+    let shard = match a.shard.as_deref().map(parse_shard).transpose() {
+        Ok(s) => s,
+        Err(e) => return bad(&e),
+    };
+    if a.jobs == Some(0) || a.threads == Some(0) {
+        eprintln!("error: --jobs and --threads must be positive numbers");
+        return ExitCode::from(2);
+    }
+    let prepared = match runner::prepare(sweep) {
+        Ok(p) => p,
+        Err(e) => return bad(&e),
+    };
+    if a.plan {
+        return plan(&prepared, shard);
+    }
+    let out = a
+        .out
+        .unwrap_or_else(|| Path::new("out/sweeps").join(&prepared.sweep.name));
+    if let Err(e) = runner::claim_folder(&prepared, &out) {
+        return bad(&e);
+    }
+    if a.collect {
+        return match runner::collect(&prepared, &out) {
+            Ok(rows) => report(&rows, &runner::summary_path(&out, None), a.quiet),
+            Err(e) => bad(&e),
+        };
+    }
+    let (jobs, threads) = runner::parallelism(a.jobs, a.threads);
+    let interrupt = Arc::new(AtomicBool::new(false));
+    {
+        let flag = interrupt.clone();
+        // The runs, in the same process group, get the Ctrl-C themselves and stop; the
+        // sweep stops starting new ones. A second Ctrl-C exits at once.
+        let _ = ctrlc::set_handler(move || {
+            if flag.swap(true, Ordering::Relaxed) {
+                std::process::exit(130);
+            }
+        });
+    }
+    let opts = Options {
+        out: out.clone(),
+        jobs,
+        threads,
+        quiet: a.quiet,
+        shard,
+    };
+    match runner::run_sweep(&prepared, &opts, &interrupt) {
+        Ok(rows) if interrupt.load(Ordering::Relaxed) => {
+            report(&rows, &runner::summary_path(&out, shard), a.quiet);
+            ExitCode::from(130)
+        }
+        Ok(rows) => report(&rows, &runner::summary_path(&out, shard), a.quiet),
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn inline_set(set: &[String]) -> Vec<(String, toml::Value)> {
+    set.iter()
+        .filter_map(|s| s.split_once('='))
+        .map(|(k, v)| {
+            let value = toml::from_str::<toml::Table>(&format!("v = {}", v.trim()))
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .unwrap_or_else(|| toml::Value::String(v.trim().to_string()));
+            (k.trim().to_string(), value)
+        })
+        .collect()
+}
+
+fn report(rows: &[Row], table: &Path, quiet: bool) -> ExitCode {
+    let count = |w: &str| rows.iter().filter(|r| r.status.word() == w).count();
+    let done = count("done");
+    if !quiet || done < rows.len() {
+        let mut parts = vec![format!("{done} done")];
+        for w in ["diverged", "failed", "interrupted", "pending"] {
+            if count(w) > 0 {
+                parts.push(format!("{} {w}", count(w)));
+            }
+        }
+        println!(
+            "{} runs: {}; table in {}",
+            rows.len(),
+            parts.join(", "),
+            table.display()
+        );
+    }
+    let interrupted = rows
+        .iter()
+        .any(|r| matches!(r.status, Status::Interrupted(_)));
+    if interrupted {
+        ExitCode::from(130)
+    } else if done < rows.len() {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+fn plan(p: &Prepared, shard: Option<(usize, usize)>) -> ExitCode {
+    let sel = runner::selected(p, shard);
+    println!(
+        "sweep {} ({} runs{}), base {}",
+        p.sweep.name,
+        sel.len(),
+        shard.map_or(String::new(), |(k, n)| format!(
+            " of {}, shard {k}/{n}",
+            p.runs.len()
+        )),
+        p.sweep.base.display()
+    );
+    println!(
+        "{:>5}  {:<40} {:>9} {:>9} {:>12} {:>9}",
+        "index", "folder", "particles", "steps", "particle-steps", "seconds"
+    );
+    let (mut total, mut failed) = (0.0, false);
+    for &i in &sel {
+        let sim = match Simulation::new(&p.cases[i]) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("error: {}: {e}", p.runs[i].folder);
+                failed = true;
+                continue;
+            }
+        };
+        let cost = sim.estimated_cost();
+        total += cost;
+        println!(
+            "{:>5}  {:<40} {:>9} {:>9.0} {:>14.3e} {:>9.1}",
+            p.runs[i].index,
+            p.runs[i].folder,
+            sim.fluid.len(),
+            sim.estimated_steps(),
+            cost,
+            cost / ESTIMATED_RATE
+        );
+    }
+    println!(
+        "total  about {total:.3e} particle-steps, {:.0} s at {ESTIMATED_RATE:.0e} particle-steps/s on one run at a time",
+        total / ESTIMATED_RATE
+    );
+    if failed {
+        ExitCode::from(2)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
