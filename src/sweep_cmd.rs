@@ -5,6 +5,7 @@ use sphfsi::Simulation;
 use sphfsi::simulation::ESTIMATED_RATE;
 use sphfsi::sweep::expand::parse_shard;
 use sphfsi::sweep::runner::{self, Options, Prepared};
+use sphfsi::sweep::spec::parse_set;
 use sphfsi::sweep::summary::{Row, Status};
 use sphfsi::sweep::{Mode, Sweep, SweepError};
 use std::path::{Path, PathBuf};
@@ -45,9 +46,9 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
             eprintln!("error: --zip is for an inline sweep (a case file with --vary)");
             return ExitCode::from(2);
         }
-        Sweep::load(&a.sweep).map(|mut s| {
-            s.set.extend(inline_set(&a.set));
-            s
+        Sweep::load(&a.sweep).and_then(|mut s| {
+            s.set.extend(parse_set(&a.set)?);
+            Ok(s)
         })
     } else {
         let mode = if a.zip { Mode::Zip } else { Mode::Grid };
@@ -114,19 +115,6 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
             ExitCode::from(1)
         }
     }
-}
-
-fn inline_set(set: &[String]) -> Vec<(String, toml::Value)> {
-    set.iter()
-        .filter_map(|s| s.split_once('='))
-        .map(|(k, v)| {
-            let value = toml::from_str::<toml::Table>(&format!("v = {}", v.trim()))
-                .ok()
-                .and_then(|mut t| t.remove("v"))
-                .unwrap_or_else(|| toml::Value::String(v.trim().to_string()));
-            (k.trim().to_string(), value)
-        })
-        .collect()
 }
 
 fn report(rows: &[Row], table: &Path, quiet: bool) -> ExitCode {

@@ -157,15 +157,7 @@ impl Sweep {
         for v in vary {
             axes.push(parse_vary(v)?);
         }
-        let mut fixed = Vec::new();
-        for s in set {
-            let (key, raw) = s.split_once('=').ok_or_else(|| SweepError::Invalid {
-                origin: "--set".into(),
-                key: s.clone(),
-                message: "expected KEY=VALUE".into(),
-            })?;
-            fixed.push((key.trim().to_string(), parse_value(raw.trim())));
-        }
+        let fixed = parse_set(set)?;
         let keys: Vec<&str> = axes.iter().map(|a| last_segment(&a.key)).collect();
         let sweep = Sweep {
             name: format!("{}-{}", stem(case), keys.join("-")),
@@ -374,6 +366,20 @@ pub fn parse_vary(arg: &str) -> Result<Axis, SweepError> {
         key: key.to_string(),
         values: pieces.iter().map(|p| parse_value(p.trim())).collect(),
     })
+}
+
+/// Parses `--set KEY=VALUE` arguments into fixed overrides (values as in `--vary`).
+pub fn parse_set(set: &[String]) -> Result<Vec<(String, Value)>, SweepError> {
+    set.iter()
+        .map(|s| {
+            let (key, raw) = s.split_once('=').ok_or_else(|| SweepError::Invalid {
+                origin: "--set".into(),
+                key: s.clone(),
+                message: "expected KEY=VALUE".into(),
+            })?;
+            Ok((key.trim().to_string(), parse_value(raw.trim())))
+        })
+        .collect()
 }
 
 fn parse_value(raw: &str) -> Value {
