@@ -81,7 +81,10 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
     }
     if a.collect {
         return match runner::collect(&prepared, &out) {
-            Ok(rows) => report(&rows, &runner::summary_path(&out, None), a.quiet),
+            Ok(rows) => {
+                draw(&prepared, &rows, &out);
+                report(&rows, &runner::summary_path(&out, None), a.quiet)
+            }
             Err(e) => bad(&e),
         };
     }
@@ -109,11 +112,31 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
             report(&rows, &runner::summary_path(&out, shard), a.quiet);
             ExitCode::from(130)
         }
-        Ok(rows) => report(&rows, &runner::summary_path(&out, shard), a.quiet),
+        Ok(rows) => {
+            if shard.is_none() {
+                draw(&prepared, &rows, &out);
+            }
+            report(&rows, &runner::summary_path(&out, shard), a.quiet)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(1)
         }
+    }
+}
+
+/// The plots and the convergence table of a whole sweep; a failure to draw is a warning,
+/// the runs and their table stand.
+fn draw(p: &Prepared, rows: &[Row], out: &Path) {
+    for plot in sphfsi::sweep::report::plots(p, rows) {
+        if let Err(e) = sphfsi::output::plot::write_png(out, &plot) {
+            eprintln!("warning: {e}");
+        }
+    }
+    if let Some(table) = sphfsi::sweep::report::convergence(p, rows)
+        && let Err(e) = sphfsi::output::write_atomic(&out.join("convergence.csv"), table.as_bytes())
+    {
+        eprintln!("warning: {e}");
     }
 }
 

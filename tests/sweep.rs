@@ -172,6 +172,12 @@ fn a_small_sweep_matches_its_runs_row_by_row() {
         );
     }
     assert!(out.join("sweep.toml").exists());
+    for m in ["ke_final", "p_peak", "mass_at"] {
+        for key in ["dx", "viscosity"] {
+            let png = out.join(format!("{m}_vs_{key}.png"));
+            assert!(std::fs::metadata(&png).unwrap().len() > 1000, "{png:?}");
+        }
+    }
 }
 
 fn mtime(p: &Path) -> std::time::SystemTime {
@@ -262,6 +268,10 @@ fn a_killed_sweep_resumes_to_the_uninterrupted_table() {
     let after: Vec<_> = finished.iter().map(|p| mtime(p)).collect();
     assert_eq!(before, after, "finished runs are not run again");
     assert_eq!(without_wall_time(&out), without_wall_time(&whole));
+    // Four resolutions: two triples of neighbours for each of the three metrics.
+    let conv = std::fs::read_to_string(whole.join("convergence.csv")).unwrap();
+    assert_eq!(conv.lines().count(), 1 + 3 * 2, "{conv}");
+    assert!(conv.starts_with("metric,group,dx1,dx2,dx3,f1,f2,f3,observed_order\nke_final,"));
 }
 
 fn plan_folders(file: &Path, shard: Option<&str>) -> Vec<String> {

@@ -3,11 +3,13 @@
 //!
 //! [`spec`] reads the sweep file (or the inline `--vary` form), [`expand`] turns it into
 //! the list of runs with their folders, [`runner`] runs them N at a time and resumes,
-//! [`metrics`] reduces each run's CSV files to numbers and [`summary`] writes the table.
+//! [`metrics`] reduces each run's CSV files to numbers, [`summary`] writes the table and
+//! [`report`] draws the metrics against the varied values.
 //! docs/sweeps.md describes the file and the command.
 
 pub mod expand;
 pub mod metrics;
+pub mod report;
 pub mod runner;
 pub mod spec;
 pub mod summary;
