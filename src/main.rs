@@ -78,41 +78,7 @@ enum Command {
     /// Run a case over a grid (or zip) of values of some of its keys, N runs at a time;
     /// writes one folder per run and summary.csv. A second sweep skips the finished runs.
     #[command(after_help = sweep_cmd::SWEEP_EXIT_CODES)]
-    Sweep {
-        /// The sweep file (TOML), or a case file with --vary.
-        sweep: PathBuf,
-        /// Vary a key of the case over values, e.g. --vary discretization.dx=0.04,0.02
-        /// (repeatable; makes SWEEP a case file).
-        #[arg(long = "vary", value_name = "KEY=V1,V2,...")]
-        vary: Vec<String>,
-        /// Pair the --vary lists value by value instead of taking every combination.
-        #[arg(long)]
-        zip: bool,
-        /// Override a key in every run (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Runs at a time [default: cores / threads].
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Output folder [default: out/sweeps/<sweep name>/].
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Threads of each run [default: cores / jobs, 1 if neither is given].
-        #[arg(long)]
-        threads: Option<usize>,
-        /// No line per finished run.
-        #[arg(long)]
-        quiet: bool,
-        /// Print the runs, their folders and expected costs; run nothing.
-        #[arg(long)]
-        plan: bool,
-        /// Only the runs whose index % N == K (e.g. a Slurm array task).
-        #[arg(long, value_name = "K/N")]
-        shard: Option<String>,
-        /// Build summary.csv from the finished run folders; run nothing.
-        #[arg(long)]
-        collect: bool,
-    },
+    Sweep(sweep_cmd::Args),
     /// List the cases in a folder.
     List {
         /// The folder.
@@ -148,31 +114,7 @@ fn dispatch(cli: Cli) -> ExitCode {
         } => cmd_run(&case, out, &set, quiet),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
-        Command::Sweep {
-            sweep,
-            vary,
-            zip,
-            set,
-            jobs,
-            out,
-            threads,
-            quiet,
-            plan,
-            shard,
-            collect,
-        } => sweep_cmd::cmd_sweep(sweep_cmd::Args {
-            sweep,
-            vary,
-            zip,
-            set,
-            jobs,
-            out,
-            threads,
-            quiet,
-            plan,
-            shard,
-            collect,
-        }),
+        Command::Sweep(args) => sweep_cmd::cmd_sweep(args),
         Command::Validate {
             names,
             quick,

@@ -4,8 +4,8 @@
 use sphfsi::Simulation;
 use sphfsi::simulation::ESTIMATED_RATE;
 use sphfsi::sweep::expand::parse_shard;
+use sphfsi::sweep::inline::parse_set;
 use sphfsi::sweep::runner::{self, Options, Prepared};
-use sphfsi::sweep::spec::parse_set;
 use sphfsi::sweep::summary::{Row, Status};
 use sphfsi::sweep::{Mode, Sweep, SweepError};
 use std::path::{Path, PathBuf};
@@ -21,17 +21,40 @@ pub const SWEEP_EXIT_CODES: &str = "Exit codes:
   130  interrupted (Ctrl-C); finished runs are kept and skipped by the next sweep";
 
 /// The arguments of `sphfsi sweep`.
+#[derive(clap::Args)]
 pub struct Args {
+    /// The sweep file (TOML), or a case file with --vary.
     pub sweep: PathBuf,
+    /// Vary a key of the case over values, e.g. --vary discretization.dx=0.04,0.02
+    /// (repeatable; makes SWEEP a case file).
+    #[arg(long = "vary", value_name = "KEY=V1,V2,...")]
     pub vary: Vec<String>,
+    /// Pair the --vary lists value by value instead of taking every combination.
+    #[arg(long)]
     pub zip: bool,
+    /// Override a key in every run (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Runs at a time [default: cores / threads].
+    #[arg(long)]
     pub jobs: Option<usize>,
+    /// Output folder [default: out/sweeps/<sweep name>/].
+    #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Threads of each run [default: cores / jobs, 1 if neither is given].
+    #[arg(long)]
     pub threads: Option<usize>,
+    /// No line per finished run.
+    #[arg(long)]
     pub quiet: bool,
+    /// Print the runs, their folders and expected costs; run nothing.
+    #[arg(long)]
     pub plan: bool,
+    /// Only the runs whose index % N == K (e.g. a Slurm array task).
+    #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
+    /// Build summary.csv from the finished run folders; run nothing.
+    #[arg(long)]
     pub collect: bool,
 }
 

@@ -8,6 +8,7 @@
 //! docs/sweeps.md describes the file and the command.
 
 pub mod expand;
+pub mod inline;
 pub mod metrics;
 pub mod report;
 pub mod runner;
