@@ -156,10 +156,19 @@ fn draw(p: &Prepared, rows: &[Row], out: &Path) {
             eprintln!("warning: {e}");
         }
     }
-    if let Some(table) = sphfsi::sweep::report::convergence(p, rows)
-        && let Err(e) = sphfsi::output::write_atomic(&out.join("convergence.csv"), table.as_bytes())
-    {
-        eprintln!("warning: {e}");
+    if let Some(table) = sphfsi::sweep::report::convergence(p, rows) {
+        // The observed orders are what a convergence study is run for: printed, as well as
+        // kept beside the summary.
+        if table.lines().count() > 1 {
+            println!("observed order of convergence (convergence.csv):");
+            for line in table.lines() {
+                println!("  {line}");
+            }
+        }
+        if let Err(e) = sphfsi::output::write_atomic(&out.join("convergence.csv"), table.as_bytes())
+        {
+            eprintln!("warning: {e}");
+        }
     }
 }
 
