@@ -53,8 +53,9 @@ pub trait Real:
     fn max(self, o: Self) -> Self;
     /// The smaller of `self` and `o` (finite values).
     fn min(self, o: Self) -> Self;
-    /// `yes` where `self < bound`, else `no`: a branch in `f64`, a blend in lanes.
-    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self;
+    /// `yes()` where `self < bound`, else `no()`: a branch in `f64`, which evaluates only
+    /// the piece it takes; both pieces and a blend in lanes.
+    fn if_below(self, bound: Self, yes: impl FnOnce() -> Self, no: impl FnOnce() -> Self) -> Self;
 }
 
 impl Real for f64 {
@@ -75,8 +76,8 @@ impl Real for f64 {
         f64::min(self, o)
     }
     #[inline(always)]
-    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self {
-        if self < bound { yes } else { no }
+    fn if_below(self, bound: Self, yes: impl FnOnce() -> Self, no: impl FnOnce() -> Self) -> Self {
+        if self < bound { yes() } else { no() }
     }
 }
 
@@ -98,8 +99,8 @@ impl Real for F8 {
         self.fast_min(o)
     }
     #[inline(always)]
-    fn if_below(self, bound: Self, yes: Self, no: Self) -> Self {
-        wide::Select::select(self.simd_lt(bound), yes, no)
+    fn if_below(self, bound: Self, yes: impl FnOnce() -> Self, no: impl FnOnce() -> Self) -> Self {
+        wide::Select::select(self.simd_lt(bound), yes(), no())
     }
 }
 

@@ -37,10 +37,12 @@ impl Constants<f64> {
 fn w<T: Real>(c: &Constants<T>, r: T) -> T {
     let q = r * c.inv_h;
     let (one, two) = (T::c(1.0), T::c(2.0));
-    let t = two - q;
-    let inner = c.sigma * (one - T::c(1.5) * q * q + T::c(0.75) * q * q * q);
-    let outer = c.sigma * T::c(0.25) * t * t * t;
-    q.if_below(one, inner, q.if_below(two, outer, T::c(0.0)))
+    let inner = || c.sigma * (one - T::c(1.5) * q * q + T::c(0.75) * q * q * q);
+    let outer = || {
+        let t = two - q;
+        c.sigma * T::c(0.25) * t * t * t
+    };
+    q.if_below(one, inner, || q.if_below(two, outer, || T::c(0.0)))
 }
 
 /// `(dW/dr)/r` given `r` and `1/r`, the one statement of the kernel's gradient. W = σ/4

@@ -37,10 +37,12 @@ impl Constants<f64> {
 #[inline(always)]
 fn w<T: Real>(c: &Constants<T>, r: T) -> T {
     let q = r * c.inv_h;
-    let t = T::c(1.0) - T::c(0.5) * q;
-    let t2 = t * t;
-    let inside = c.alpha * t2 * t2 * T::c(2.0).mul_add(q, T::c(1.0));
-    q.if_below(T::c(2.0), inside, T::c(0.0))
+    let inside = || {
+        let t = T::c(1.0) - T::c(0.5) * q;
+        let t2 = t * t;
+        c.alpha * t2 * t2 * T::c(2.0).mul_add(q, T::c(1.0))
+    };
+    q.if_below(T::c(2.0), inside, || T::c(0.0))
 }
 
 /// `(dW/dr)/r`, the one statement of the kernel's gradient: dW/dr carries a factor

@@ -15,31 +15,6 @@ use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
 
-/// The acceleration of fluid particle `i` due to fluid neighbour `j`: the momentum pair
-/// term ([`momentum_pair`]: Eq. 29 with the stress tensor `σ/ρ²` of both, and the
-/// artificial viscosity) and, with `V = Morris`, the Morris term; the fluid pair term of
-/// [`force_pass`] and of the fused rate pass ([`crate::passes::rates`]).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(crate) fn pair_acceleration<V: ViscousForm>(
-    s: &Scheme,
-    h: f64,
-    m_j: f64,
-    s_i: [f64; 3],
-    s_j: [f64; 3],
-    rho_i: f64,
-    rho_j: f64,
-    v_ij: Vec2,
-    x_ij: Vec2,
-    r2: f64,
-    grad: Vec2,
-) -> Vec2 {
-    let viscous = ViscousPartner { mass: m_j, v_ij };
-    momentum_acceleration::<V>(
-        s, h, m_j, s_i, s_j, rho_i, rho_j, v_ij, viscous, x_ij, r2, grad,
-    )
-}
-
 /// What the Morris term of a pair sees of the neighbour: its mass and the relative
 /// velocity (a fluid neighbour's own; a dummy particle's weighted by its wall's no-slip
 /// weight and seen with its no-slip velocity).
@@ -53,7 +28,8 @@ pub(crate) struct ViscousPartner {
 
 /// The one `f64` momentum pair sum: [`momentum_pair`] (Eq. 29 and the artificial viscosity
 /// with the pair's `v_ij`) and, with `V = Morris`, the Morris term of `viscous`; for a fluid
-/// neighbour ([`pair_acceleration`]) and a dummy particle
+/// neighbour (of [`force_pass`] and the fused rate pass, [`crate::passes::rates`], with
+/// its own mass and `v_ij` as `viscous`) and a dummy particle
 /// ([`crate::boundary::dummy_terms`]) alike.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -144,8 +120,9 @@ pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
                     let grad = if KGC { li * grad0 } else { grad0 };
                     let v_ij = vi - Vec2::new(vx[q], vy[q]);
                     let s_j = [s0[q], s1[q], s2_j[q]];
-                    let t = pair_acceleration::<V>(
-                        s, h, m[q], si, s_j, rhoi, rho_j[q], v_ij, x_ij, r2, grad,
+                    let viscous = ViscousPartner { mass: m[q], v_ij };
+                    let t = momentum_acceleration::<V>(
+                        s, h, m[q], si, s_j, rhoi, rho_j[q], v_ij, viscous, x_ij, r2, grad,
                     );
                     (ax[q], ay[q]) = (t.x, t.y);
                 }

@@ -12,7 +12,7 @@ use crate::kernel::Kernel;
 use crate::math::Vec2;
 use crate::neighbors::iter::{Neighbours, RowMasks, for_each_within_recording};
 use crate::particles::{Boundary, Fluid, correction};
-use crate::passes::forces::pair_acceleration;
+use crate::passes::forces::{ViscousPartner, momentum_acceleration};
 use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
@@ -115,7 +115,8 @@ pub fn rate_pass<
                 }
                 if fused {
                     let (mj, rhoj) = (mass[j], rho[j]);
-                    a += pair_acceleration::<V>(
+                    let viscous = ViscousPartner { mass: mj, v_ij };
+                    a += momentum_acceleration::<V>(
                         s,
                         k.h(),
                         mj,
@@ -124,6 +125,7 @@ pub fn rate_pass<
                         rhoi,
                         rhoj,
                         v_ij,
+                        viscous,
                         x_ij,
                         r2,
                         grad,
