@@ -177,10 +177,12 @@ fn a_sweep_runs_as_a_slurm_job_array_and_collects_to_the_local_summary() {
         sweep.display(),
         on_slurm.display()
     );
+    // `--wait`: sbatch returns when every task of the array has ended (polling squeue can
+    // see an empty queue before the array is registered).
     let submitted = slurm("sbatch")
         .args([
             "--array=0-3",
-            "--parsable",
+            "--wait",
             "-o",
             &format!("{d}/job-%a.out"),
             "--wrap",
@@ -188,25 +190,24 @@ fn a_sweep_runs_as_a_slurm_job_array_and_collects_to_the_local_summary() {
         ])
         .output()
         .unwrap();
+    let logs: String = (0..4)
+        .map(|a| std::fs::read_to_string(dir.join(format!("job-{a}.out"))).unwrap_or_default())
+        .collect();
     assert!(
         submitted.status.success(),
-        "sbatch: {}",
+        "sbatch: {}\n{logs}",
         String::from_utf8_lossy(&submitted.stderr)
     );
-    let job = String::from_utf8_lossy(&submitted.stdout)
-        .trim()
-        .to_string();
-    wait_for("the job array", Duration::from_secs(300), || {
-        output(slurm("squeue").args(["-h", "-j", &job]))
-            .trim()
-            .is_empty()
-    });
     let collected = Command::new(BIN)
         .args(["sweep", &sweep.display().to_string(), "--collect", "--out"])
         .arg(&on_slurm)
         .status()
         .unwrap();
-    assert_eq!(collected.code(), Some(0), "collect");
+    assert_eq!(
+        collected.code(),
+        Some(0),
+        "collect; the tasks' output:\n{logs}"
+    );
     let ran = Command::new(BIN)
         .args(["sweep", &sweep.display().to_string(), "--quiet", "--out"])
         .arg(&local)

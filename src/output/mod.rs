@@ -20,7 +20,15 @@ use std::path::{Path, PathBuf};
 /// Writes `contents` to `path` through a temporary file and a rename, so a reader never
 /// sees half a file.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
-    let tmp = path.with_extension("tmp");
+    // A temporary name of this writer's own: processes writing the same file at once (the
+    // shards of a sweep starting together on a cluster) must not rename each other's.
+    static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let name = path
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.{n}.tmp", std::process::id()));
     std::fs::write(&tmp, contents).map_err(|e| RunError::output(&tmp, e))?;
     std::fs::rename(&tmp, path).map_err(|e| RunError::output(path, e))
 }
