@@ -30,6 +30,14 @@ pub enum CaseError {
         /// What is wrong.
         message: String,
     },
+    /// An output folder the run will not write into (it holds something else).
+    #[error("output folder {path}: {message}")]
+    Folder {
+        /// The folder.
+        path: PathBuf,
+        /// What it holds and what to do.
+        message: String,
+    },
     /// A value that parses but is impossible or inconsistent.
     #[error("{origin}{}: `{key}`: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
     Invalid {
@@ -65,13 +73,16 @@ pub enum RunError {
         /// Last position, y (m).
         y: f64,
     },
-    /// The user interrupted the run (exit code 130).
-    #[error("interrupted at t = {time:.6} s (step {step})")]
+    /// A signal stopped the run (exit code 128 + the signal: 130 for SIGINT, Ctrl-C; 143
+    /// for SIGTERM, a cluster's time limit).
+    #[error("interrupted by {} at t = {time:.6} s (step {step})", signal_name(*signal))]
     Interrupted {
         /// Simulated time (s).
         time: f64,
         /// Step number.
         step: u64,
+        /// The signal's number.
+        signal: i32,
     },
     /// Writing output failed.
     #[error("cannot write {path}: {message}")]
@@ -83,12 +94,47 @@ pub enum RunError {
     },
 }
 
+/// SIGINT, SIGTERM or the signal's number.
+pub fn signal_name(signal: i32) -> String {
+    match signal {
+        2 => "SIGINT".into(),
+        15 => "SIGTERM".into(),
+        n => format!("signal {n}"),
+    }
+}
+
 impl RunError {
-    /// Wraps an I/O error for `path`.
+    /// Wraps an error for `path`, saying so when it is a full disk.
     pub fn output(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Self {
         RunError::Output {
             path: path.into(),
             message: e.to_string(),
+        }
+    }
+
+    /// Wraps an I/O error for `path`, saying so when it is a full disk or a folder the run
+    /// may not write to.
+    pub fn io(path: impl Into<PathBuf>, e: &std::io::Error) -> Self {
+        use std::io::ErrorKind;
+        let hint = match e.kind() {
+            ErrorKind::StorageFull | ErrorKind::QuotaExceeded => {
+                " (the disk is full: free space, or give another folder with --out)"
+            }
+            ErrorKind::PermissionDenied | ErrorKind::ReadOnlyFilesystem => {
+                " (the run may not write there: give another folder with --out)"
+            }
+            _ => "",
+        };
+        Self::output(path, format!("{e}{hint}"))
+    }
+
+    /// The process's exit code for this error: 3 diverged, 4 output not written, 128 +
+    /// the signal when interrupted.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            RunError::Diverged { .. } => 3,
+            RunError::Output { .. } => 4,
+            RunError::Interrupted { signal, .. } => (128 + signal.clamp(&1, &127)) as u8,
         }
     }
 }

@@ -14,6 +14,7 @@
 
 pub mod boundary;
 pub mod case;
+pub mod checkpoint;
 pub mod corrections;
 pub mod coupling;
 pub mod diagnostics;

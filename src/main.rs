@@ -9,13 +9,19 @@ use sphfsi::{CaseError, RunError, Simulation};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize};
 
 const EXIT_CODES: &str = "Exit codes:
   0    the run completed (or the check passed)
-  2    bad input: the case file does not parse, has an unknown key, or an impossible value
+  2    bad input: the case file does not parse, has an unknown key, or an impossible value;
+       an output folder holding something else (see --force); a checkpoint that cannot be
+       resumed (none, damaged, another version's)
   3    the simulation diverged (NaN, or a particle left the domain); frames written so far are kept
-  130  interrupted (Ctrl-C); frames written so far are kept";
+  4    the output could not be written (a full disk, a folder the run may not write to); the
+       message names the file; every frame listed so far is complete
+  130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM (a cluster's time limit): the step ends,
+       a checkpoint and the summary are written (`sphfsi resume` continues); a second signal
+       exits at once, keeping what is written";
 
 #[derive(Parser)]
 #[command(name = "sphfsi", version, about = "2D weakly compressible SPH with repulsive walls and rapier rigid bodies", after_help = EXIT_CODES)]
@@ -35,6 +41,27 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Override a key by its dotted path, e.g. --set time.end=0.5 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Worker threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Write into an output folder that holds another case's results or other files
+        /// (only sphfsi's own files there are replaced).
+        #[arg(long)]
+        force: bool,
+    },
+    /// Continue a run from the newest checkpoint in its output folder, appending to its
+    /// frames, CSV files and summary: the result is the bits of a run never stopped.
+    #[command(after_help = EXIT_CODES)]
+    Resume {
+        /// The run's output folder.
+        dir: PathBuf,
+        /// Change when the run stops or checkpoints: time.end, time.max_steps or
+        /// time.checkpoint_interval (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
         /// No progress bar.
@@ -89,7 +116,10 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let (Command::Run { threads, .. } | Command::Validate { threads, .. }) = &cli.command else {
+    let (Command::Run { threads, .. }
+    | Command::Resume { threads, .. }
+    | Command::Validate { threads, .. }) = &cli.command
+    else {
         return dispatch(cli);
     };
     if !set_threads(*threads) {
@@ -111,7 +141,14 @@ fn dispatch(cli: Cli) -> ExitCode {
             set,
             quiet,
             threads: _,
-        } => cmd_run(&case, out, &set, quiet),
+            force,
+        } => cmd_run(&case, out, &set, quiet, force),
+        Command::Resume {
+            dir,
+            set,
+            quiet,
+            threads: _,
+        } => cmd_resume(&dir, &set, quiet),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
         Command::Sweep(args) => sweep_cmd::cmd_sweep(args),
@@ -233,28 +270,83 @@ fn bad_input(e: &CaseError) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn cmd_run(path: &Path, out: Option<PathBuf>, set: &[String], quiet: bool) -> ExitCode {
+/// Stops a run cleanly on SIGINT or SIGTERM: the first sets the flag to the signal's
+/// number (the run ends after its step, with a checkpoint); a second exits at once with
+/// 128 + its number, keeping what is written.
+fn on_signals() -> Arc<AtomicUsize> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    use signal_hook::flag;
+    let which = Arc::new(AtomicUsize::new(0));
+    let seen = Arc::new(AtomicBool::new(false));
+    for sig in [SIGINT, SIGTERM] {
+        // Registered before the flag it reads, so the first signal finds it unset.
+        let _ = flag::register_conditional_shutdown(sig, 128 + sig, seen.clone());
+        let _ = flag::register(sig, seen.clone());
+        let _ = flag::register_usize(sig, which.clone(), sig as usize);
+    }
+    which
+}
+
+fn cmd_run(
+    path: &Path,
+    out: Option<PathBuf>,
+    set: &[String],
+    quiet: bool,
+    force: bool,
+) -> ExitCode {
     let loaded = match Case::load(path, set) {
         Ok(l) => l,
         Err(e) => return bad_input(&e),
     };
     let out_dir = out.unwrap_or_else(|| PathBuf::from("out").join(&loaded.case.name));
-    let interrupt = Arc::new(AtomicBool::new(false));
-    {
-        let flag = interrupt.clone();
-        // A second Ctrl-C while the first is being handled exits at once.
-        let _ = ctrlc::set_handler(move || {
-            if flag.swap(true, Ordering::Relaxed) {
-                std::process::exit(130);
-            }
-        });
-    }
     let opts = RunOptions {
         out_dir: out_dir.clone(),
         quiet,
-        interrupt: Some(interrupt),
+        interrupt: Some(on_signals()),
+        force,
     };
-    match run(&loaded, &opts) {
+    finish(run(&loaded, &opts), &out_dir, quiet)
+}
+
+fn cmd_resume(dir: &Path, set: &[String], quiet: bool) -> ExitCode {
+    if let Err(e) = sphfsi::run::check_resume_overrides(set) {
+        return bad_input(&e);
+    }
+    let found = match sphfsi::checkpoint::store::newest_valid(dir) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    for s in &found.skipped {
+        eprintln!("warning: {s}; resuming from the checkpoint before it");
+    }
+    if !quiet {
+        println!(
+            "resuming {} from {} (t = {:.6} s, step {})",
+            dir.display(),
+            found.path.display(),
+            found.checkpoint.sim.time,
+            found.checkpoint.sim.step
+        );
+    }
+    let opts = RunOptions {
+        out_dir: dir.to_path_buf(),
+        quiet,
+        interrupt: Some(on_signals()),
+        force: false,
+    };
+    finish(sphfsi::run::resume(found, set, &opts), dir, quiet)
+}
+
+/// The message and exit code of a run's end.
+fn finish(
+    result: Result<sphfsi::output::summary::Summary, Error>,
+    out_dir: &Path,
+    quiet: bool,
+) -> ExitCode {
+    match result {
         Ok(s) => {
             if !quiet {
                 println!(
@@ -271,14 +363,17 @@ fn cmd_run(path: &Path, out: Option<PathBuf>, set: &[String], quiet: bool) -> Ex
             ExitCode::SUCCESS
         }
         Err(Error::Case(e)) => bad_input(&e),
+        Err(Error::Checkpoint(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
         Err(Error::Run(e)) => {
             eprintln!("error: {e}");
             eprintln!("results written so far are in {}", out_dir.display());
-            match e {
-                RunError::Diverged { .. } => ExitCode::from(3),
-                RunError::Interrupted { .. } => ExitCode::from(130),
-                RunError::Output { .. } => ExitCode::from(1),
+            if matches!(e, RunError::Interrupted { .. }) {
+                eprintln!("continue with: sphfsi resume {}", out_dir.display());
             }
+            ExitCode::from(e.exit_code())
         }
     }
 }

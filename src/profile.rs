@@ -6,7 +6,7 @@ use serde::Serialize;
 use std::time::Instant;
 
 /// Accumulated wall time of each phase (s).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize)]
 pub struct PhaseTimes {
     /// Sorting fluid and boundary particles by cell (the neighbour search).
     pub neighbour_search: f64,

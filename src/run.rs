@@ -1,24 +1,32 @@
-//! The time loop of `sphfsi run`: advance, write output at output times, stop cleanly on
-//! divergence, interruption or `time.max_steps`, and always leave a `summary.json`.
+//! The time loop of `sphfsi run` and `sphfsi resume`: advance, write output at output
+//! times and checkpoints at checkpoint times, stop cleanly on divergence, a signal or
+//! `time.max_steps`, and always leave a `summary.json`.
+//!
+//! Checkpoints are taken at the end of the first step at or past each checkpoint time,
+//! without shortening any step: a run with checkpoints takes the same steps as one
+//! without, and a resumed run the same as one never stopped.
 
-use crate::case::LoadedCase;
-use crate::diagnostics::Diagnostics;
+use crate::case::{Case, LoadedCase};
+use crate::checkpoint::store::{self, Found};
+use crate::checkpoint::{Checkpoint, CheckpointError};
 use crate::error::{CaseError, RunError};
-use crate::output::csv::CsvWriter;
-use crate::output::probes::Probe;
+use crate::output::files::RunFiles;
+use crate::output::folder;
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
-use crate::output::vtk::{PvdSeries, write_bodies, write_boundary};
-use crate::output::writer::FrameWriter;
-use crate::output::{create_dir, write_atomic};
+use crate::output::write_atomic;
 use crate::simulation::Simulation;
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-/// Columns of `bodies.csv`.
-pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque";
+pub use crate::output::files::BODIES_HEADER;
+
+/// The keys a resumed run may change: they decide when the run stops or checkpoints,
+/// nothing of the state a step reads.
+pub const RESUMABLE_KEYS: [&str; 3] = ["time.end", "time.max_steps", "time.checkpoint_interval"];
 
 /// How to run.
 #[derive(Debug, Clone, Default)]
@@ -27,206 +35,252 @@ pub struct RunOptions {
     pub out_dir: PathBuf,
     /// No progress bar.
     pub quiet: bool,
-    /// Set to true (e.g. by Ctrl-C) to stop after the current step, keeping all output.
-    pub interrupt: Option<Arc<AtomicBool>>,
+    /// Set to a signal's number (2 for Ctrl-C, 15 for SIGTERM) to stop after the current
+    /// step with a checkpoint, keeping all output.
+    pub interrupt: Option<Arc<AtomicUsize>>,
+    /// Write into a folder holding another case's results, or other files.
+    pub force: bool,
 }
 
-/// Why `run` failed.
+impl RunOptions {
+    fn signal(&self) -> Option<i32> {
+        let s = self.interrupt.as_ref()?.load(Ordering::Relaxed);
+        (s != 0).then_some(s as i32)
+    }
+}
+
+/// Why `run` or `resume` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// Bad input (exit code 2).
     #[error(transparent)]
     Case(#[from] CaseError),
-    /// The run stopped early (exit code 3 or 130) or could not write.
+    /// A checkpoint that cannot be resumed (exit code 2).
+    #[error(transparent)]
+    Checkpoint(#[from] CheckpointError),
+    /// The run stopped early or could not write (exit code: [`RunError::exit_code`]).
     #[error(transparent)]
     Run(#[from] RunError),
-}
-
-struct Writer {
-    dir: PathBuf,
-    fluid: FrameWriter,
-    bodies_pvd: Option<PvdSeries>,
-    bodies_csv: Option<CsvWriter>,
-    timeseries: CsvWriter,
-    probes: Vec<Probe>,
-    vtk: bool,
-    frames: usize,
-}
-
-impl Writer {
-    fn new(dir: &Path, sim: &Simulation, resolved_case: &str) -> Result<Self, RunError> {
-        create_dir(dir)?;
-        write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
-        let vtk = sim.case.output.vtk;
-        for sub in ["fluid", "boundary"] {
-            let d = dir.join(sub);
-            if d.exists() {
-                std::fs::remove_dir_all(&d).map_err(|e| RunError::output(&d, e))?;
-            }
-        }
-        if vtk {
-            create_dir(&dir.join("fluid"))?;
-            create_dir(&dir.join("boundary"))?;
-            write_boundary(&dir.join("boundary/boundary_000000.vtu"), &sim.boundary)?;
-            PvdSeries::new(dir.join("boundary.pvd"))
-                .push(0.0, "boundary/boundary_000000.vtu".into())?;
-        }
-        let has_bodies = !sim.case.bodies.is_empty();
-        let d = dir.join("bodies");
-        if d.exists() {
-            std::fs::remove_dir_all(&d).map_err(|e| RunError::output(&d, e))?;
-        }
-        if has_bodies && vtk {
-            create_dir(&dir.join("bodies"))?;
-        }
-        let mut probes = Vec::new();
-        if !sim.case.probes.is_empty() {
-            let d = create_dir(&dir.join("probes"))?;
-            for (name, spec) in &sim.case.probes {
-                probes.push(Probe::create(&d, name, spec, sim.case.energy.is_some())?);
-            }
-        }
-        Ok(Self {
-            probes,
-            dir: dir.to_path_buf(),
-            fluid: FrameWriter::new(PvdSeries::new(dir.join("fluid.pvd"))),
-            bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
-            bodies_csv: if has_bodies {
-                Some(CsvWriter::create(&dir.join("bodies.csv"), BODIES_HEADER)?)
-            } else {
-                None
-            },
-            timeseries: CsvWriter::create(&dir.join("timeseries.csv"), Diagnostics::HEADER)?,
-            vtk,
-            frames: 0,
-        })
-    }
-
-    fn frame(&mut self, sim: &mut Simulation) -> Result<(), RunError> {
-        sim.refresh_pressure();
-        self.timeseries.row(&sim.diagnostics().csv_row())?;
-        if self.vtk {
-            let name = format!("fluid/fluid_{:06}.vtu", self.frames);
-            let path = self.dir.join(&name);
-            self.fluid.fluid_frame(path, name, sim.time, &sim.fluid)?;
-        }
-        if let Some(csv) = &mut self.bodies_csv {
-            for b in sim.bodies() {
-                csv.row(&format!(
-                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
-                    sim.time,
-                    b.name,
-                    b.position.x,
-                    b.position.y,
-                    b.angle,
-                    b.velocity.x,
-                    b.velocity.y,
-                    b.angular_velocity,
-                    b.fluid_force.x,
-                    b.fluid_force.y,
-                    b.fluid_torque
-                ))?;
-            }
-        }
-        if let Some(pvd) = &mut self.bodies_pvd {
-            let name = format!("bodies/bodies_{:06}.vtu", self.frames);
-            write_bodies(&self.dir.join(&name), sim)?;
-            pvd.push(sim.time, name)?;
-        }
-        for p in &mut self.probes {
-            p.write(sim)?;
-        }
-        self.frames += 1;
-        Ok(())
-    }
 }
 
 /// Runs a loaded case to its end time, writing into `opts.out_dir`.
 pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
     let started = Instant::now();
+    folder::claim(&opts.out_dir, &loaded.case.name, opts.force)?;
     let mut sim = Simulation::new(loaded)?;
-    let settled = sim.settle_unless(|| {
-        opts.interrupt
-            .as_ref()
-            .is_some_and(|f| f.load(Ordering::Relaxed))
-    });
-    let mut writer = Writer::new(&opts.out_dir, &sim, &loaded.text)?;
-    let end = sim.case.time.end;
-    let interval = sim.case.time.output_interval;
-    let max_steps = sim.case.time.max_steps.unwrap_or(u64::MAX);
-    let progress = Progress::new(end, opts.quiet);
-
-    let mut outcome: Result<(), RunError> = settled.and_then(|_| writer.frame(&mut sim));
-    let mut next_output = 1usize;
-    let tol = 1e-9 * interval;
-    while outcome.is_ok() && sim.time < end - tol && sim.step < max_steps {
-        if opts
-            .interrupt
-            .as_ref()
-            .is_some_and(|f| f.load(Ordering::Relaxed))
-        {
-            outcome = Err(RunError::Interrupted {
-                time: sim.time,
-                step: sim.step,
-            });
-            break;
-        }
-        let target = (next_output as f64 * interval).min(end);
-        if let Err(e) = sim.advance(target - sim.time) {
-            outcome = Err(e);
-            break;
-        }
-        if sim.time >= target - tol {
-            sim.time = sim.time.max(target);
-            let t = Instant::now();
-            outcome = writer.frame(&mut sim);
-            sim.phases.output += t.elapsed().as_secs_f64();
-            next_output += 1;
-        }
-        if sim.step % 64 == 0 {
-            progress.update(
-                sim.time,
-                sim.step,
-                sim.step as f64 / started.elapsed().as_secs_f64(),
-            );
-        }
-    }
-    progress.finish();
-    // Every frame is on disk before the summary says how the run ended.
-    let written = writer.fluid.finish();
-    if outcome.is_ok() {
-        outcome = written;
-    }
-
-    let wall = started.elapsed().as_secs_f64();
-    let summary = Summary {
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        case: sim.case.name.clone(),
-        status: match &outcome {
-            Ok(()) => "completed",
-            Err(RunError::Diverged { .. }) => "diverged",
-            Err(RunError::Interrupted { .. }) => "interrupted",
-            Err(RunError::Output { .. }) => "failed",
-        }
-        .to_string(),
-        message: outcome.as_ref().err().map(|e| e.to_string()),
-        fluid_particles: sim.fluid.len(),
-        boundary_particles: sim.boundary.len(),
-        removed_particles: sim.removed,
-        lost_particles: sim.lost,
-        h: sim.scheme().h,
-        dx: sim.scheme().dx,
-        sound_speed: sim.scheme().c0,
-        end_time: sim.time,
-        steps: sim.step,
-        frames: writer.frames,
-        wall_time_s: wall,
-        particle_steps_per_second: sim.fluid.len() as f64 * sim.step as f64 / wall.max(1e-9),
-        threads: rayon::current_num_threads(),
-        phases: sim.phases,
+    let settled = sim.settle_unless(|| opts.signal());
+    let mut files = RunFiles::create(&opts.out_dir, &sim, &loaded.text)?;
+    let first = settled.and_then(|_| files.frame(&mut sim));
+    let state = Loop {
+        sim,
+        files,
+        case_text: &loaded.text,
+        next_output: 1,
+        wall_before: 0.0,
+        started,
+        checkpoint: None,
     };
-    let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
-    write_atomic(&opts.out_dir.join("summary.json"), json.as_bytes())?;
-    outcome?;
-    Ok(summary)
+    state.drive(first, opts)
+}
+
+/// Refuses `--set` of a key a resumed run cannot change.
+pub fn check_resume_overrides(overrides: &[String]) -> Result<(), CaseError> {
+    for a in overrides {
+        let key = a.split('=').next().unwrap_or("").trim();
+        if !RESUMABLE_KEYS.contains(&key) {
+            return Err(CaseError::Override {
+                assignment: a.clone(),
+                message: format!(
+                    "`{key}` cannot change when a run is resumed (its particles, spacing and scheme are in the checkpoint); only {} can",
+                    RESUMABLE_KEYS.join(", ")
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Continues the run in `opts.out_dir` from its checkpoint `found` (see
+/// [`store::newest_valid`]), with `overrides` of [`RESUMABLE_KEYS`], appending to its
+/// output. Nothing is written before the checkpoint, the case and the overrides are
+/// known to fit.
+pub fn resume(found: Found, overrides: &[String], opts: &RunOptions) -> Result<Summary, Error> {
+    let started = Instant::now();
+    check_resume_overrides(overrides)?;
+    let Found {
+        checkpoint, path, ..
+    } = found;
+    let mismatch = |message: String| CheckpointError::Mismatch {
+        path: path.clone(),
+        message,
+    };
+    let origin = opts.out_dir.join("case.toml").display().to_string();
+    let loaded = Case::from_text(&checkpoint.case_text, &origin, overrides)?;
+    let mut sim = Simulation::new(&loaded)?;
+    sim.restore(checkpoint.sim).map_err(mismatch)?;
+    let output = checkpoint.output;
+    let files = match RunFiles::reopen(&opts.out_dir, &sim, &loaded.text, &output) {
+        Ok(f) => f,
+        Err(e) => {
+            return Err(match e.into_error(&path) {
+                Ok(write) => Error::Run(write),
+                Err(mismatch) => Error::Checkpoint(mismatch),
+            });
+        }
+    };
+    let state = Loop {
+        sim,
+        files,
+        case_text: &loaded.text,
+        next_output: output.next_output,
+        wall_before: output.wall_time_s,
+        started,
+        checkpoint: Some(path.clone()),
+    };
+    state.drive(Ok(()), opts)
+}
+
+/// A run between its start (or its checkpoint) and its end.
+struct Loop<'a> {
+    sim: Simulation,
+    files: RunFiles,
+    case_text: &'a str,
+    next_output: usize,
+    wall_before: f64,
+    started: Instant,
+    /// The last checkpoint written (or resumed from).
+    checkpoint: Option<PathBuf>,
+}
+
+impl Loop<'_> {
+    fn wall_time(&self) -> f64 {
+        self.wall_before + self.started.elapsed().as_secs_f64()
+    }
+
+    fn write_checkpoint(&mut self) -> Result<(), RunError> {
+        let output = self.files.state(self.next_output, self.wall_time())?;
+        let state = Checkpoint {
+            case_text: Cow::Borrowed(self.case_text),
+            sim: self.sim.snapshot(),
+            output,
+        };
+        let t = Instant::now();
+        let out = self.files.dir().to_path_buf();
+        self.checkpoint = Some(store::write(&out, self.sim.step, &state)?);
+        self.sim.phases.output += t.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    fn drive(mut self, first: Result<(), RunError>, opts: &RunOptions) -> Result<Summary, Error> {
+        let time = &self.sim.case.time;
+        let (end, interval) = (time.end, time.output_interval);
+        let max_steps = time.max_steps.unwrap_or(u64::MAX);
+        let every = time.checkpoint_interval;
+        let tol = 1e-9 * interval;
+        // The first checkpoint time after now.
+        let after = |t: f64, c: f64| ((t / c + 1e-9).floor() + 1.0) * c;
+        let mut next_checkpoint = every.map(|c| after(self.sim.time, c));
+        let progress = Progress::new(end, opts.quiet);
+        let steps_before = self.sim.step;
+        // Interrupted during settling, the run has no state to continue from.
+        let started_run = first.is_ok();
+        let mut outcome = first;
+        while outcome.is_ok() && self.sim.time < end - tol && self.sim.step < max_steps {
+            if let Some(signal) = opts.signal() {
+                outcome = Err(RunError::Interrupted {
+                    time: self.sim.time,
+                    step: self.sim.step,
+                    signal,
+                });
+                break;
+            }
+            let target = (self.next_output as f64 * interval).min(end);
+            if let Err(e) = self.sim.advance(target - self.sim.time) {
+                outcome = Err(e);
+                break;
+            }
+            if self.sim.time >= target - tol {
+                self.sim.time = self.sim.time.max(target);
+                let t = Instant::now();
+                outcome = self.files.frame(&mut self.sim);
+                self.sim.phases.output += t.elapsed().as_secs_f64();
+                self.next_output += 1;
+            }
+            if let (Some(at), Some(c)) = (next_checkpoint, every)
+                && outcome.is_ok()
+                && self.sim.time >= at - tol
+            {
+                outcome = self.write_checkpoint();
+                next_checkpoint = Some(after(self.sim.time, c));
+            }
+            if self.sim.step.is_multiple_of(64) {
+                let rate =
+                    (self.sim.step - steps_before) as f64 / self.started.elapsed().as_secs_f64();
+                progress.update(self.sim.time, self.sim.step, rate);
+            }
+        }
+        progress.finish();
+        // A signal leaves a checkpoint to resume from; so does a completed run with
+        // checkpoints (to go on past its end with `--set time.end`).
+        let wants_checkpoint = match &outcome {
+            Err(RunError::Interrupted { .. }) => started_run,
+            Ok(()) => every.is_some(),
+            Err(_) => false,
+        };
+        if wants_checkpoint && let Err(e) = self.write_checkpoint() {
+            outcome = Err(e);
+        }
+        // Every frame is on disk before the summary says how the run ended.
+        let written = self.files.finish();
+        if outcome.is_ok() {
+            outcome = written;
+        }
+        let summary = self.summary(&outcome);
+        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
+        // On a full disk the summary may fail too: the first error says what happened.
+        let summary_written = write_atomic(&self.files.dir().join("summary.json"), json.as_bytes());
+        outcome?;
+        summary_written?;
+        Ok(summary)
+    }
+
+    fn summary(&self, outcome: &Result<(), RunError>) -> Summary {
+        let sim = &self.sim;
+        let wall = self.wall_time();
+        Summary {
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            case: sim.case.name.clone(),
+            status: match outcome {
+                Ok(()) => "completed",
+                Err(RunError::Diverged { .. }) => "diverged",
+                Err(RunError::Interrupted { .. }) => "interrupted",
+                Err(RunError::Output { .. }) => "failed",
+            }
+            .to_string(),
+            message: outcome.as_ref().err().map(|e| e.to_string()),
+            fluid_particles: sim.fluid.len(),
+            boundary_particles: sim.boundary.len(),
+            removed_particles: sim.removed,
+            lost_particles: sim.lost,
+            h: sim.scheme().h,
+            dx: sim.scheme().dx,
+            sound_speed: sim.scheme().c0,
+            end_time: sim.time,
+            steps: sim.step,
+            frames: self.files.frames,
+            wall_time_s: wall,
+            particle_steps_per_second: sim.fluid.len() as f64 * sim.step as f64 / wall.max(1e-9),
+            threads: rayon::current_num_threads(),
+            phases: sim.phases,
+            checkpoint: self
+                .checkpoint
+                .as_deref()
+                .map(relative_to(self.files.dir())),
+        }
+    }
+}
+
+/// `path` relative to `dir`, as text.
+fn relative_to(dir: &Path) -> impl Fn(&Path) -> String + '_ {
+    move |path| path.strip_prefix(dir).unwrap_or(path).display().to_string()
 }

@@ -1,6 +1,8 @@
 //! `sphfsi sweep`: the command-line side of [`sphfsi::sweep`]: friendly messages, the
 //! plan's table and the exit codes.
 
+use signal_hook::consts::{SIGINT, SIGTERM};
+use signal_hook::flag;
 use sphfsi::Simulation;
 use sphfsi::simulation::ESTIMATED_RATE;
 use sphfsi::sweep::expand::parse_shard;
@@ -11,14 +13,15 @@ use sphfsi::sweep::{Mode, Sweep, SweepError};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 pub const SWEEP_EXIT_CODES: &str = "Exit codes:
   0    every run is done (or the plan was printed)
   1    some run failed, diverged or is not finished (see summary.csv)
   2    the sweep itself is bad: the file, a key or value to vary, a run whose case would be
        invalid, --shard, or the output folder (nothing was run)
-  130  interrupted (Ctrl-C); finished runs are kept and skipped by the next sweep";
+  130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM: finished runs are kept and skipped by
+       the next sweep, which resumes the interrupted ones from their checkpoints";
 
 /// The arguments of `sphfsi sweep`.
 #[derive(clap::Args)]
@@ -112,16 +115,15 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
         };
     }
     let (jobs, threads) = runner::parallelism(a.jobs, a.threads);
+    // The runs, in the same process group (or the same Slurm job step), get the signal
+    // themselves and stop with a checkpoint; the sweep stops starting new ones and the
+    // next sweep resumes them. A second signal exits at once.
     let interrupt = Arc::new(AtomicBool::new(false));
-    {
-        let flag = interrupt.clone();
-        // The runs, in the same process group, get the Ctrl-C themselves and stop; the
-        // sweep stops starting new ones. A second Ctrl-C exits at once.
-        let _ = ctrlc::set_handler(move || {
-            if flag.swap(true, Ordering::Relaxed) {
-                std::process::exit(130);
-            }
-        });
+    let which = Arc::new(AtomicUsize::new(0));
+    for sig in [SIGINT, SIGTERM] {
+        let _ = flag::register_conditional_shutdown(sig, 128 + sig, interrupt.clone());
+        let _ = flag::register(sig, interrupt.clone());
+        let _ = flag::register_usize(sig, which.clone(), sig as usize);
     }
     let opts = Options {
         out: out.clone(),
@@ -133,7 +135,7 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
     match runner::run_sweep(&prepared, &opts, &interrupt) {
         Ok(rows) if interrupt.load(Ordering::Relaxed) => {
             report(&rows, &runner::summary_path(&out, shard), a.quiet);
-            ExitCode::from(130)
+            ExitCode::from(128 + which.load(Ordering::Relaxed).clamp(1, 127) as u8)
         }
         Ok(rows) => {
             if shard.is_none() {

@@ -180,6 +180,10 @@ pub struct TimeSpec {
     /// Stop after this many steps even before `end` (for tests and benchmarks).
     #[serde(default)]
     pub max_steps: Option<u64>,
+    /// Simulated time between checkpoints (s), from which `sphfsi resume` continues the
+    /// run; none without it (a signal still writes one).
+    #[serde(default)]
+    pub checkpoint_interval: Option<f64>,
 }
 
 fn default_cfl() -> f64 {

@@ -167,6 +167,9 @@ impl Case {
         let t = &self.time;
         positive(text, o, "time.end", t.end)?;
         positive(text, o, "time.output_interval", t.output_interval)?;
+        if let Some(c) = t.checkpoint_interval {
+            positive(text, o, "time.checkpoint_interval", c)?;
+        }
         self.check_frames(text, o)?;
         in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;

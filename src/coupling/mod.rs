@@ -49,6 +49,10 @@ pub trait Coupling: Send {
     fn bodies(&self) -> Vec<BodyState>;
     /// Resets the coupling's clock (after settling).
     fn set_time(&mut self, t: f64);
+    /// The bodies' whole state, encoded for a checkpoint (empty without bodies).
+    fn save(&self) -> Vec<u8>;
+    /// Restores a state from [`Coupling::save`] of the same case.
+    fn restore(&mut self, state: &[u8]) -> Result<(), String>;
 }
 
 /// No rigid bodies: fixed walls only.
@@ -68,4 +72,14 @@ impl Coupling for NoBodies {
         Vec::new()
     }
     fn set_time(&mut self, _t: f64) {}
+    fn save(&self) -> Vec<u8> {
+        Vec::new()
+    }
+    fn restore(&mut self, state: &[u8]) -> Result<(), String> {
+        if state.is_empty() {
+            Ok(())
+        } else {
+            Err("it holds bodies, the case has none".into())
+        }
+    }
 }

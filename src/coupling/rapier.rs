@@ -342,4 +342,51 @@ impl Coupling for RapierCoupling {
     fn set_time(&mut self, t: f64) {
         self.time = t;
     }
+
+    fn save(&self) -> Vec<u8> {
+        let forces: Vec<(Vec2, f64)> = self.bodies.iter().map(|b| (b.force, b.torque)).collect();
+        let state = (
+            &self.world,
+            forces,
+            &self.poses,
+            &self.accelerations,
+            &self.poses_before,
+            self.time,
+        );
+        postcard::to_stdvec(&state).expect("the rapier world serialises")
+    }
+
+    fn restore(&mut self, state: &[u8]) -> Result<(), String> {
+        let (world, forces, poses, accelerations, poses_before, time): Saved =
+            postcard::from_bytes(state).map_err(|e| format!("its bodies do not decode ({e})"))?;
+        if forces.len() != self.bodies.len() || poses.len() != self.poses.len() {
+            return Err(format!(
+                "it holds {} bodies, the case has {}",
+                forces.len(),
+                self.bodies.len()
+            ));
+        }
+        // The solver's and the CCD's workspaces are not part of rapier's serialised world;
+        // they are rebuilt by every step.
+        self.world = world;
+        for (b, (f, t)) in self.bodies.iter_mut().zip(forces) {
+            b.force = f;
+            b.torque = t;
+        }
+        self.poses = poses;
+        self.accelerations = accelerations;
+        self.poses_before = poses_before;
+        self.time = time;
+        Ok(())
+    }
 }
+
+/// The bodies' state in a checkpoint, in the order [`RapierCoupling::save`] writes it.
+type Saved = (
+    PhysicsWorld,
+    Vec<(Vec2, f64)>,
+    Vec<PoseState>,
+    Vec<(Vec2, f64)>,
+    Vec<PoseState>,
+    f64,
+);

@@ -1,11 +1,16 @@
 //! Everything a run writes under its output folder:
 //! `case.toml`, `fluid.pvd` + `fluid/*.vtu`, `boundary.pvd` + `boundary/*.vtu`,
-//! `timeseries.csv`, `probes/<name>.csv`, `summary.json`.
+//! `timeseries.csv`, `bodies.csv`, `probes/<name>.csv`, `summary.json`,
+//! `checkpoints/checkpoint_<step>.sphcp`.
 //!
-//! Each file is complete after every output time (rows flushed, the PVD rewritten by
-//! rename), so a run that diverges or is interrupted keeps everything written so far.
+//! Each file is complete after every output time (rows flushed; frames, collections and
+//! checkpoints written to a temporary name and renamed), so a run that diverges, is
+//! interrupted or killed keeps everything written so far, and every frame a `.pvd` lists
+//! is whole.
 
 pub mod csv;
+pub mod files;
+pub mod folder;
 pub mod plot;
 pub mod probes;
 pub mod progress;
@@ -29,12 +34,16 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.{n}.tmp", std::process::id()));
-    std::fs::write(&tmp, contents).map_err(|e| RunError::output(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| RunError::output(path, e))
+    if let Err(e) = std::fs::write(&tmp, contents) {
+        // A full disk leaves a part of the file: it is no output.
+        let _ = std::fs::remove_file(&tmp);
+        return Err(RunError::io(path, &e));
+    }
+    std::fs::rename(&tmp, path).map_err(|e| RunError::io(path, &e))
 }
 
 /// Creates `dir` (and parents).
 pub fn create_dir(dir: &Path) -> Result<PathBuf, RunError> {
-    std::fs::create_dir_all(dir).map_err(|e| RunError::output(dir, e))?;
+    std::fs::create_dir_all(dir).map_err(|e| RunError::io(dir, &e))?;
     Ok(dir.to_path_buf())
 }

@@ -9,7 +9,7 @@ use crate::error::RunError;
 use crate::math::Vec2;
 use crate::output::csv::CsvWriter;
 use crate::simulation::{Sample, Simulation};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// One probe line and its CSV file.
 #[derive(Debug)]
@@ -47,12 +47,44 @@ impl Probe {
         } else {
             "time,s,x,y,u,v,pressure,density"
         };
-        Ok(Self {
+        let csv = CsvWriter::create(&Self::path(dir, name), header)?;
+        Ok(Self::with(spec, csv, temperature))
+    }
+
+    /// Reopens the probe's file to append after its first `len` bytes (a resumed run).
+    pub fn append(
+        dir: &Path,
+        name: &str,
+        spec: &ProbeSpec,
+        temperature: bool,
+        len: u64,
+    ) -> Result<Self, RunError> {
+        let csv = CsvWriter::append(&Self::path(dir, name), len)?;
+        Ok(Self::with(spec, csv, temperature))
+    }
+
+    /// The probe's file in `dir`.
+    pub fn path(dir: &Path, name: &str) -> PathBuf {
+        dir.join(format!("{name}.csv"))
+    }
+
+    fn with(spec: &ProbeSpec, csv: CsvWriter, temperature: bool) -> Self {
+        Self {
             points: spec.points(),
             start: Vec2::new(spec.from[0], spec.from[1]),
-            csv: CsvWriter::create(&dir.join(format!("{name}.csv")), header)?,
+            csv,
             temperature,
-        })
+        }
+    }
+
+    /// Bytes written to the probe's file.
+    pub fn len(&self) -> u64 {
+        self.csv.len()
+    }
+
+    /// Whether nothing is written.
+    pub fn is_empty(&self) -> bool {
+        self.csv.is_empty()
     }
 
     /// Samples the fields now and appends one row per point.

@@ -41,4 +41,8 @@ pub struct Summary {
     pub threads: usize,
     /// Wall time per phase of the step (s), settling included.
     pub phases: crate::profile::PhaseTimes,
+    /// The last checkpoint written or resumed from (relative to the output folder), from
+    /// which `sphfsi resume` continues.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub checkpoint: Option<String>,
 }

@@ -77,7 +77,11 @@ fn write_grid(
             },
         }),
     };
-    vtk.export(path).map_err(|e| RunError::output(path, e))
+    // Encoded in memory and renamed into place: a kill leaves no half-written frame.
+    let mut bytes = Vec::new();
+    vtk.write_xml(&mut bytes)
+        .map_err(|e| RunError::output(path, e))?;
+    write_atomic(path, &bytes)
 }
 
 /// Writes the boundary particles with normals, velocities and owners.
@@ -143,15 +147,27 @@ pub struct PvdSeries {
 impl PvdSeries {
     /// A new, empty series written to `path`.
     pub fn new(path: PathBuf) -> Self {
-        Self {
-            path,
-            entries: Vec::new(),
-        }
+        Self::with_entries(path, Vec::new())
+    }
+
+    /// A series that already lists `entries` (a resumed run's).
+    pub fn with_entries(path: PathBuf, entries: Vec<(f64, String)>) -> Self {
+        Self { path, entries }
+    }
+
+    /// The frames listed: time and file.
+    pub fn entries(&self) -> &[(f64, String)] {
+        &self.entries
     }
 
     /// Adds a frame (`file` relative to the `.pvd`) and rewrites the collection.
     pub fn push(&mut self, time: f64, file: String) -> Result<(), RunError> {
         self.entries.push((time, file));
+        self.rewrite()
+    }
+
+    /// Writes the collection as it stands.
+    pub fn rewrite(&self) -> Result<(), RunError> {
         let mut s = String::from(
             "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n",
         );

@@ -149,8 +149,12 @@ impl FluidFrame {
     /// sees half a frame).
     pub fn write(&self, path: &Path) -> Result<(), RunError> {
         let tmp = path.with_extension("vtu.tmp");
-        self.write_to(&tmp).map_err(|e| RunError::output(&tmp, e))?;
-        std::fs::rename(&tmp, path).map_err(|e| RunError::output(path, e))
+        if let Err(e) = self.write_to(&tmp) {
+            // A full disk leaves a part of the frame: it is no output.
+            let _ = std::fs::remove_file(&tmp);
+            return Err(RunError::io(path, &e));
+        }
+        std::fs::rename(&tmp, path).map_err(|e| RunError::io(path, &e))
     }
 
     fn write_to(&self, path: &Path) -> std::io::Result<()> {

@@ -27,27 +27,45 @@ struct Job {
 /// Writes fluid frames and their `.pvd` collection on a background thread.
 pub struct FrameWriter {
     tx: Option<SyncSender<Job>>,
-    handle: Option<JoinHandle<Result<(), RunError>>>,
+    handle: Option<JoinHandle<(PvdSeries, Result<(), RunError>)>>,
+    /// The collection, while no thread holds it (after [`FrameWriter::finish`]).
+    idle: Option<PvdSeries>,
 }
 
 impl FrameWriter {
     /// Starts the writer thread; it owns the collection `pvd`.
-    pub fn new(mut pvd: PvdSeries) -> Self {
+    pub fn new(pvd: PvdSeries) -> Self {
+        let mut w = Self {
+            tx: None,
+            handle: None,
+            idle: Some(pvd),
+        };
+        w.start();
+        w
+    }
+
+    fn start(&mut self) {
+        let Some(mut pvd) = self.idle.take() else {
+            return;
+        };
         let (tx, rx) = sync_channel::<Job>(0);
         let handle = std::thread::Builder::new()
             .name("sphfsi-writer".into())
             .spawn(move || {
                 for job in rx {
-                    job.frame.write(&job.path)?;
-                    pvd.push(job.time, job.name)?;
+                    let written = job
+                        .frame
+                        .write(&job.path)
+                        .and_then(|_| pvd.push(job.time, job.name));
+                    if written.is_err() {
+                        return (pvd, written);
+                    }
                 }
-                Ok(())
+                (pvd, Ok(()))
             })
             .expect("the writer thread starts");
-        Self {
-            tx: Some(tx),
-            handle: Some(handle),
-        }
+        self.tx = Some(tx);
+        self.handle = Some(handle);
     }
 
     /// Queues the frame of `fluid` at `time`, written to `path` and listed in the `.pvd`
@@ -76,11 +94,31 @@ impl FrameWriter {
         self.finish().and(Err(stopped(&refused.0.path)))
     }
 
+    /// Waits until every queued frame is written and listed, and goes on: what a checkpoint
+    /// needs (every frame it counts complete on disk); the frames listed.
+    pub fn sync(&mut self) -> Result<Vec<(f64, String)>, RunError> {
+        self.finish()?;
+        let entries = self
+            .idle
+            .as_ref()
+            .map(|p| p.entries().to_vec())
+            .unwrap_or_default();
+        self.start();
+        Ok(entries)
+    }
+
     /// Waits until every queued frame is written; the first write error, if any.
     pub fn finish(&mut self) -> Result<(), RunError> {
         self.tx = None;
         match self.handle.take() {
-            Some(h) => h.join().expect("the writer thread does not panic"),
+            Some(h) => {
+                let (pvd, result) = h.join().expect("the writer thread does not panic");
+                // After an error the collection stays with nobody: later frames are refused.
+                if result.is_ok() {
+                    self.idle = Some(pvd);
+                }
+                result
+            }
             None => Ok(()),
         }
     }

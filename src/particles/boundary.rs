@@ -10,7 +10,7 @@ use crate::math::Vec2;
 ///
 /// A boundary particle knows its owner, its outward (fluid-side) unit normal and its velocity,
 /// so the same force loop serves fixed walls and moving bodies.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Boundary {
     /// Position (m).
     pub pos: Vec<Vec2>,
@@ -56,6 +56,7 @@ pub struct Boundary {
     /// Spacing `Δp` between boundary particles (m).
     pub spacing: f64,
     /// Reused buffers of [`Boundary::permute`].
+    #[serde(skip)]
     pub(super) scratch: BoundaryScratch,
 }
 
@@ -110,7 +111,7 @@ impl Boundary {
 }
 
 /// What a boundary particle belongs to.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum OwnerKind {
     /// A fixed wall of the case (`walls.<name>`).
     Wall,
@@ -119,7 +120,7 @@ pub enum OwnerKind {
 }
 
 /// One wall or body that owns boundary particles.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Owner {
     /// The name of the wall or body in the case file.
     pub name: String,

@@ -4,7 +4,7 @@
 use crate::math::{Mat2, Vec2};
 
 /// Fluid particles and their per-step rates.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Fluid {
     /// Original particle number (stable across reorders).
     pub id: Vec<u32>,

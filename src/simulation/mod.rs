@@ -19,6 +19,7 @@ use std::time::Instant;
 
 pub use crate::passes::interpolation::Sample;
 pub use queries::ESTIMATED_RATE;
+mod checkpoint;
 mod queries;
 mod settling;
 

@@ -13,23 +13,24 @@ impl Simulation {
     /// velocities damped, then removes the settling-only walls and restarts the clock and
     /// the step count at zero with the fluid at rest.
     pub fn settle(&mut self) -> Result<(), RunError> {
-        self.settle_unless(|| false)
+        self.settle_unless(|| None)
     }
 
     /// [`Simulation::settle`], stopping with [`RunError::Interrupted`] as soon as
-    /// `interrupted()` is true (Ctrl-C during a long settling phase).
-    pub fn settle_unless(&mut self, interrupted: impl Fn() -> bool) -> Result<(), RunError> {
+    /// `interrupted()` names a signal (Ctrl-C during a long settling phase).
+    pub fn settle_unless(&mut self, interrupted: impl Fn() -> Option<i32>) -> Result<(), RunError> {
         let Some(spec) = self.case.settling.clone() else {
             return Ok(());
         };
         let tau = spec.damping_time.unwrap_or(spec.duration / 20.0);
         self.bodies_frozen = true;
         while self.time < spec.duration {
-            if interrupted() {
+            if let Some(signal) = interrupted() {
                 // Settling time counts below zero: the run had not started.
                 return Err(RunError::Interrupted {
                     time: self.time - spec.duration,
                     step: self.step,
+                    signal,
                 });
             }
             let dt = self.dt.min(spec.duration - self.time);

@@ -3,7 +3,7 @@
 
 use crate::case::Case;
 use crate::diagnostics::Diagnostics;
-use crate::run::BODIES_HEADER;
+use crate::output::files::BODIES_HEADER;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

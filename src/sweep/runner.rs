@@ -276,6 +276,20 @@ pub fn run_sweep(
 
 fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
     let dir = opts.out.join(&p.runs[i].folder);
+    // A run a signal stopped (a cluster's time limit) goes on from its checkpoint; if that
+    // cannot be resumed, it starts over.
+    if resumable(p, i, &dir) {
+        let mut cmd = Command::new(exe);
+        cmd.arg("resume")
+            .arg(&dir)
+            .arg("--threads")
+            .arg(opts.threads.to_string())
+            .arg("--quiet");
+        let (status, code) = child_status(cmd, exe);
+        if code != Some(2) {
+            return status;
+        }
+    }
     // A summary.json left from another case text must not pass for this run's.
     let _ = std::fs::remove_file(dir.join("summary.json"));
     let mut cmd = Command::new(exe);
@@ -289,9 +303,26 @@ fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
     for o in &p.runs[i].overrides {
         cmd.arg("--set").arg(o);
     }
+    child_status(cmd, exe).0
+}
+
+/// Whether run `i`'s folder holds this run's case, stopped by a signal, with a checkpoint.
+fn resumable(p: &Prepared, i: usize, dir: &Path) -> bool {
+    let same_case =
+        std::fs::read_to_string(dir.join("case.toml")).is_ok_and(|t| t == p.cases[i].text);
+    same_case
+        && summary_json(dir).is_some_and(|s| s["status"].as_str() == Some("interrupted"))
+        && crate::checkpoint::store::list(dir).is_ok_and(|l| !l.is_empty())
+}
+
+/// Runs `cmd` (a run of this program) and says how it ended, with its exit code.
+fn child_status(mut cmd: Command, exe: &Path) -> (Status, Option<i32>) {
     let output = match cmd.stdin(Stdio::null()).stdout(Stdio::null()).output() {
         Ok(o) => o,
-        Err(e) => return Status::Failed(format!("cannot start {}: {e}", exe.display())),
+        Err(e) => {
+            let why = format!("cannot start {}: {e}", exe.display());
+            return (Status::Failed(why), None);
+        }
     };
     let stderr = String::from_utf8_lossy(&output.stderr);
     let message = stderr
@@ -300,7 +331,8 @@ fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
         .collect::<Vec<_>>()
         .join("; ");
     use std::os::unix::process::ExitStatusExt;
-    match (output.status.code(), output.status.signal()) {
+    let code = output.status.code();
+    let status = match (code, output.status.signal()) {
         (Some(0), _) => Status::Done,
         (Some(3), _) => Status::Diverged(message),
         (Some(130 | 143), _) | (None, Some(2 | 15)) => Status::Interrupted(message),
@@ -311,5 +343,6 @@ fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
         }
         (Some(_), _) => Status::Failed(message),
         (None, None) => Status::Failed("ended without an exit code".into()),
-    }
+    };
+    (status, code)
 }

@@ -1,0 +1,107 @@
+//! The checkpoints of an output folder: `checkpoints/checkpoint_<step>.sphcp`, the last
+//! two kept (the newest may be the one a kill interrupted; its rename had then not
+//! happened, so the previous one is whole).
+
+use super::Checkpoint;
+use super::file::{self, CheckpointError};
+use crate::error::RunError;
+use crate::output::{create_dir, write_atomic};
+use std::path::{Path, PathBuf};
+
+/// The folder of the checkpoints under the output folder `out`.
+pub fn folder(out: &Path) -> PathBuf {
+    out.join("checkpoints")
+}
+
+/// How many checkpoints are kept.
+pub const KEPT: usize = 2;
+
+/// Writes `state`, taken after step `step`, and removes all but the newest [`KEPT`].
+pub fn write(out: &Path, step: u64, state: &Checkpoint) -> Result<PathBuf, RunError> {
+    let dir = create_dir(&folder(out))?;
+    let path = dir.join(format!("checkpoint_{step:012}.sphcp"));
+    write_atomic(&path, &file::encode(state))?;
+    let all = list(out).map_err(|e| RunError::io(&dir, &e))?;
+    for old in all.iter().skip(KEPT) {
+        std::fs::remove_file(old).map_err(|e| RunError::io(old, &e))?;
+    }
+    Ok(path)
+}
+
+/// The checkpoints in `out`, newest first.
+pub fn list(out: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let dir = folder(out);
+    if !dir.is_dir() {
+        return Ok(Vec::new());
+    }
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| is_checkpoint(p))
+        .collect();
+    // The step is zero-padded: the names sort as the steps.
+    files.sort();
+    files.reverse();
+    Ok(files)
+}
+
+fn is_checkpoint(p: &Path) -> bool {
+    p.file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.starts_with("checkpoint_") && n.ends_with(".sphcp"))
+}
+
+/// Removes the checkpoints of an earlier run in `out` (a new run starts over).
+pub fn clear(out: &Path) -> Result<(), RunError> {
+    let dir = folder(out);
+    for f in list(out).map_err(|e| RunError::io(&dir, &e))? {
+        std::fs::remove_file(&f).map_err(|e| RunError::io(&f, &e))?;
+    }
+    Ok(())
+}
+
+/// A checkpoint read back, and the newer ones passed over because they were damaged.
+pub struct Found {
+    /// The state.
+    pub checkpoint: Checkpoint<'static>,
+    /// Its file.
+    pub path: PathBuf,
+    /// Newer files that failed their checks, with why.
+    pub skipped: Vec<CheckpointError>,
+}
+
+/// The newest checkpoint of `out` that reads back whole. A damaged one is passed over for
+/// the one before it; one of another version or format is refused outright.
+pub fn newest_valid(out: &Path) -> Result<Found, CheckpointError> {
+    let read_error = |path: &Path, e: std::io::Error| CheckpointError::Read {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    };
+    if !out.is_dir() {
+        return Err(CheckpointError::Read {
+            path: out.to_path_buf(),
+            message: "no such folder".into(),
+        });
+    }
+    let files = list(out).map_err(|e| read_error(&folder(out), e))?;
+    let mut skipped = Vec::new();
+    for path in files {
+        let bytes = std::fs::read(&path).map_err(|e| read_error(&path, e))?;
+        match file::decode(&path, &bytes) {
+            Ok(checkpoint) => {
+                return Ok(Found {
+                    checkpoint,
+                    path,
+                    skipped,
+                });
+            }
+            Err(e @ CheckpointError::Damaged { .. }) => skipped.push(e),
+            Err(e) => return Err(e),
+        }
+    }
+    match skipped.into_iter().next() {
+        Some(first) => Err(first),
+        None => Err(CheckpointError::None {
+            dir: out.to_path_buf(),
+        }),
+    }
+}

@@ -1,0 +1,259 @@
+//! The files of one run under its output folder, created for a new run or reopened where
+//! a checkpoint left them for a resumed one, and written at every output time.
+
+use super::csv::CsvWriter;
+use super::folder::{remove_frames, remove_frames_from};
+use super::probes::Probe;
+use super::vtk::{PvdSeries, write_bodies, write_boundary};
+use super::writer::FrameWriter;
+use super::{create_dir, write_atomic};
+use crate::checkpoint::{CheckpointError, OutputState};
+use crate::diagnostics::Diagnostics;
+use crate::error::RunError;
+use crate::simulation::Simulation;
+use std::path::{Path, PathBuf};
+
+/// Columns of `bodies.csv`.
+pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque";
+
+const TIMESERIES: &str = "timeseries.csv";
+const BODIES_CSV: &str = "bodies.csv";
+
+/// The output of a run being written.
+pub struct RunFiles {
+    dir: PathBuf,
+    fluid: FrameWriter,
+    bodies_pvd: Option<PvdSeries>,
+    bodies_csv: Option<CsvWriter>,
+    timeseries: CsvWriter,
+    /// Probe name and its file.
+    probes: Vec<(String, Probe)>,
+    vtk: bool,
+    /// Output times written.
+    pub frames: usize,
+}
+
+impl RunFiles {
+    /// Starts the output of a new run in `dir`: the resolved case, the boundary, empty
+    /// series and CSV files with their headers. The files of an earlier run there are
+    /// replaced (its frames, checkpoints and summary removed); no other file is touched.
+    pub fn create(dir: &Path, sim: &Simulation, resolved_case: &str) -> Result<Self, RunError> {
+        create_dir(dir)?;
+        for (sub, prefix) in [
+            ("fluid", "fluid_"),
+            ("boundary", "boundary_"),
+            ("bodies", "bodies_"),
+        ] {
+            remove_frames(dir, sub, prefix)?;
+        }
+        crate::checkpoint::store::clear(dir)?;
+        let summary = dir.join("summary.json");
+        // A summary left by an earlier run would speak for this one until it ends.
+        if summary.exists() {
+            std::fs::remove_file(&summary).map_err(|e| RunError::io(&summary, &e))?;
+        }
+        write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
+        let vtk = sim.case.output.vtk;
+        let has_bodies = !sim.case.bodies.is_empty();
+        if vtk {
+            create_dir(&dir.join("fluid"))?;
+            create_dir(&dir.join("boundary"))?;
+            write_boundary(&dir.join("boundary/boundary_000000.vtu"), &sim.boundary)?;
+            PvdSeries::new(dir.join("boundary.pvd"))
+                .push(0.0, "boundary/boundary_000000.vtu".into())?;
+            if has_bodies {
+                create_dir(&dir.join("bodies"))?;
+            }
+        }
+        let mut probes = Vec::new();
+        if !sim.case.probes.is_empty() {
+            let d = create_dir(&dir.join("probes"))?;
+            for (name, spec) in &sim.case.probes {
+                let probe = Probe::create(&d, name, spec, sim.case.energy.is_some())?;
+                probes.push((name.clone(), probe));
+            }
+        }
+        Ok(Self {
+            probes,
+            dir: dir.to_path_buf(),
+            fluid: FrameWriter::new(PvdSeries::new(dir.join("fluid.pvd"))),
+            bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
+            bodies_csv: if has_bodies {
+                Some(CsvWriter::create(&dir.join(BODIES_CSV), BODIES_HEADER)?)
+            } else {
+                None
+            },
+            timeseries: CsvWriter::create(&dir.join(TIMESERIES), Diagnostics::HEADER)?,
+            vtk,
+            frames: 0,
+        })
+    }
+
+    /// Reopens the output of a run in `dir` as its checkpoint `state` left it: the series
+    /// list the frames it counts (later ones are removed, to be written again) and the CSV
+    /// files are cut to its lengths.
+    pub fn reopen(
+        dir: &Path,
+        sim: &Simulation,
+        resolved_case: &str,
+        state: &OutputState,
+    ) -> Result<Self, Reopen> {
+        let length = |rel: &str| {
+            state
+                .csv_lengths
+                .iter()
+                .find(|(f, _)| f == rel)
+                .map(|(_, n)| *n)
+                .ok_or_else(|| Reopen::Missing(rel.to_string()))
+        };
+        let vtk = sim.case.output.vtk;
+        let has_bodies = !sim.case.bodies.is_empty();
+        // Every length is looked up before anything is written.
+        let ts_len = length(TIMESERIES)?;
+        let bodies_len = has_bodies.then(|| length(BODIES_CSV)).transpose()?;
+        let probe_lens = sim
+            .case
+            .probes
+            .keys()
+            .map(|name| length(&format!("probes/{name}.csv")))
+            .collect::<Result<Vec<_>, _>>()?;
+
+        write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
+        let fluid_pvd = PvdSeries::with_entries(dir.join("fluid.pvd"), state.fluid_frames.clone());
+        let bodies_pvd = (has_bodies && vtk)
+            .then(|| PvdSeries::with_entries(dir.join("bodies.pvd"), state.body_frames.clone()));
+        if vtk {
+            fluid_pvd.rewrite()?;
+            remove_frames_from(dir, "fluid", "fluid_", state.frames)?;
+            create_dir(&dir.join("fluid"))?;
+            if let Some(p) = &bodies_pvd {
+                p.rewrite()?;
+                remove_frames_from(dir, "bodies", "bodies_", state.frames)?;
+                create_dir(&dir.join("bodies"))?;
+            }
+        }
+        let mut probes = Vec::new();
+        let pdir = dir.join("probes");
+        for ((name, spec), len) in sim.case.probes.iter().zip(probe_lens) {
+            let probe = Probe::append(&pdir, name, spec, sim.case.energy.is_some(), len)?;
+            probes.push((name.clone(), probe));
+        }
+        Ok(Self {
+            probes,
+            dir: dir.to_path_buf(),
+            fluid: FrameWriter::new(fluid_pvd),
+            bodies_pvd,
+            bodies_csv: bodies_len
+                .map(|n| CsvWriter::append(&dir.join(BODIES_CSV), n))
+                .transpose()?,
+            timeseries: CsvWriter::append(&dir.join(TIMESERIES), ts_len)?,
+            vtk,
+            frames: state.frames,
+        })
+    }
+
+    /// Writes the output of the current time: a row of every CSV file and the frames.
+    pub fn frame(&mut self, sim: &mut Simulation) -> Result<(), RunError> {
+        sim.refresh_pressure();
+        self.timeseries.row(&sim.diagnostics().csv_row())?;
+        if self.vtk {
+            let name = format!("fluid/fluid_{:06}.vtu", self.frames);
+            let path = self.dir.join(&name);
+            self.fluid.fluid_frame(path, name, sim.time, &sim.fluid)?;
+        }
+        if let Some(csv) = &mut self.bodies_csv {
+            for b in sim.bodies() {
+                csv.row(&format!(
+                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+                    sim.time,
+                    b.name,
+                    b.position.x,
+                    b.position.y,
+                    b.angle,
+                    b.velocity.x,
+                    b.velocity.y,
+                    b.angular_velocity,
+                    b.fluid_force.x,
+                    b.fluid_force.y,
+                    b.fluid_torque
+                ))?;
+            }
+        }
+        if let Some(pvd) = &mut self.bodies_pvd {
+            let name = format!("bodies/bodies_{:06}.vtu", self.frames);
+            write_bodies(&self.dir.join(&name), sim)?;
+            pvd.push(sim.time, name)?;
+        }
+        for (_, p) in &mut self.probes {
+            p.write(sim)?;
+        }
+        self.frames += 1;
+        Ok(())
+    }
+
+    /// What is written, once every queued frame is on disk: for a checkpoint.
+    pub fn state(&mut self, next_output: usize, wall_time_s: f64) -> Result<OutputState, RunError> {
+        let fluid_frames = if self.vtk {
+            self.fluid.sync()?
+        } else {
+            Vec::new()
+        };
+        let mut csv_lengths = vec![(TIMESERIES.to_string(), self.timeseries.len())];
+        if let Some(b) = &self.bodies_csv {
+            csv_lengths.push((BODIES_CSV.to_string(), b.len()));
+        }
+        for (name, p) in &self.probes {
+            csv_lengths.push((format!("probes/{name}.csv"), p.len()));
+        }
+        Ok(OutputState {
+            frames: self.frames,
+            next_output,
+            fluid_frames,
+            body_frames: self
+                .bodies_pvd
+                .as_ref()
+                .map(|p| p.entries().to_vec())
+                .unwrap_or_default(),
+            csv_lengths,
+            wall_time_s,
+        })
+    }
+
+    /// The output folder.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Waits until every frame is written; the first write error, if any.
+    pub fn finish(&mut self) -> Result<(), RunError> {
+        self.fluid.finish()
+    }
+}
+
+/// Why a run's output cannot be reopened.
+#[derive(Debug)]
+pub enum Reopen {
+    /// The checkpoint does not count a file the case writes.
+    Missing(String),
+    /// A file cannot be written.
+    Write(RunError),
+}
+
+impl From<RunError> for Reopen {
+    fn from(e: RunError) -> Self {
+        Reopen::Write(e)
+    }
+}
+
+impl Reopen {
+    /// As the error of a resume from the checkpoint `path`.
+    pub fn into_error(self, path: &Path) -> Result<RunError, CheckpointError> {
+        match self {
+            Reopen::Missing(file) => Err(CheckpointError::Mismatch {
+                path: path.to_path_buf(),
+                message: format!("it has no length for {file}, which the case writes"),
+            }),
+            Reopen::Write(e) => Ok(e),
+        }
+    }
+}
