@@ -1,5 +1,6 @@
 //! The `sphfsi` command line: run, check, sweep and list cases.
 
+mod signals;
 mod sweep_cmd;
 
 use clap::{Parser, Subcommand};
@@ -8,8 +9,6 @@ use sphfsi::run::{Error, RunOptions, run};
 use sphfsi::{CaseError, RunError, Simulation};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicUsize};
 
 const EXIT_CODES: &str = "Exit codes:
   0    the run completed (or the check passed)
@@ -270,23 +269,6 @@ fn bad_input(e: &CaseError) -> ExitCode {
     ExitCode::from(2)
 }
 
-/// Stops a run cleanly on SIGINT or SIGTERM: the first sets the flag to the signal's
-/// number (the run ends after its step, with a checkpoint); a second exits at once with
-/// 128 + its number, keeping what is written.
-fn on_signals() -> Arc<AtomicUsize> {
-    use signal_hook::consts::{SIGINT, SIGTERM};
-    use signal_hook::flag;
-    let which = Arc::new(AtomicUsize::new(0));
-    let seen = Arc::new(AtomicBool::new(false));
-    for sig in [SIGINT, SIGTERM] {
-        // Registered before the flag it reads, so the first signal finds it unset.
-        let _ = flag::register_conditional_shutdown(sig, 128 + sig, seen.clone());
-        let _ = flag::register(sig, seen.clone());
-        let _ = flag::register_usize(sig, which.clone(), sig as usize);
-    }
-    which
-}
-
 fn cmd_run(
     path: &Path,
     out: Option<PathBuf>,
@@ -302,7 +284,7 @@ fn cmd_run(
     let opts = RunOptions {
         out_dir: out_dir.clone(),
         quiet,
-        interrupt: Some(on_signals()),
+        interrupt: Some(signals::listen()),
         force,
     };
     finish(run(&loaded, &opts), &out_dir, quiet)
@@ -334,7 +316,7 @@ fn cmd_resume(dir: &Path, set: &[String], quiet: bool) -> ExitCode {
     let opts = RunOptions {
         out_dir: dir.to_path_buf(),
         quiet,
-        interrupt: Some(on_signals()),
+        interrupt: Some(signals::listen()),
         force: false,
     };
     finish(sphfsi::run::resume(found, set, &opts), dir, quiet)

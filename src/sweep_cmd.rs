@@ -1,8 +1,6 @@
 //! `sphfsi sweep`: the command-line side of [`sphfsi::sweep`]: friendly messages, the
 //! plan's table and the exit codes.
 
-use signal_hook::consts::{SIGINT, SIGTERM};
-use signal_hook::flag;
 use sphfsi::Simulation;
 use sphfsi::simulation::ESTIMATED_RATE;
 use sphfsi::sweep::expand::parse_shard;
@@ -12,16 +10,16 @@ use sphfsi::sweep::summary::{Row, Status};
 use sphfsi::sweep::{Mode, Sweep, SweepError};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::Ordering;
 
 pub const SWEEP_EXIT_CODES: &str = "Exit codes:
   0    every run is done (or the plan was printed)
   1    some run failed, diverged or is not finished (see summary.csv)
   2    the sweep itself is bad: the file, a key or value to vary, a run whose case would be
        invalid, --shard, or the output folder (nothing was run)
-  130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM: finished runs are kept and skipped by
-       the next sweep, which resumes the interrupted ones from their checkpoints";
+  130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM: the signal is passed on to the runs
+       going, which stop with a checkpoint; finished runs are kept and skipped by the next
+       sweep, which resumes the interrupted ones";
 
 /// The arguments of `sphfsi sweep`.
 #[derive(clap::Args)]
@@ -118,13 +116,7 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
     // The runs, in the same process group (or the same Slurm job step), get the signal
     // themselves and stop with a checkpoint; the sweep stops starting new ones and the
     // next sweep resumes them. A second signal exits at once.
-    let interrupt = Arc::new(AtomicBool::new(false));
-    let which = Arc::new(AtomicUsize::new(0));
-    for sig in [SIGINT, SIGTERM] {
-        let _ = flag::register_conditional_shutdown(sig, 128 + sig, interrupt.clone());
-        let _ = flag::register(sig, interrupt.clone());
-        let _ = flag::register_usize(sig, which.clone(), sig as usize);
-    }
+    let interrupt = crate::signals::listen();
     let opts = Options {
         out: out.clone(),
         jobs,
@@ -133,9 +125,9 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
         shard,
     };
     match runner::run_sweep(&prepared, &opts, &interrupt) {
-        Ok(rows) if interrupt.load(Ordering::Relaxed) => {
+        Ok(rows) if interrupt.load(Ordering::Relaxed) != 0 => {
             report(&rows, &runner::summary_path(&out, shard), a.quiet);
-            ExitCode::from(128 + which.load(Ordering::Relaxed).clamp(1, 127) as u8)
+            ExitCode::from(128 + interrupt.load(Ordering::Relaxed).clamp(1, 127) as u8)
         }
         Ok(rows) => {
             if shard.is_none() {

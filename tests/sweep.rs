@@ -501,3 +501,71 @@ fn every_example_sweep_expands() {
         assert!(String::from_utf8_lossy(&o.stdout).contains("total"));
     }
 }
+
+/// SIGTERM to the sweep alone (as `scancel` or a time limit may deliver it): the sweep
+/// passes it on to the run going, which stops with a checkpoint; the sweep exits 143, and
+/// the next sweep resumes that run and ends with the uninterrupted table.
+#[test]
+fn a_sweep_stopped_by_sigterm_resumes_its_runs_to_the_uninterrupted_table() {
+    let dir = tmp("term");
+    let file = sweep_file(&dir, 0.3, r#""discretization.dx" = [0.04, 0.03]"#);
+    let text = std::fs::read_to_string(&file).unwrap().replace(
+        "\"output.vtk\" = false",
+        "\"output.vtk\" = false\n\"time.checkpoint_interval\" = 0.02",
+    );
+    std::fs::write(&file, text).unwrap();
+    let args = |out: &Path| {
+        let mut a: Vec<String> = vec!["sweep".into(), file.display().to_string(), "--out".into()];
+        a.push(out.display().to_string());
+        a.extend(["--jobs", "1", "--threads", "1", "--quiet"].map(String::from));
+        a
+    };
+    let whole = dir.join("whole");
+    let o = Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+        .args(args(&whole))
+        .output()
+        .unwrap();
+    ok(&o);
+
+    let out = dir.join("stopped");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+        .args(args(&out))
+        .spawn()
+        .unwrap();
+    let has_checkpoint = || {
+        std::fs::read_dir(&out).is_ok_and(|runs| {
+            runs.filter_map(|e| e.ok())
+                .any(|r| r.path().join("checkpoints").is_dir())
+        })
+    };
+    let started = Instant::now();
+    while !has_checkpoint() {
+        assert!(started.elapsed() < Duration::from_secs(60), "no checkpoint");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the sweep ended too soon"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let k = Command::new("kill")
+        .args(["-s", "TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(k.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(143));
+    let summaries: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| std::fs::read_to_string(e.ok()?.path().join("summary.json")).ok())
+        .collect();
+    assert!(
+        summaries.iter().any(|s| s.contains("\"interrupted\"")),
+        "{summaries:?}"
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+        .args(args(&out))
+        .output()
+        .unwrap();
+    ok(&o);
+    assert_eq!(without_wall_time(&out), without_wall_time(&whole));
+}

@@ -12,7 +12,7 @@ use crate::case::{Case, LoadedCase};
 use std::collections::{BTreeMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, mpsc};
 
 /// A sweep whose every run has loaded.
@@ -200,11 +200,12 @@ fn write_table(
 }
 
 /// Runs the selected runs that are not done yet, `opts.jobs` at a time, and rewrites the
-/// table after each; returns the rows of the selected runs. `interrupt` stops launching.
+/// table after each; returns the rows of the selected runs. `interrupt`, once it holds a
+/// signal's number, stops launching and is passed on to the runs going.
 pub fn run_sweep(
     p: &Prepared,
     opts: &Options,
-    interrupt: &Arc<AtomicBool>,
+    interrupt: &Arc<AtomicUsize>,
 ) -> Result<Vec<Row>, SweepError> {
     let sel = selected(p, opts.shard);
     let mut rows: Vec<Row> = sel.iter().map(|&i| folder_row(p, i, &opts.out)).collect();
@@ -237,11 +238,11 @@ pub fn run_sweep(
             let tx = tx.clone();
             let (queue, exe, sel) = (&queue, &exe, &sel);
             s.spawn(move || {
-                while !interrupt.load(Ordering::Relaxed) {
+                while interrupt.load(Ordering::Relaxed) == 0 {
                     let Some(j) = queue.lock().ok().and_then(|mut q| q.pop_front()) else {
                         break;
                     };
-                    let status = run_child(exe, p, sel[j], opts);
+                    let status = run_child(exe, p, sel[j], opts, interrupt);
                     if tx.send((j, status)).is_err() {
                         break;
                     }
@@ -274,7 +275,13 @@ pub fn run_sweep(
     result.map(|_| rows)
 }
 
-fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
+fn run_child(
+    exe: &Path,
+    p: &Prepared,
+    i: usize,
+    opts: &Options,
+    interrupt: &AtomicUsize,
+) -> Status {
     let dir = opts.out.join(&p.runs[i].folder);
     // A run a signal stopped (a cluster's time limit) goes on from its checkpoint; if that
     // cannot be resumed, it starts over.
@@ -285,7 +292,7 @@ fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
             .arg("--threads")
             .arg(opts.threads.to_string())
             .arg("--quiet");
-        let (status, code) = child_status(cmd, exe);
+        let (status, code) = child_status(cmd, exe, interrupt);
         if code != Some(2) {
             return status;
         }
@@ -303,7 +310,7 @@ fn run_child(exe: &Path, p: &Prepared, i: usize, opts: &Options) -> Status {
     for o in &p.runs[i].overrides {
         cmd.arg("--set").arg(o);
     }
-    child_status(cmd, exe).0
+    child_status(cmd, exe, interrupt).0
 }
 
 /// Whether run `i`'s folder holds this run's case, stopped by a signal, with a checkpoint.
@@ -315,14 +322,52 @@ fn resumable(p: &Prepared, i: usize, dir: &Path) -> bool {
         && crate::checkpoint::store::list(dir).is_ok_and(|l| !l.is_empty())
 }
 
-/// Runs `cmd` (a run of this program) and says how it ended, with its exit code.
-fn child_status(mut cmd: Command, exe: &Path) -> (Status, Option<i32>) {
-    let output = match cmd.stdin(Stdio::null()).stdout(Stdio::null()).output() {
-        Ok(o) => o,
+/// Runs `cmd` (a run of this program) and says how it ended, with its exit code. A signal
+/// the sweep gets is passed on to the run (which, given it twice within a second, as from
+/// a terminal's Ctrl-C to the whole group, takes it once).
+fn child_status(mut cmd: Command, exe: &Path, interrupt: &AtomicUsize) -> (Status, Option<i32>) {
+    let started = cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn();
+    let mut child = match started {
+        Ok(c) => c,
         Err(e) => {
             let why = format!("cannot start {}: {e}", exe.display());
             return (Status::Failed(why), None);
         }
+    };
+    // A run writes a line or two to stderr, far below a pipe's buffer: read it at the end.
+    let mut passed_on = false;
+    let exit = loop {
+        match child.try_wait() {
+            Ok(Some(s)) => break Ok(s),
+            Ok(None) => {}
+            Err(e) => break Err(e),
+        }
+        let sig = interrupt.load(Ordering::Relaxed);
+        if sig != 0 && !passed_on {
+            passed_on = true;
+            let _ = Command::new("kill")
+                .arg(format!("-{sig}"))
+                .arg(child.id().to_string())
+                .status();
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let mut err = Vec::new();
+    if let Some(mut pipe) = child.stderr.take() {
+        use std::io::Read;
+        let _ = pipe.read_to_end(&mut err);
+    }
+    let output = match exit {
+        Ok(status) => std::process::Output {
+            status,
+            stdout: Vec::new(),
+            stderr: err,
+        },
+        Err(e) => return (Status::Failed(format!("lost the run: {e}")), None),
     };
     let stderr = String::from_utf8_lossy(&output.stderr);
     let message = stderr

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod vtu;
+
 use sphfsi::{Case, LoadedCase, Simulation};
 use std::path::{Path, PathBuf};
 

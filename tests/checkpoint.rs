@@ -1,0 +1,448 @@
+//! Checkpoints, `resume` and signals, tried as a user would, with the real binary: a run
+//! stopped by SIGTERM, SIGINT or SIGKILL and resumed ends with the same bytes in every
+//! file as a run never stopped (the main job with its rapier body; the shear cavity with
+//! probes and energy); every frame a `.pvd` lists is whole after a kill; and a resume
+//! that cannot be done says why, exits 2 and writes nothing.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output};
+use std::time::{Duration, Instant};
+
+fn sphfsi() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+}
+
+fn fresh_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphfsi-ckpt-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn case(name: &str) -> String {
+    common::crate_path(&format!("cases/{name}.toml"))
+        .display()
+        .to_string()
+}
+
+fn run_args(case: &str, dir: &Path, sets: &[&str]) -> Vec<String> {
+    let mut a = vec![
+        "run".into(),
+        case.to_string(),
+        "--out".into(),
+        dir.display().to_string(),
+        "--quiet".into(),
+    ];
+    for s in sets {
+        a.push("--set".into());
+        a.push(s.to_string());
+    }
+    a
+}
+
+fn run(case: &str, dir: &Path, sets: &[&str]) -> Output {
+    sphfsi().args(run_args(case, dir, sets)).output().unwrap()
+}
+
+fn spawn(case: &str, dir: &Path, sets: &[&str]) -> Child {
+    sphfsi()
+        .args(run_args(case, dir, sets))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn resume(dir: &Path, sets: &[&str]) -> Output {
+    let mut c = sphfsi();
+    c.arg("resume").arg(dir).arg("--quiet");
+    for s in sets {
+        c.arg("--set").arg(s);
+    }
+    c.output().unwrap()
+}
+
+fn checkpoints(dir: &Path) -> Vec<PathBuf> {
+    let Ok(e) = std::fs::read_dir(dir.join("checkpoints")) else {
+        return Vec::new();
+    };
+    let mut v: Vec<PathBuf> = e
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "sphcp"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Frames `fluid.pvd` lists.
+fn listed(dir: &Path) -> Vec<String> {
+    let Ok(pvd) = std::fs::read_to_string(dir.join("fluid.pvd")) else {
+        return Vec::new();
+    };
+    pvd.lines()
+        .filter_map(|l| l.split("file=\"").nth(1))
+        .map(|f| f.trim_end_matches("\"/>").to_string())
+        .collect()
+}
+
+/// Waits until `ready` holds of the run's folder (the run must still be going).
+fn wait_until(child: &mut Child, what: &str, ready: impl Fn() -> bool) {
+    let t = Instant::now();
+    while !ready() {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before {what}"
+        );
+        assert!(t.elapsed() < Duration::from_secs(300), "no {what} in 300 s");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+fn signal(child: &Child, sig: &str) {
+    let ok = Command::new("kill")
+        .args([format!("-{sig}"), child.id().to_string()])
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok, "kill -{sig}");
+}
+
+/// Every file under `dir`, relative path → bytes.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(root: &Path, d: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
+        for e in std::fs::read_dir(d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(root, &p, out);
+            } else {
+                let rel = p.strip_prefix(root).unwrap().display().to_string();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    if dir.exists() {
+        walk(dir, dir, &mut out);
+    }
+    out
+}
+
+/// The two folders hold the same files with the same bytes, but for the summary and the
+/// checkpoints (which carry wall-clock times); the summaries agree on the run.
+fn assert_same_results(a: &Path, b: &Path) {
+    let skip = |f: &String| f == "summary.json" || f.starts_with("checkpoints/");
+    let (fa, fb) = (files(a), files(b));
+    let names = |m: &BTreeMap<String, Vec<u8>>| -> Vec<String> {
+        m.keys().filter(|f| !skip(f)).cloned().collect()
+    };
+    assert_eq!(names(&fa), names(&fb), "the same files");
+    for (f, bytes) in fa.iter().filter(|(f, _)| !skip(f)) {
+        let other = &fb[f];
+        if let Some(k) = bytes.iter().zip(other).position(|(x, y)| x != y) {
+            panic!("{f} differs at byte {k}");
+        }
+        assert_eq!(bytes.len(), other.len(), "{f}: lengths");
+    }
+    let summary = |d: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap()
+    };
+    let (sa, sb) = (summary(a), summary(b));
+    for k in [
+        "status",
+        "steps",
+        "end_time",
+        "frames",
+        "fluid_particles",
+        "lost_particles",
+    ] {
+        assert_eq!(sa[k], sb[k], "summary.json: {k}");
+    }
+}
+
+/// Every frame `fluid.pvd` lists reads back as a whole grid: its header, every array's
+/// byte count and data within the file, and the closing tags after them.
+fn assert_listed_frames_whole(dir: &Path) -> usize {
+    let frames = listed(dir);
+    for f in &frames {
+        let path = dir.join(f);
+        let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{f}: {e}"));
+        common::vtu::check(&bytes).unwrap_or_else(|e| panic!("{f}: {e}"));
+    }
+    frames.len()
+}
+
+fn code(o: &Output) -> Option<i32> {
+    o.status.code()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A run interrupted by `sig` once it has written a checkpoint, then resumed, against the
+/// same run never stopped (`reference`).
+fn interrupted_and_resumed(name: &str, sets: &[&str], reference: &Path, sig: &str, code_: i32) {
+    let dir = fresh_dir(&format!("{name}-{sig}"));
+    let mut child = spawn(&case(name), &dir, sets);
+    wait_until(&mut child, "a checkpoint", || !checkpoints(&dir).is_empty());
+    signal(&child, sig);
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(code_), "{err}");
+    let s = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+    assert!(s.contains("\"status\": \"interrupted\""), "{s}");
+    assert!(err.contains("sphfsi resume"), "{err}");
+    assert_listed_frames_whole(&dir);
+    let r = resume(&dir, &[]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert_same_results(reference, &dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A run killed outright (no chance to write anything) after a checkpoint and a few frames
+/// past it, then resumed from that checkpoint, against the run never stopped.
+fn killed_and_resumed(name: &str, sets: &[&str], reference: &Path) {
+    let dir = fresh_dir(&format!("{name}-kill"));
+    let mut child = spawn(&case(name), &dir, sets);
+    wait_until(&mut child, "a checkpoint", || !checkpoints(&dir).is_empty());
+    let at = listed(&dir).len();
+    wait_until(&mut child, "frames after the checkpoint", || {
+        listed(&dir).len() >= at + 2
+    });
+    signal(&child, "KILL");
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), None, "killed");
+    assert!(assert_listed_frames_whole(&dir) >= at + 2);
+    let r = resume(&dir, &[]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert_same_results(reference, &dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_main_job_stopped_by_a_signal_or_killed_and_resumed_ends_with_the_same_bytes() {
+    let sets = ["time.end=1.0", "time.checkpoint_interval=0.25"];
+    let name = "dam_break_floating_box";
+    let reference = fresh_dir("main-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    // 0.25, 0.5, 0.75 and the end: the last two kept.
+    assert_eq!(checkpoints(&reference).len(), 2);
+    interrupted_and_resumed(name, &sets, &reference, "TERM", 143);
+    killed_and_resumed(name, &sets, &reference);
+    interrupted_and_resumed(name, &sets, &reference, "INT", 130);
+
+    // A completed run with checkpoints goes on past its end.
+    let r = resume(&reference, &["time.end=1.1"]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    let s = std::fs::read_to_string(reference.join("summary.json")).unwrap();
+    assert!(s.contains("\"end_time\": 1.1"), "{s}");
+    assert!(s.contains("\"frames\": 56"), "{s}");
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
+#[test]
+fn a_fixed_wall_case_with_probes_and_energy_resumes_to_the_same_bytes() {
+    let sets = ["time.end=0.3", "time.checkpoint_interval=0.05"];
+    let name = "shear_cavity";
+    let reference = fresh_dir("cavity-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert!(reference.join("probes/u_vertical_centreline.csv").exists());
+    interrupted_and_resumed(name, &sets, &reference, "TERM", 143);
+    killed_and_resumed(name, &sets, &reference);
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
+/// A copy of `from` (a finished run's folder) to `to`.
+fn copy_dir(from: &Path, to: &Path) {
+    let _ = std::fs::remove_dir_all(to);
+    for (rel, bytes) in files(from) {
+        let p = to.join(rel);
+        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+        std::fs::write(p, bytes).unwrap();
+    }
+}
+
+/// `resume` refuses with exit 2 and a message containing `expect`, and changes no file.
+fn refused(dir: &Path, sets: &[&str], expect: &str) {
+    let before = files(dir);
+    let r = resume(dir, sets);
+    let err = stderr(&r);
+    assert_eq!(code(&r), Some(2), "{err}");
+    assert!(err.contains(expect), "expected `{expect}` in: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        files(dir) == before,
+        "{}: a refused resume wrote",
+        dir.display()
+    );
+}
+
+#[test]
+fn a_resume_that_cannot_be_done_says_why_and_writes_nothing() {
+    let name = "shear_cavity";
+    let base = fresh_dir("bad-base");
+    let sets = ["time.end=0.05", "time.checkpoint_interval=0.02"];
+    let r = run(&case(name), &base, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    let cps = checkpoints(&base);
+    assert_eq!(cps.len(), 2);
+
+    refused(&fresh_dir("missing"), &[], "no such folder");
+    let plain = fresh_dir("no-checkpoint");
+    let r = run(&case(name), &plain, &["time.end=0.01"]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    refused(&plain, &[], "holds no checkpoint");
+    refused(
+        &base,
+        &["discretization.dx=0.01"],
+        "cannot change when a run is resumed",
+    );
+    refused(
+        &base,
+        &["fluid.blocks=[]"],
+        "cannot change when a run is resumed",
+    );
+
+    // Another version's checkpoints: the version string in the header.
+    let other = fresh_dir("other-version");
+    copy_dir(&base, &other);
+    for cp in checkpoints(&other) {
+        let mut b = std::fs::read(&cp).unwrap();
+        let at = 12 + 4 + 2;
+        let v = env!("CARGO_PKG_VERSION").len();
+        b.splice(at..at + v, "0.0.0-other".bytes().take(v));
+        std::fs::write(&cp, b).unwrap();
+    }
+    refused(&other, &[], "was written by sphfsi 0.0.0;");
+
+    // Every checkpoint damaged: one truncated, one with a byte changed.
+    let damaged = fresh_dir("damaged");
+    copy_dir(&base, &damaged);
+    let cps = checkpoints(&damaged);
+    let b = std::fs::read(&cps[0]).unwrap();
+    std::fs::write(&cps[0], &b[..b.len() / 2]).unwrap();
+    let mut b = std::fs::read(&cps[1]).unwrap();
+    let k = b.len() - 100;
+    b[k] ^= 0x55;
+    std::fs::write(&cps[1], b).unwrap();
+    refused(&damaged, &[], "is damaged");
+    let garbage = fresh_dir("not-a-checkpoint");
+    copy_dir(&base, &garbage);
+    for cp in checkpoints(&garbage) {
+        std::fs::write(cp, b"time,x\n0,1\n").unwrap();
+    }
+    refused(&garbage, &[], "is not an sphfsi checkpoint");
+
+    // Only the newest damaged: resumed from the one before it, with a warning.
+    let newest = fresh_dir("newest-damaged");
+    copy_dir(&base, &newest);
+    let cps = checkpoints(&newest);
+    let b = std::fs::read(&cps[1]).unwrap();
+    std::fs::write(&cps[1], &b[..b.len() - 1]).unwrap();
+    let r = resume(&newest, &["time.end=0.06"]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert!(stderr(&r).contains("warning"), "{}", stderr(&r));
+    for d in [base, plain, other, damaged, garbage, newest] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
+}
+
+#[test]
+fn an_output_folder_holding_something_else_needs_force_and_keeps_the_users_files() {
+    let tiny = ["time.end=0.002", "time.output_interval=0.001"];
+    let dir = fresh_dir("folder");
+    let r = run(&case("shear_cavity"), &dir, &tiny);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    // The same case again: replaced.
+    let r = run(&case("shear_cavity"), &dir, &tiny);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    // Another case: refused, nothing changed.
+    let before = files(&dir);
+    let r = run(&case("couette"), &dir, &tiny);
+    assert_eq!(code(&r), Some(2));
+    assert!(
+        stderr(&r).contains("holds the results of case `shear_cavity`")
+            && stderr(&r).contains("--force"),
+        "{}",
+        stderr(&r)
+    );
+    assert!(files(&dir) == before);
+    // A folder of the user's.
+    let mine = fresh_dir("users-folder");
+    std::fs::create_dir_all(mine.join("fluid")).unwrap();
+    std::fs::write(mine.join("notes.txt"), "mine").unwrap();
+    std::fs::write(mine.join("fluid/fluid_000000.txt"), "mine too").unwrap();
+    let r = run(&case("couette"), &mine, &tiny);
+    assert_eq!(code(&r), Some(2));
+    assert!(
+        stderr(&r).contains("holds no sphfsi results"),
+        "{}",
+        stderr(&r)
+    );
+    let mut args = run_args(&case("couette"), &mine, &tiny);
+    args.push("--force".into());
+    let r = sphfsi().args(&args).output().unwrap();
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert_eq!(
+        std::fs::read_to_string(mine.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    assert!(mine.join("fluid/fluid_000000.txt").exists());
+    assert!(mine.join("fluid/fluid_000000.vtu").exists());
+    // Run again with --force: the run's own frames are replaced, the user's files stay.
+    let r = sphfsi().args(&args).output().unwrap();
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert!(mine.join("fluid/fluid_000000.txt").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&mine).unwrap();
+}
+
+/// A full disk: a small tmpfs where the machine lets the test mount one (as root);
+/// otherwise the test says it is skipped.
+#[test]
+fn a_full_disk_exits_4_naming_the_file_and_leaves_no_partial_frame() {
+    let mnt = fresh_dir("tmpfs");
+    std::fs::create_dir_all(&mnt).unwrap();
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=1m", "tmpfs"])
+        .arg(&mnt)
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !mounted {
+        eprintln!(
+            "SKIPPED: cannot mount a tmpfs here (needs root): the full-disk test did not run"
+        );
+        let _ = std::fs::remove_dir(&mnt);
+        return;
+    }
+    let dir = mnt.join("out");
+    let r = run(
+        &case("dam_break_floating_box"),
+        &dir,
+        &["time.end=1.0", "time.checkpoint_interval=0.1"],
+    );
+    let err = stderr(&r);
+    let result = std::panic::catch_unwind(|| {
+        assert_eq!(code(&r), Some(4), "{err}");
+        assert!(err.contains(&mnt.display().to_string()), "{err}");
+        assert!(err.contains("the disk is full"), "{err}");
+        assert!(assert_listed_frames_whole(&dir) > 0);
+        let leftovers: Vec<String> = files(&dir)
+            .into_keys()
+            .filter(|f| f.ends_with(".tmp"))
+            .collect();
+        assert!(leftovers.is_empty(), "partial files left: {leftovers:?}");
+        let s = std::fs::read_to_string(dir.join("summary.json"));
+        if let Ok(s) = s {
+            assert!(s.contains("\"status\": \"failed\""), "{s}");
+        }
+    });
+    let _ = Command::new("umount").arg(&mnt).status();
+    let _ = std::fs::remove_dir_all(&mnt);
+    if let Err(e) = result {
+        std::panic::resume_unwind(e);
+    }
+}
