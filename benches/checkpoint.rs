@@ -47,8 +47,9 @@ fn measure(name: &str, overrides: &[String]) {
     let written = written.expect("one write");
     let bytes = std::fs::metadata(&written).expect("the file").len();
     let mut reads = Vec::new();
+    // Restored into one simulation built from the case: each restore replaces all its state.
+    let mut fresh = Simulation::new(&loaded).expect("the case builds");
     for _ in 0..REPEATS {
-        let mut fresh = Simulation::new(&loaded).expect("the case builds");
         let t = Instant::now();
         let raw = std::fs::read(&written).expect("read");
         let cp = file::decode(&written, &raw).expect("decodes");
