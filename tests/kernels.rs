@@ -1,7 +1,7 @@
 //! Kernel properties for every kernel: normalisation, shape, consistency of the gradient
 //! sums, and exactness of the Randles–Libersky corrected gradient for linear fields.
 
-use sphfsi::corrections::kernel_gradient::{correction_matrix, moment_term};
+use sphfsi::corrections::kernel_gradient::{completeness, correction_matrix, moment_term};
 use sphfsi::kernel::{CubicSpline, Kernel, WendlandC2};
 use sphfsi::math::{Mat2, Vec2};
 
@@ -96,14 +96,15 @@ fn grad<K: Kernel>(k: K, xi: Vec2, xj: Vec2) -> Vec2 {
     x_ij * (k.dw_dr(r) / r)
 }
 
-/// Σ_j V_j ∇W_ij at `xi`, and the gradient of `f` at `xi` with and without correction.
+/// Σ_j V_j ∇W_ij at `xi`, the gradient of `f` at `xi` without correction, with it, and
+/// the completeness α of its support.
 fn sums<K: Kernel>(
     k: K,
     pts: &[Vec2],
     vol: f64,
     i: usize,
     f: impl Fn(Vec2) -> f64,
-) -> (Vec2, Vec2, Vec2) {
+) -> (Vec2, Vec2, Vec2, f64) {
     let xi = pts[i];
     let mut sum_grad = Vec2::zeros();
     let mut m = Mat2::zeros();
@@ -127,7 +128,7 @@ fn sums<K: Kernel>(
         }
         corrected += vol * (f(xj) - f(xi)) * (l * grad(k, xi, xj));
     }
-    (sum_grad, raw, corrected)
+    (sum_grad, raw, corrected, completeness(&m))
 }
 
 fn check_consistency<K: Kernel>(name: &str) {
@@ -137,43 +138,66 @@ fn check_consistency<K: Kernel>(name: &str) {
     let f = |p: Vec2| 2.0 * p.x - 3.0 * p.y + 1.0;
     let exact = Vec2::new(2.0, -3.0);
 
-    // Regular lattice, interior: Σ V ∇W = 0 by symmetry.
+    // Regular lattice, interior: Σ V ∇W = 0 by symmetry, a full support (α = 1), and the
+    // corrected gradient exact.
     let pts = lattice(dx, 0.0);
     let centre = pts
         .iter()
         .position(|p| (p - Vec2::new(0.51, 0.51)).norm() < 1e-9)
         .unwrap();
-    let (s, raw, cor) = sums(k, &pts, vol, centre, f);
+    let (s, raw, cor, alpha) = sums(k, &pts, vol, centre, f);
     assert!(
         s.norm() * k.h() < 1e-12,
         "{name}: Σ V∇W = {s:?} in the interior"
     );
+    assert_eq!(alpha, 1.0, "{name}: interior support");
     println!("{name}: uncorrected lattice gradient {raw:?} (exact {exact:?})");
     assert!(
         (cor - exact).norm() < 1e-10,
         "{name}: corrected gradient {cor:?}"
     );
-
-    // Perturbed lattice: the raw gradient is off, the corrected one exact everywhere the
-    // correction applies — in the interior and at the free surface (edge and corner of
-    // the square, where half the support is empty).
-    let pts = lattice(dx, 0.3);
-    let mut worst_raw_surface = 0.0f64;
-    for (i, p) in pts.iter().enumerate() {
-        let (_, raw, cor) = sums(k, &pts, vol, i, f);
-        let at_surface = p.x < 2.0 * k.h() || p.y < 2.0 * k.h();
-        if at_surface {
-            worst_raw_surface = worst_raw_surface.max((raw - exact).norm() / exact.norm());
-        }
+    // The edge of the lattice (a free surface: half the support empty) is left
+    // uncorrected, as is its corner.
+    for p in [Vec2::new(0.01, 0.51), Vec2::new(0.01, 0.01)] {
+        let i = pts.iter().position(|q| (q - p).norm() < 1e-9).unwrap();
+        let (_, raw, cor, alpha) = sums(k, &pts, vol, i, f);
+        assert_eq!(alpha, 0.0, "{name}: support at {p:?}");
         assert!(
-            (cor - exact).norm() < 1e-9 * exact.norm(),
-            "{name}: corrected gradient {cor:?} at {p:?} (Σ V∇W = {s:?})"
+            (cor - raw).norm() < 1e-12,
+            "{name}: {cor:?} against {raw:?}"
         );
     }
-    // Without the correction the surface gradient is badly wrong: the test can tell.
+
+    // Perturbed lattice: the raw gradient is off; the corrected one is the blend
+    // α · exact + (1 − α) · raw everywhere (exact where the support is full), and the
+    // blend is used somewhere strictly between its ends.
+    let pts = lattice(dx, 0.3);
+    let (mut full, mut partial) = (0, 0);
+    let mut worst_raw_interior = 0.0f64;
+    for (i, p) in pts.iter().enumerate() {
+        let (_, raw, cor, alpha) = sums(k, &pts, vol, i, f);
+        let blend = exact * alpha + raw * (1.0 - alpha);
+        assert!(
+            (cor - blend).norm() < 1e-9 * exact.norm(),
+            "{name}: corrected gradient {cor:?} at {p:?}, α = {alpha}, blend {blend:?}"
+        );
+        if alpha == 1.0 {
+            full += 1;
+            worst_raw_interior = worst_raw_interior.max((raw - exact).norm() / exact.norm());
+        } else if alpha > 0.0 {
+            partial += 1;
+        }
+    }
     assert!(
-        worst_raw_surface > 0.3,
-        "{name}: uncorrected surface error only {worst_raw_surface}"
+        full > pts.len() / 2 && partial > 0,
+        "{name}: {full} full, {partial} partial of {}",
+        pts.len()
+    );
+    // Without the correction the interior gradient of a disordered lattice is wrong: the
+    // test can tell.
+    assert!(
+        worst_raw_interior > 0.05,
+        "{name}: uncorrected interior error only {worst_raw_interior}"
     );
 }
 
