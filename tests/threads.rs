@@ -1,10 +1,13 @@
 //! Results do not depend on the thread count: every pass is a gather in which a particle
 //! (or a chunk of eight, in mixed precision) writes only its own entries and sums its
-//! neighbours in index order, so 1 and 2 threads give the same bits.
+//! neighbours in index order, so 1 and 2 threads give the same bits. In process for the
+//! fluid's fields, and through the binary for every file that a run of every case writes.
 
 mod common;
 
-use sphfsi::Simulation;
+use sphfsi::{Case, Simulation};
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
 /// Positions, velocities and densities after `steps` steps of `name` on `threads` threads.
 fn run(name: &str, overrides: &[&str], threads: usize, steps: usize) -> Vec<u64> {
@@ -61,5 +64,178 @@ fn floating_box_with_dummy_walls_is_the_same_on_one_and_two_threads() {
     same_bits(
         "dam_break_floating_box",
         &[dx, "scheme.precision=\"double\""],
+    );
+}
+
+/// Runs the binary on `case` with `threads` threads and `sets` into a fresh folder named
+/// by `tag` (the tests run at the same time, some on the same case).
+fn run_cli(case: &Path, sets: &[String], threads: usize, tag: &str) -> PathBuf {
+    let name = case.file_stem().unwrap().to_string_lossy();
+    let out = std::env::temp_dir().join(format!(
+        "sphfsi-threads-{tag}-{name}-{threads}-{}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphfsi"));
+    cmd.arg("run").arg(case).arg("--out").arg(&out).args([
+        "--quiet",
+        "--threads",
+        &threads.to_string(),
+    ]);
+    for s in sets {
+        cmd.args(["--set", s]);
+    }
+    let o = cmd.output().unwrap();
+    assert!(
+        o.status.success(),
+        "{name} on {threads} threads: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    out
+}
+
+/// The files under `dir`, as paths relative to it, sorted.
+fn files(dir: &Path) -> Vec<PathBuf> {
+    fn walk(root: &Path, dir: &Path, acc: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(root, &p, acc);
+            } else {
+                acc.push(p.strip_prefix(root).unwrap().to_path_buf());
+            }
+        }
+    }
+    let mut acc = Vec::new();
+    walk(dir, dir, &mut acc);
+    acc.sort();
+    acc
+}
+
+/// The fields of `summary.json` that depend on the wall clock or name the thread count.
+const SUMMARY_CLOCK: [&str; 4] = [
+    "wall_time_s",
+    "particle_steps_per_second",
+    "threads",
+    "phases",
+];
+
+/// The same files in `a` and `b`, byte for byte, except the clock fields of `summary.json`;
+/// returns the number of frames.
+fn same_files(label: &str, a: &Path, b: &Path) -> u64 {
+    let (fa, fb) = (files(a), files(b));
+    let only = |x: &[PathBuf], y: &[PathBuf]| -> Vec<PathBuf> {
+        x.iter().filter(|f| !y.contains(f)).cloned().collect()
+    };
+    assert!(
+        fa == fb,
+        "{label}: files written on 1 thread only {:?}, on 2 threads only {:?}",
+        only(&fa, &fb),
+        only(&fb, &fa)
+    );
+    for f in fa.iter().filter(|f| *f != Path::new("summary.json")) {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        if x != y {
+            let at = x
+                .iter()
+                .zip(&y)
+                .position(|(p, q)| p != q)
+                .unwrap_or(x.len().min(y.len()));
+            panic!(
+                "{label}: {} differs between 1 and 2 threads at byte {at} (sizes {} and {})",
+                f.display(),
+                x.len(),
+                y.len()
+            );
+        }
+    }
+    let summary = |d: &Path| -> serde_json::Map<String, serde_json::Value> {
+        let text = std::fs::read_to_string(d.join("summary.json")).unwrap();
+        serde_json::from_str(&text).unwrap()
+    };
+    let (mut sa, mut sb) = (summary(a), summary(b));
+    // The fields that must agree are there (a renamed one would drop out of the comparison).
+    for k in [
+        "status",
+        "steps",
+        "end_time",
+        "frames",
+        "fluid_particles",
+        "boundary_particles",
+        "removed_particles",
+        "lost_particles",
+    ] {
+        assert!(sa.contains_key(k), "{label}: summary.json has no {k}");
+    }
+    assert_eq!(sa["status"], "completed", "{label}");
+    for k in SUMMARY_CLOCK {
+        sa.remove(k);
+        sb.remove(k);
+    }
+    assert_eq!(
+        sa, sb,
+        "{label}: summary.json differs between 1 and 2 threads"
+    );
+    sa["frames"].as_u64().unwrap()
+}
+
+/// Runs `case` on 1 and 2 threads with `sets` and compares what they wrote.
+fn same_output(case: &Path, sets: &[String], min_frames: u64, tag: &str) {
+    let label = format!("{} {sets:?}", case.file_name().unwrap().display());
+    let (one, two) = (run_cli(case, sets, 1, tag), run_cli(case, sets, 2, tag));
+    let frames = same_files(&label, &one, &two);
+    assert!(frames >= min_frames, "{label}: {frames} frames");
+    println!(
+        "{label}: {} files, {frames} frames, the same on 1 and 2 threads",
+        files(&one).len()
+    );
+    std::fs::remove_dir_all(one).unwrap();
+    std::fs::remove_dir_all(two).unwrap();
+}
+
+/// Steps between two frames of the short runs of every case.
+const STEPS_PER_FRAME: f64 = 100.0;
+
+/// Every case of `cases/` (not its subfolders, which hold sweep specs), to three output
+/// intervals of 100 first time steps each: four frames, about 300 steps. A settling phase
+/// is cut to one interval: its steps are the run's passes (and the packing, where the case
+/// has it), and its full length (up to 3400 steps) would take most of the time budget.
+#[test]
+fn every_case_writes_the_same_files_on_one_and_two_threads() {
+    let mut cases: Vec<PathBuf> = std::fs::read_dir(common::crate_path("cases"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    cases.sort();
+    assert!(!cases.is_empty());
+    for case in &cases {
+        let loaded = Case::load(case, &[]).expect("case loads");
+        let dt = Simulation::new(&loaded).expect("case builds").dt;
+        // Three significant digits: a short number in the case's resolved TOML.
+        let interval: f64 = format!("{:.3e}", STEPS_PER_FRAME * dt).parse().unwrap();
+        let mut sets = vec![
+            format!("time.end={:.4e}", 3.0 * interval),
+            format!("time.output_interval={interval}"),
+        ];
+        if let Some(s) = &loaded.case.settling {
+            sets.push(format!("settling.duration={}", s.duration.min(interval)));
+        }
+        same_output(case, &sets, 3, "short");
+    }
+}
+
+/// The main job to 2 s at its own resolution and output interval (0.02 s): the surge has hit
+/// the box and carried it, with contacts and splashes.
+#[test]
+fn main_job_to_2_s_writes_the_same_files_on_one_and_two_threads() {
+    same_output(
+        &common::crate_path("cases/dam_break_floating_box.toml"),
+        &["time.end=2.0".to_string()],
+        100,
+        "main",
     );
 }
