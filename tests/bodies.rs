@@ -1,6 +1,7 @@
 //! Rigid bodies in the fluid: a dense disc sinks and rests on the floor without passing
 //! through it or letting fluid inside; the flap gate opens smoothly within its limits; the
-//! dam break with the floating box lifts and carries the box.
+//! dam break with the floating box lifts and carries the box, with no fluid inside it at
+//! any output time.
 
 mod common;
 
@@ -78,15 +79,30 @@ fn flap_gate_opens_smoothly_within_its_limits() {
 fn dam_break_lifts_and_carries_the_floating_box() {
     let mut sim = common::settled("dam_break_floating_box", &[]);
     let start = sim.bodies()[0].position;
-    sim.advance_to(1.0, |_| {}).expect("no divergence");
+    // At every output time of the case, the frames a user looks at.
+    let interval = sim.case.time.output_interval;
+    let (mut frames, mut inside) = (0, Vec::new());
+    loop {
+        let t = frames as f64 * interval;
+        sim.advance_to(t, |_| {}).expect("no divergence");
+        frames += 1;
+        if let (n @ 1.., Some(p)) = sim.fluid_inside_solids() {
+            inside.push(format!("t = {t:.2} s: {n} (first at {p:?})"));
+        }
+        if t >= 1.0 - 1e-9 {
+            break;
+        }
+    }
     let b = &sim.bodies()[0];
     println!(
-        "box moved from {start:?} to {:?}, fluid force {:?}",
-        b.position, b.fluid_force
+        "box moved from {start:?} to {:?}, fluid force {:?}; {frames} frames checked, {} with fluid inside a solid",
+        b.position,
+        b.fluid_force,
+        inside.len()
     );
     assert!(
         b.position.x > start.x + 0.3,
         "the surge did not carry the box"
     );
-    assert_eq!(sim.fluid_inside_solids().0, 0);
+    assert!(inside.is_empty(), "fluid inside a solid at {inside:?}");
 }
