@@ -199,8 +199,9 @@ fn same_output(case: &Path, sets: &[String], min_frames: u64, tag: &str) {
 /// Steps between two frames of the short runs of every case.
 const STEPS_PER_FRAME: f64 = 100.0;
 
-/// Every case of `cases/` (not its subfolders, which hold sweep specs), to three output
-/// intervals of 100 first time steps each: four frames, about 300 steps. A settling phase
+/// Every case of `cases/` (not its subfolders, which hold sweep specs), at its own
+/// resolution, to three output intervals of 100 first time steps each: four frames, about
+/// 300 steps (a few tens of seconds for all of them on two cores). A settling phase
 /// is cut to one interval: its steps are the run's passes (and the packing, where the case
 /// has it), and its full length (up to 3400 steps) would take most of the time budget.
 #[test]
