@@ -30,7 +30,9 @@ pub struct Diagnostics {
     /// The fluid's right edge: largest particle x plus dx/2 (a particle stands for a dx-wide
     /// square), m.
     pub front_x: f64,
-    /// Top of the fluid at the left wall: highest particle within 2 dx of it, plus dx/2 (m).
+    /// Top of the water at the back (left) wall: the highest particle within 2 dx of the
+    /// fluid's left edge, plus dx/2 (m). Measured from the water's own edge, not the wall's
+    /// face, so that a gap between them (a repulsive wall's stand-off) does not hide it.
     pub column_height: f64,
     /// Smallest density (kg/m³).
     pub rho_min: f64,
@@ -49,7 +51,7 @@ impl Diagnostics {
     pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max,momentum_x,momentum_y";
 
     /// Measures `fluid`.
-    pub fn measure(fluid: &Fluid, gravity: Vec2, dx: f64, left_wall_x: f64) -> Self {
+    pub fn measure(fluid: &Fluid, gravity: Vec2, dx: f64) -> Self {
         let mut d = Diagnostics {
             particles: fluid.len(),
             front_x: f64::NEG_INFINITY,
@@ -68,16 +70,17 @@ impl Diagnostics {
             d.potential_energy -= m * gravity.dot(&x);
             d.max_speed = d.max_speed.max(v.norm());
             d.front_x = d.front_x.max(x.x + 0.5 * dx);
-            if x.x < left_wall_x + 2.0 * dx {
-                d.column_height = d.column_height.max(x.y + 0.5 * dx);
-            }
             d.rho_min = d.rho_min.min(fluid.rho[i]);
             d.rho_max = d.rho_max.max(fluid.rho[i]);
             d.p_max = d.p_max.max(fluid.pressure[i]);
         }
-        if !d.column_height.is_finite() {
-            d.column_height = 0.0;
-        }
+        let back = fluid.pos.iter().map(|p| p.x).fold(f64::INFINITY, f64::min);
+        d.column_height = fluid
+            .pos
+            .iter()
+            .filter(|p| p.x < back + 2.0 * dx)
+            .map(|p| p.y + 0.5 * dx)
+            .fold(0.0, f64::max);
         d
     }
 
@@ -260,6 +263,34 @@ mod tests {
         }
         change(&mut f, 9000);
         StepScan::of(&f, Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0))
+    }
+
+    /// A column 1 m wide and 2 m tall standing 3 dx off the back wall (x = 0), with a
+    /// surge 0.3 m deep running from it: the column's height is read at the water's edge,
+    /// whatever the gap.
+    #[test]
+    fn column_height_is_read_at_the_waters_edge() {
+        let dx = 0.02;
+        let mut f = Fluid::default();
+        let cells = |w: f64| (w / dx).round() as usize;
+        for i in 0..cells(1.0) {
+            for j in 0..cells(2.0) {
+                let p = Vec2::new(3.0 * dx + (i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+                f.push(p, Vec2::zeros(), 1000.0, dx * dx * 1000.0);
+            }
+        }
+        for i in 0..cells(2.0) {
+            for j in 0..cells(0.3) {
+                let p = Vec2::new(
+                    1.0 + 3.0 * dx + (i as f64 + 0.5) * dx,
+                    (j as f64 + 0.5) * dx,
+                );
+                f.push(p, Vec2::zeros(), 1000.0, dx * dx * 1000.0);
+            }
+        }
+        let d = Diagnostics::measure(&f, Vec2::new(0.0, -9.81), dx);
+        assert!((d.column_height - 2.0).abs() < 1e-9, "{}", d.column_height);
+        assert!((d.front_x - (3.0 + 3.0 * dx)).abs() < 1e-9, "{}", d.front_x);
     }
 
     #[test]

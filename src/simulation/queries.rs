@@ -127,12 +127,7 @@ impl Simulation {
 
     /// The diagnostics of the current state.
     pub fn diagnostics(&self) -> Diagnostics {
-        let mut d = Diagnostics::measure(
-            &self.fluid,
-            self.scheme.gravity,
-            self.scheme.dx,
-            self.left_wall_x,
-        );
+        let mut d = Diagnostics::measure(&self.fluid, self.scheme.gravity, self.scheme.dx);
         d.time = self.time;
         d.step = self.step;
         d.dt = self.dt;

@@ -1,0 +1,67 @@
+//! The Randles–Libersky correction applied as the paper does (every 40 steps) on its dam
+//! break: the run reaches the paper's 6.2 s on both wall models at the paper's ~1700
+//! particles, and the front against Martin & Moyce is reported.
+//! Without the fallback to the uncorrected gradient where the support is truncated, the
+//! free face blew up within 0.04 s (repulsive walls) and 0.18 s (dummy walls).
+
+mod common;
+
+const A: f64 = 1.0;
+const G: f64 = 9.81;
+
+fn experiment() -> Vec<(f64, f64)> {
+    common::reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
+        .into_iter()
+        .map(|r| (r[0], r[1]))
+        .collect()
+}
+
+fn front_slope(pts: &[(f64, f64)]) -> f64 {
+    let window: Vec<(f64, f64)> = pts
+        .iter()
+        .copied()
+        .filter(|p| (1.5..=3.0).contains(&p.0))
+        .collect();
+    common::slope(&window)
+}
+
+fn runs_to_the_papers_end(model: &str) {
+    let model = format!("boundary.model=\"{model}\"");
+    let mut sim = common::settled(
+        "dam_break",
+        &[&model, "scheme.kernel_gradient_correction.every=40"],
+    );
+    let n0 = sim.fluid.len();
+    let scale = (2.0 * G / A).sqrt();
+    let mut front = vec![(0.0, sim.diagnostics().front_x / A)];
+    let mut t = 0.0;
+    while t < 6.2 - 1e-9 {
+        t = (t + 0.01f64).min(6.2);
+        sim.advance_to(t, |_| {})
+            .unwrap_or_else(|e| panic!("{model}: {e}"));
+        if t * scale <= 3.05 {
+            front.push((t * scale, sim.diagnostics().front_x / A));
+        }
+    }
+    // A splash over the rim is removed and counted; more than 1 % stops the run.
+    let kept = sim.fluid.len() as f64 / n0 as f64;
+    let exp = front_slope(&experiment());
+    println!(
+        "{model}: correction every 40 steps, t = 6.2 s, {} steps; front dZ/dT {:+.1} % against the experiment; {} of {n0} particles lost",
+        sim.step,
+        100.0 * (front_slope(&front) / exp - 1.0),
+        sim.lost
+    );
+    assert!((sim.time - 6.2).abs() < 1e-9);
+    assert!(kept >= 0.99, "{model}: kept {kept}");
+}
+
+#[test]
+fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_repulsive_walls() {
+    runs_to_the_papers_end("monaghan_kos");
+}
+
+#[test]
+fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_dummy_walls() {
+    runs_to_the_papers_end("adami");
+}
