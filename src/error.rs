@@ -14,6 +14,20 @@ pub enum CaseError {
         /// The I/O error.
         source: std::io::Error,
     },
+    /// The file is not UTF-8 text (a binary file, or another encoding).
+    #[error(
+        "{path}, line {line}: the file is not UTF-8 text (a case file must be): byte 0x{byte:02x} at column {column} is not UTF-8"
+    )]
+    NotText {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line of the first byte that is not UTF-8.
+        line: usize,
+        /// 1-based column (in bytes) of that byte.
+        column: usize,
+        /// The byte.
+        byte: u8,
+    },
     /// The TOML does not parse or does not match the case schema (unknown key, wrong type).
     #[error("{origin}: {message}")]
     Parse {

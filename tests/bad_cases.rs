@@ -95,9 +95,21 @@ fn every_bad_case_gives_its_error() {
 fn inputs_without_a_header_are_refused() {
     let dir = std::env::temp_dir().join(format!("sphfsi-bad-inputs-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let inputs: [(&str, &[u8], &str, Option<usize>); 3] = [
+    let inputs: [(&str, &[u8], &str, Option<usize>); 5] = [
         ("empty", b"", "missing field `name`", None),
         ("blank", b"\n  \n\t\n", "missing field `name`", None),
+        (
+            "latin1",
+            b"name = \"caf\xe9\"\n",
+            "is not UTF-8 text",
+            Some(1),
+        ),
+        (
+            "utf16",
+            b"\xff\xfen\x00a\x00m\x00e\x00",
+            "is not UTF-8 text",
+            Some(1),
+        ),
         (
             "nul",
             b"name = \"bad\"\n\x00\x00\x00\n",

@@ -20,10 +20,12 @@ pub struct LoadedCase {
 impl Case {
     /// Reads a case file, applies `--set` overrides and validates it.
     pub fn load(path: &Path, overrides: &[String]) -> Result<LoadedCase, CaseError> {
-        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+        let bytes = std::fs::read(path).map_err(|source| CaseError::Read {
             path: path.to_path_buf(),
             source,
         })?;
+        let text =
+            String::from_utf8(bytes).map_err(|e| not_text(path, e.as_bytes(), e.utf8_error()))?;
         let origin = path.display().to_string();
         Self::from_text(&text, &origin, overrides)
     }
@@ -54,5 +56,21 @@ impl Case {
             source,
             origin,
         })
+    }
+}
+
+/// The error for `bytes` of `path` that are not UTF-8: where the first bad byte is.
+fn not_text(path: &Path, bytes: &[u8], e: std::str::Utf8Error) -> CaseError {
+    let at = e.valid_up_to();
+    let before = &bytes[..at];
+    let line_start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    CaseError::NotText {
+        path: path.to_path_buf(),
+        line: before.iter().filter(|&&b| b == b'\n').count() + 1,
+        column: at - line_start + 1,
+        byte: bytes[at],
     }
 }
