@@ -320,12 +320,20 @@ pub(super) fn validate_bodies(
                 "period must be positive",
             ));
         }
-        if !(b.friction >= 0.0 && (0.0..=1.0).contains(&b.restitution)) {
+        if !(b.friction >= 0.0 && b.friction.is_finite()) {
             return Err(invalid(
                 text,
                 origin,
                 &format!("{key}.friction"),
-                "friction must be ≥ 0 and restitution in [0, 1]",
+                format!("must be zero or positive, got {}", b.friction),
+            ));
+        }
+        if !(0.0..=1.0).contains(&b.restitution) {
+            return Err(invalid(
+                text,
+                origin,
+                &format!("{key}.restitution"),
+                format!("must be between 0 and 1, got {}", b.restitution),
             ));
         }
     }
