@@ -336,6 +336,7 @@ pub(super) fn validate_bodies(
                 format!("must be between 0 and 1, got {}", b.restitution),
             ));
         }
+        finite_pose(b, &key, text, origin)?;
     }
     for (name, j) in joints {
         let (b1, b2) = match j {
@@ -354,6 +355,7 @@ pub(super) fn validate_bodies(
                 ));
             }
         }
+        finite_joint(j, &format!("joints.{name}"), text, origin)?;
         if let JointSpec::Prismatic { axis, .. } = j
             && axis[0] == 0.0
             && axis[1] == 0.0
@@ -367,4 +369,77 @@ pub(super) fn validate_bodies(
         }
     }
     Ok(())
+}
+
+/// Refuses the first of `values` (named `key.<name>`) that is not finite: a body placed or
+/// moving at infinity or NaN would run with NaN forces and poses, silently.
+fn all_finite(
+    values: &[(&str, &[f64])],
+    key: &str,
+    text: &str,
+    origin: &str,
+) -> Result<(), CaseError> {
+    match values
+        .iter()
+        .find(|(_, v)| v.iter().any(|x| !x.is_finite()))
+    {
+        Some((name, _)) => Err(invalid(
+            text,
+            origin,
+            &format!("{key}.{name}"),
+            "must be finite",
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A body's pose, initial velocity and prescribed motion must be finite.
+fn finite_pose(b: &BodySpec, key: &str, text: &str, origin: &str) -> Result<(), CaseError> {
+    all_finite(
+        &[
+            ("position", &b.position),
+            ("angle", &[b.angle]),
+            ("velocity", &b.velocity),
+            ("angular_velocity", &[b.angular_velocity]),
+        ],
+        key,
+        text,
+        origin,
+    )?;
+    let motion = match &b.motion {
+        Some(MotionSpec::Constant {
+            velocity,
+            angular_velocity,
+        }) => [velocity[0], velocity[1], *angular_velocity],
+        Some(MotionSpec::Oscillation {
+            amplitude,
+            angle_amplitude,
+            ..
+        }) => [amplitude[0], amplitude[1], *angle_amplitude],
+        None => [0.0; 3],
+    };
+    all_finite(&[("motion", &motion)], key, text, origin)
+}
+
+/// A joint's anchor, axis and limits must be finite.
+fn finite_joint(j: &JointSpec, key: &str, text: &str, origin: &str) -> Result<(), CaseError> {
+    let (anchor, axis, limits) = match j {
+        JointSpec::Revolute { anchor, limits, .. } => (anchor, None, limits),
+        JointSpec::Prismatic {
+            anchor,
+            axis,
+            limits,
+            ..
+        } => (anchor, Some(axis), limits),
+    };
+    all_finite(
+        &[
+            ("anchor", anchor),
+            ("axis", axis.map_or(&[][..], |a| &a[..])),
+            ("limits", limits.as_ref().map_or(&[][..], |l| &l[..])),
+        ],
+        key,
+        text,
+        origin,
+    )
 }
