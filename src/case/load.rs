@@ -49,6 +49,7 @@ impl Case {
             origin: origin.clone(),
             message: e.to_string().trim_end().to_string(),
         })?;
+        case.check_array_lengths(&text, &source, &origin)?;
         case.validate(&source, &origin)?;
         Ok(LoadedCase {
             case,

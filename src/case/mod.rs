@@ -5,8 +5,9 @@
 //!
 //! The schema: [`Case`] and its small tables here, the fluid's in `fluid.rs`, the walls' in
 //! `walls.rs`, the bodies' and joints' in `bodies.rs` (their shapes in `shapes.rs`), the
-//! scheme's options in `scheme_spec.rs`. Then `load.rs` reads a file, `validate.rs` and
-//! `validate_solids.rs` check it, `limits.rs` refuses what the machine cannot hold, and
+//! scheme's options in `scheme_spec.rs`. Then `load.rs` reads a file, `lengths.rs` refuses
+//! arrays longer than their key takes, `validate.rs` and `validate_solids.rs` check it,
+//! `limits.rs` refuses what the machine cannot hold, and
 //! `build.rs` builds the initial state: the walls' and bodies' shapes from `geometry.rs`,
 //! their particles in `build_boundary.rs`, then the fluid lattice and the domain.
 
@@ -16,6 +17,7 @@ mod build_boundary;
 mod field;
 mod fluid;
 mod geometry;
+mod lengths;
 mod limits;
 mod load;
 mod locate;
