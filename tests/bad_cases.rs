@@ -84,7 +84,7 @@ fn every_bad_case_gives_its_error() {
         .map(|e| e.unwrap().path())
         .collect();
     files.sort();
-    assert!(files.len() >= 10, "{} bad cases", files.len());
+    assert!(files.len() >= 72, "{} bad cases", files.len());
     for f in files {
         let bytes = std::fs::read(&f).unwrap();
         assert_refused(&f, &header(&f, &bytes));
