@@ -141,3 +141,55 @@ fn a_bad_override_is_refused_with_exit_2() {
         );
     }
 }
+
+/// Exit 2, no panic, and `expect` in the message.
+fn assert_bad_input(args: &[&str], expect: &str) {
+    let o = sphfsi(args);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(
+        stderr.contains(expect),
+        "{args:?}: expected `{expect}` in: {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+}
+
+#[test]
+fn bad_command_lines_exit_2_and_say_why() {
+    let case = "cases/hydrostatic.toml";
+    assert_bad_input(&["check", "cases"], "cannot read case file cases");
+    assert_bad_input(&["run", "cases", "--quiet"], "cannot read case file cases");
+    assert_bad_input(&["check", "cases/no_such_case.toml"], "No such file");
+    assert_bad_input(&["run", "cases/no_such_case.toml"], "No such file");
+    assert_bad_input(
+        &["run", case, "--threads", "0"],
+        "--threads must be a positive number",
+    );
+    assert_bad_input(
+        &["validate", "couette", "--threads", "0"],
+        "--threads must be a positive number",
+    );
+    assert_bad_input(&["validate", "couete"], "no validation case `couete`");
+    assert_bad_input(&["check", case, "--set", "time.end"], "expected KEY=VALUE");
+    assert_bad_input(
+        &["check", case, "--set", "time.ends=1"],
+        "unknown field `ends`",
+    );
+    assert_bad_input(
+        &["check", case, "--set", "solver.x=1"],
+        "unknown field `solver`",
+    );
+    assert_bad_input(
+        &["check", case, "--set", "time.end=soon"],
+        "invalid type: string \"soon\", expected f64",
+    );
+    assert_bad_input(
+        &["check", case, "--set", "discretization.dx=[0.1, 0.2]"],
+        "invalid type: sequence, expected f64",
+    );
+    assert_bad_input(
+        &["run", case, "--quiet", "--set", "output.vtk=1"],
+        "invalid type: integer `1`, expected a boolean",
+    );
+    assert_bad_input(&["check", case, "--set", "=1"], "the key is empty");
+}
