@@ -42,11 +42,13 @@ impl Case {
             .blocks
             .iter()
             .map(|b| {
+                // A float beyond u64 saturates, and so do the product and the sum: a block
+                // typed 1e19 m tall must count as too many, not wrap to a few.
                 let nx = ((b.max[0] - b.min[0]) / dx + 1e-9).floor().max(0.0) as u64;
                 let ny = ((b.max[1] - b.min[1]) / dx + 1e-9).floor().max(0.0) as u64;
-                nx * ny
+                nx.saturating_mul(ny)
             })
-            .sum()
+            .fold(0, u64::saturating_add)
     }
 
     /// An upper estimate of the boundary particles the walls and bodies give, and the
