@@ -460,10 +460,16 @@ fn cmd_list(dir: &Path) -> ExitCode {
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
     files.sort();
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
     for f in files {
-        match Case::load(&f, &[]) {
-            Ok(l) => println!("{:<28} {}", f.display(), l.case.description),
-            Err(e) => println!("{:<28} (invalid: {e})", f.display()),
+        let line = match Case::load(&f, &[]) {
+            Ok(l) => writeln!(out, "{:<28} {}", f.display(), l.case.description),
+            Err(e) => writeln!(out, "{:<28} (invalid: {e})", f.display()),
+        };
+        // A reader that stops early (`sphfsi list | head`) is not an error.
+        if line.is_err() {
+            break;
         }
     }
     ExitCode::SUCCESS
