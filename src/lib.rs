@@ -28,6 +28,7 @@ pub mod output;
 pub mod particles;
 pub mod passes;
 pub mod profile;
+pub mod render;
 pub mod run;
 pub mod scheme;
 pub mod simulation;

@@ -1,4 +1,4 @@
-//! The `sphfsi` command line: run, check, sweep and list cases.
+//! The `sphfsi` command line: run, check, sweep and list cases, render a run's frames.
 
 mod signals;
 mod sweep_cmd;
@@ -105,6 +105,34 @@ enum Command {
     /// writes one folder per run and summary.csv. A second sweep skips the finished runs.
     #[command(after_help = sweep_cmd::SWEEP_EXIT_CODES)]
     Sweep(sweep_cmd::Args),
+    /// Draw a run's fluid frames as PNG pictures (and a GIF) without ParaView: particles
+    /// coloured by a field, the walls, the bodies' outlines, a colour bar and the time.
+    #[command(after_help = RENDER_EXIT_CODES)]
+    Render {
+        /// The run's output folder (finished, interrupted or running).
+        dir: PathBuf,
+        /// speed, vx, vy, pressure, density, temperature or id.
+        #[arg(long, default_value = "speed")]
+        field: String,
+        /// Every K-th frame of fluid.pvd.
+        #[arg(long, value_name = "K", default_value_t = 1)]
+        every: usize,
+        /// Picture size in pixels.
+        #[arg(long, value_name = "WxH", default_value = "1280x720")]
+        size: String,
+        /// Colour range [default: the field's extremes over the frames rendered].
+        #[arg(long, value_name = "LO,HI", allow_hyphen_values = true)]
+        range: Option<String>,
+        /// Also write the frames as one animation, <field>.gif.
+        #[arg(long)]
+        gif: bool,
+        /// GIF frames per second.
+        #[arg(long, value_name = "F", default_value_t = 25.0)]
+        fps: f64,
+        /// Output folder [default: DIR/render/].
+        #[arg(long, value_name = "DIR2")]
+        out: Option<PathBuf>,
+    },
     /// List the cases in a folder.
     List {
         /// The folder.
@@ -150,6 +178,16 @@ fn dispatch(cli: Cli) -> ExitCode {
         } => cmd_resume(&dir, &set, quiet),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
+        Command::Render {
+            dir,
+            field,
+            every,
+            size,
+            range,
+            gif,
+            fps,
+            out,
+        } => cmd_render(&dir, &field, every, &size, range.as_deref(), gif, fps, out),
         Command::Sweep(args) => sweep_cmd::cmd_sweep(args),
         Command::Validate {
             names,
@@ -262,6 +300,54 @@ fn cmd_validate(names: &[String], quick: bool, cases: &Path, out: &Path) -> Exit
     }
     println!("table and plots in {}", out.display());
     code
+}
+
+const RENDER_EXIT_CODES: &str = "Exit codes:
+  0    the pictures are written
+  2    bad input: no run's output folder (no fluid.pvd), a field the run did not write, a
+       bad --size, --range, --every or --fps, or a target folder that cannot be written";
+
+#[allow(clippy::too_many_arguments)]
+fn cmd_render(
+    dir: &Path,
+    field: &str,
+    every: usize,
+    size: &str,
+    range: Option<&str>,
+    gif: bool,
+    fps: f64,
+    out: Option<PathBuf>,
+) -> ExitCode {
+    use sphfsi::render;
+    let opts = (|| {
+        Ok::<_, render::RenderError>(render::Options {
+            field: render::Field::parse(field)?,
+            every,
+            size: render::parse_size(size)?,
+            range: range.map(render::parse_range).transpose()?,
+            gif,
+            fps,
+            out,
+        })
+    })();
+    match opts.and_then(|o| render::render(dir, &o)) {
+        Ok(r) => {
+            println!(
+                "{} pictures of {} in [{}, {}] {} in {}",
+                r.frames.len(),
+                r.field.name(),
+                r.range[0],
+                r.range[1],
+                r.units,
+                r.out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
 }
 
 fn bad_input(e: &CaseError) -> ExitCode {

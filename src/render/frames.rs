@@ -1,0 +1,488 @@
+//! Reading a run's output folder: the frames `fluid.pvd` lists, the arrays of one fluid
+//! frame (the raw appended VTU of [`crate::output::vtu`]), the walls of
+//! `boundary/boundary_000000.vtu`, the bodies' poses of `bodies.csv` and the spacing and
+//! body shapes of `case.toml`.
+
+use super::{Field, RenderError};
+use crate::case::BodyShape;
+use std::io::{Read, Seek, SeekFrom};
+use std::path::{Path, PathBuf};
+
+/// One frame of `fluid.pvd`.
+#[derive(Debug, Clone)]
+pub struct FrameRef {
+    /// Simulated time (s).
+    pub time: f64,
+    /// The `.vtu` file.
+    pub path: PathBuf,
+}
+
+impl FrameRef {
+    /// The file's stem (`fluid_000012`), which names the picture.
+    pub fn stem(&self) -> String {
+        self.path
+            .file_stem()
+            .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned())
+    }
+}
+
+/// The value of attribute `name` in the XML tag `tag`.
+fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let at = tag.find(&key)? + key.len();
+    let len = tag[at..].find('"')?;
+    Some(&tag[at..at + len])
+}
+
+/// The `<NAME ...>` tags of `xml`, in order.
+fn tags<'a>(xml: &'a str, name: &str) -> impl Iterator<Item = &'a str> + 'a {
+    let open = format!("<{name} ");
+    let found: Vec<&'a str> = xml
+        .match_indices(open.as_str())
+        .filter_map(|(at, _)| Some(&xml[at..at + xml[at..].find('>')?]))
+        .collect();
+    found.into_iter()
+}
+
+/// The frames `dir/fluid.pvd` lists, in its order.
+pub fn list_frames(dir: &Path) -> Result<Vec<FrameRef>, RenderError> {
+    let pvd = dir.join("fluid.pvd");
+    if !pvd.is_file() {
+        return Err(RenderError::NotARun {
+            dir: dir.to_path_buf(),
+        });
+    }
+    let text = std::fs::read_to_string(&pvd).map_err(|e| RenderError::read(&pvd, e))?;
+    let mut frames = Vec::new();
+    for tag in tags(&text, "DataSet") {
+        let bad = || RenderError::bad(&pvd, format!("a DataSet without timestep and file: {tag}"));
+        let time: f64 = attr(tag, "timestep")
+            .and_then(|t| t.parse().ok())
+            .ok_or_else(bad)?;
+        let file = attr(tag, "file").ok_or_else(bad)?;
+        frames.push(FrameRef {
+            time,
+            path: dir.join(file),
+        });
+    }
+    if frames.is_empty() {
+        return Err(RenderError::NoFrames { path: pvd });
+    }
+    Ok(frames)
+}
+
+/// An array declared in a VTU header.
+#[derive(Debug, Clone)]
+struct Declared {
+    name: String,
+    kind: String,
+    components: usize,
+    offset: u64,
+}
+
+/// The header of a fluid frame: its point count and where each array is.
+#[derive(Debug)]
+pub struct FluidFile {
+    path: PathBuf,
+    file: std::fs::File,
+    points: usize,
+    /// Byte position of the appended block (just after its `_`).
+    data_start: u64,
+    arrays: Vec<Declared>,
+    positions: Declared,
+}
+
+/// A frame's header is a few kilobytes: more than this without the data's start is no
+/// frame of sphfsi's.
+const MAX_HEADER: usize = 1 << 20;
+
+impl FluidFile {
+    /// Opens `path` and reads its header.
+    pub fn open(path: &Path) -> Result<Self, RenderError> {
+        let mut file = std::fs::File::open(path).map_err(|e| RenderError::read(path, e))?;
+        let mut head = Vec::new();
+        let mut chunk = [0u8; 8192];
+        let marker = b"<AppendedData encoding=\"raw\">";
+        let data_start = loop {
+            let n = file
+                .read(&mut chunk)
+                .map_err(|e| RenderError::read(path, e))?;
+            if n == 0 || head.len() > MAX_HEADER {
+                return Err(RenderError::bad(
+                    path,
+                    "no raw appended data block (not a fluid frame written by sphfsi)",
+                ));
+            }
+            head.extend_from_slice(&chunk[..n]);
+            if let Some(m) = head.windows(marker.len()).position(|w| w == marker)
+                && let Some(u) = head[m..].iter().position(|&b| b == b'_')
+            {
+                break (m + u + 1) as u64;
+            }
+        };
+        let xml = String::from_utf8_lossy(&head[..data_start as usize]).into_owned();
+        let points: usize = tags(&xml, "Piece")
+            .next()
+            .and_then(|t| attr(t, "NumberOfPoints"))
+            .and_then(|n| n.parse().ok())
+            .ok_or_else(|| RenderError::bad(path, "no NumberOfPoints"))?;
+        let declared = |tag: &str| -> Option<Declared> {
+            Some(Declared {
+                name: attr(tag, "Name").unwrap_or("").to_string(),
+                kind: attr(tag, "type")?.to_string(),
+                components: attr(tag, "NumberOfComponents").map_or(Some(1), |c| c.parse().ok())?,
+                offset: attr(tag, "offset")?.parse().ok()?,
+            })
+        };
+        let section = |open: &str, close: &str| -> &str {
+            let a = xml.find(open).map_or(xml.len(), |a| a + open.len());
+            let b = xml[a..].find(close).map_or(xml.len(), |b| a + b);
+            &xml[a..b]
+        };
+        let bad_array = |t: &str| RenderError::bad(path, format!("unreadable array: {t}"));
+        let arrays = tags(section("<PointData", "</PointData>"), "DataArray")
+            .map(|t| declared(t).ok_or_else(|| bad_array(t)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let positions = tags(section("<Points>", "</Points>"), "DataArray")
+            .next()
+            .and_then(declared)
+            .ok_or_else(|| RenderError::bad(path, "no Points array"))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            file,
+            points,
+            data_start,
+            arrays,
+            positions,
+        })
+    }
+
+    /// Particles in the frame.
+    pub fn len(&self) -> usize {
+        self.points
+    }
+
+    /// Whether the frame has no particle.
+    pub fn is_empty(&self) -> bool {
+        self.points == 0
+    }
+
+    /// Whether the frame has the array `name`.
+    pub fn has(&self, name: &str) -> bool {
+        self.arrays.iter().any(|a| a.name == name)
+    }
+
+    /// The names of the point arrays.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.arrays.iter().map(|a| a.name.as_str())
+    }
+
+    /// The bytes of array `a`, after checking its length against the point count.
+    fn block(&mut self, a: &Declared, buf: &mut Vec<u8>) -> Result<(), RenderError> {
+        let width = match a.kind.as_str() {
+            "Float32" | "Int32" => 4,
+            other => {
+                return Err(RenderError::bad(
+                    &self.path,
+                    format!("array `{}` is {other}, not Float32 or Int32", a.name),
+                ));
+            }
+        };
+        let expected = (self.points * a.components * width) as u64;
+        let path = self.path.clone();
+        let io = |e| RenderError::read(&path, e);
+        self.file
+            .seek(SeekFrom::Start(self.data_start + a.offset))
+            .map_err(io)?;
+        let mut len = [0u8; 8];
+        self.file.read_exact(&mut len).map_err(io)?;
+        if u64::from_le_bytes(len) != expected {
+            return Err(RenderError::bad(
+                &self.path,
+                format!(
+                    "array `{}` has {} bytes, not the {expected} of {} points",
+                    a.name,
+                    u64::from_le_bytes(len),
+                    self.points
+                ),
+            ));
+        }
+        buf.resize(expected as usize, 0);
+        self.file.read_exact(buf).map_err(io)
+    }
+
+    /// The positions, as (x, y).
+    pub fn positions(&mut self, out: &mut Vec<[f32; 2]>) -> Result<(), RenderError> {
+        let a = self.positions.clone();
+        let mut buf = Vec::new();
+        self.block(&a, &mut buf)?;
+        out.clear();
+        out.extend(buf.chunks_exact(4 * a.components).map(|p| {
+            let c = |k: usize| f32::from_le_bytes(p[4 * k..4 * k + 4].try_into().unwrap());
+            [c(0), c(1)]
+        }));
+        Ok(())
+    }
+
+    /// The values of `field`, one per particle.
+    pub fn field(&mut self, field: Field, out: &mut Vec<f32>) -> Result<(), RenderError> {
+        let (name, component) = field.array();
+        let Some(a) = self.arrays.iter().find(|a| a.name == name).cloned() else {
+            return Err(RenderError::MissingField {
+                field: field.name(),
+                path: self.path.clone(),
+                written: self.names().map(str::to_string).collect(),
+            });
+        };
+        if component >= a.components {
+            return Err(RenderError::bad(
+                &self.path,
+                format!("array `{name}` has {} components", a.components),
+            ));
+        }
+        let mut buf = Vec::new();
+        self.block(&a, &mut buf)?;
+        let int = a.kind == "Int32";
+        out.clear();
+        out.extend(buf.chunks_exact(4 * a.components).map(|p| {
+            let b: [u8; 4] = p[4 * component..4 * component + 4].try_into().unwrap();
+            if int {
+                i32::from_le_bytes(b) as f32
+            } else {
+                f32::from_le_bytes(b)
+            }
+        }));
+        Ok(())
+    }
+}
+
+/// The boundary particles of a run's start.
+#[derive(Debug, Clone, Default)]
+pub struct BoundaryPoints {
+    /// The walls' particles.
+    pub walls: Vec<[f32; 2]>,
+    /// All of them, the bodies' too.
+    pub all: Vec<[f32; 2]>,
+}
+
+/// The positions of the wall particles (not the bodies') and of all boundary particles,
+/// from `dir/boundary/boundary_000000.vtu`; `walls` is the number of walls of the case,
+/// whose owners come first. A folder without the file has no walls to draw.
+pub fn boundary(dir: &Path, walls: usize) -> Result<BoundaryPoints, RenderError> {
+    use vtkio::model::{DataSet, IOBuffer};
+    let path = dir.join("boundary").join("boundary_000000.vtu");
+    if !path.is_file() {
+        return Ok(BoundaryPoints::default());
+    }
+    let vtk = vtkio::Vtk::import(&path).map_err(|e| RenderError::bad(&path, e.to_string()))?;
+    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        return Err(RenderError::bad(&path, "not an unstructured grid"));
+    };
+    let (mut wall, mut all) = (Vec::new(), Vec::new());
+    for piece in pieces {
+        let p = piece
+            .into_loaded_piece_data(None)
+            .map_err(|e| RenderError::bad(&path, e.to_string()))?;
+        let xyz: Vec<f64> = p
+            .points
+            .cast_into()
+            .ok_or_else(|| RenderError::bad(&path, "points are not numbers"))?;
+        let owner: Option<Vec<i64>> = p.data.point.iter().find_map(|a| match a {
+            vtkio::model::Attribute::DataArray(d) if d.name == "owner" => match &d.data {
+                IOBuffer::I32(v) => Some(v.iter().map(|&o| o as i64).collect()),
+                other => other.clone().cast_into::<i64>(),
+            },
+            _ => None,
+        });
+        for (k, q) in xyz.chunks_exact(3).enumerate() {
+            let q = [q[0] as f32, q[1] as f32];
+            all.push(q);
+            if owner
+                .as_ref()
+                .is_none_or(|o| o.get(k).is_some_and(|&o| (o as usize) < walls))
+            {
+                wall.push(q);
+            }
+        }
+    }
+    Ok(BoundaryPoints { walls: wall, all })
+}
+
+/// What the renderer needs of the resolved case.
+#[derive(Debug, Clone, Default)]
+pub struct CaseInfo {
+    /// Particle spacing (m).
+    pub dx: f64,
+    /// Walls in the case.
+    pub walls: usize,
+    /// The bodies, by name.
+    pub bodies: Vec<(String, BodyShape)>,
+}
+
+/// Reads `dir/case.toml` (the spacing, the walls' count and the body shapes), with the
+/// spacing from `dir/summary.json` when the case has none.
+pub fn case_info(dir: &Path) -> Result<CaseInfo, RenderError> {
+    let path = dir.join("case.toml");
+    let mut info = CaseInfo::default();
+    if let Ok(text) = std::fs::read_to_string(&path) {
+        let table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| RenderError::bad(&path, e.message().to_string()))?;
+        info.dx = table
+            .get("discretization")
+            .and_then(|d| d.get("dx"))
+            .and_then(toml::Value::as_float)
+            .unwrap_or(0.0);
+        info.walls = table
+            .get("walls")
+            .and_then(toml::Value::as_table)
+            .map_or(0, |w| w.len());
+        if let Some(bodies) = table.get("bodies").and_then(toml::Value::as_table) {
+            for (name, b) in bodies {
+                let Some(shape) = b.get("shape") else {
+                    continue;
+                };
+                let shape: BodyShape = shape.clone().try_into().map_err(|e: toml::de::Error| {
+                    RenderError::bad(&path, format!("bodies.{name}.shape: {}", e.message()))
+                })?;
+                info.bodies.push((name.clone(), shape));
+            }
+        }
+    }
+    if !info.dx.is_finite() || info.dx <= 0.0 {
+        let summary = dir.join("summary.json");
+        info.dx = std::fs::read_to_string(&summary)
+            .ok()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+            .and_then(|v| v.get("dx").and_then(serde_json::Value::as_f64))
+            .filter(|&dx| dx > 0.0)
+            .ok_or(RenderError::NoSpacing {
+                dir: dir.to_path_buf(),
+            })?;
+    }
+    Ok(info)
+}
+
+/// A body's pose: position (m) and angle (rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+    /// Angle (rad).
+    pub angle: f64,
+}
+
+/// The poses of the bodies over time, from `bodies.csv`.
+#[derive(Debug, Clone, Default)]
+pub struct Trajectories {
+    /// Per body: its name and its rows (time, pose), sorted by time.
+    bodies: Vec<(String, Vec<(f64, Pose)>)>,
+}
+
+impl Trajectories {
+    /// Reads `dir/bodies.csv`; a folder without one has no trajectory.
+    pub fn read(dir: &Path) -> Result<Self, RenderError> {
+        let path = dir.join("bodies.csv");
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            return Ok(Self::default());
+        };
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+        let col = |name: &str| {
+            header
+                .iter()
+                .position(|h| *h == name)
+                .ok_or_else(|| RenderError::bad(&path, format!("no column `{name}`")))
+        };
+        let (t, b, x, y, a) = (
+            col("time")?,
+            col("body")?,
+            col("x")?,
+            col("y")?,
+            col("angle")?,
+        );
+        let mut out = Self::default();
+        for line in lines {
+            let f: Vec<&str> = line.split(',').collect();
+            let num = |k: usize| f.get(k).and_then(|s| s.parse::<f64>().ok());
+            // A running run may be writing its last row: an incomplete one is skipped.
+            let (Some(time), Some(px), Some(py), Some(angle), Some(name)) =
+                (num(t), num(x), num(y), num(a), f.get(b))
+            else {
+                continue;
+            };
+            let pose = Pose {
+                x: px,
+                y: py,
+                angle,
+            };
+            match out.bodies.iter_mut().find(|(n, _)| n == name) {
+                Some((_, rows)) => rows.push((time, pose)),
+                None => out.bodies.push((name.to_string(), vec![(time, pose)])),
+            }
+        }
+        for (_, rows) in &mut out.bodies {
+            rows.sort_by(|p, q| p.0.total_cmp(&q.0));
+        }
+        Ok(out)
+    }
+
+    /// The pose of body `name` at `time`: linear between the rows around it, the first or
+    /// last row outside them, none without rows.
+    pub fn pose(&self, name: &str, time: f64) -> Option<Pose> {
+        let rows = &self.bodies.iter().find(|(n, _)| n == name)?.1;
+        let k = rows.partition_point(|r| r.0 < time);
+        if k == 0 {
+            return rows.first().map(|r| r.1);
+        }
+        if k == rows.len() {
+            return rows.last().map(|r| r.1);
+        }
+        let ((t0, p), (t1, q)) = (rows[k - 1], rows[k]);
+        let s = if t1 > t0 {
+            (time - t0) / (t1 - t0)
+        } else {
+            1.0
+        };
+        let lerp = |a: f64, b: f64| a + (b - a) * s;
+        Some(Pose {
+            x: lerp(p.x, q.x),
+            y: lerp(p.y, q.y),
+            angle: lerp(p.angle, q.angle),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn attributes_and_tags_are_found() {
+        let xml =
+            r#"<a><DataSet timestep="0.5" file="f/x.vtu"/><DataSet timestep="1" file="y"/></a>"#;
+        let t: Vec<_> = tags(xml, "DataSet").collect();
+        assert_eq!(t.len(), 2);
+        assert_eq!(attr(t[0], "timestep"), Some("0.5"));
+        assert_eq!(attr(t[1], "file"), Some("y"));
+        assert_eq!(attr(t[1], "offset"), None);
+    }
+
+    #[test]
+    fn poses_are_interpolated_and_clamped() {
+        let p = |x| Pose {
+            x,
+            y: 2.0 * x,
+            angle: 0.0,
+        };
+        let tr = Trajectories {
+            bodies: vec![("b".into(), vec![(0.0, p(0.0)), (1.0, p(1.0))])],
+        };
+        assert_eq!(tr.pose("b", 0.25), Some(p(0.25)));
+        assert_eq!(tr.pose("b", -1.0), Some(p(0.0)));
+        assert_eq!(tr.pose("b", 3.0), Some(p(1.0)));
+        assert_eq!(tr.pose("c", 0.5), None);
+    }
+}

@@ -1,0 +1,555 @@
+//! `sphfsi render`: PNG pictures (and a GIF) of a run's fluid frames, without ParaView.
+//!
+//! Reads only what a run's folder holds ([`frames`]): the frames `fluid.pvd` lists, so a
+//! running or interrupted run renders as far as it got. Each particle is a disc of the
+//! run's spacing coloured by one field on a range fixed over the whole rendering
+//! ([`colormap`]), over the walls, with the bodies' outlines at their poses of
+//! `bodies.csv`, a colour bar and the time ([`draw`]). Frames are drawn in parallel, a few
+//! at a time, and written in order. docs/render.md has the options and the method.
+
+pub mod colormap;
+pub mod draw;
+pub mod frames;
+pub mod gif;
+pub mod text;
+
+use colormap::{Colormap, Scale};
+use draw::{Layout, View};
+use frames::{FluidFile, FrameRef, Trajectories};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Why a folder cannot be rendered.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// No `fluid.pvd`.
+    #[error("{} is not a run's output folder: it has no fluid.pvd", dir.display())]
+    NotARun {
+        /// The folder.
+        dir: PathBuf,
+    },
+    /// `fluid.pvd` lists no frame.
+    #[error("{} lists no frame yet", path.display())]
+    NoFrames {
+        /// The `.pvd` file.
+        path: PathBuf,
+    },
+    /// Neither `case.toml` nor `summary.json` gives the spacing.
+    #[error("{}: neither case.toml nor summary.json gives the particle spacing dx", dir.display())]
+    NoSpacing {
+        /// The folder.
+        dir: PathBuf,
+    },
+    /// A field name that is none of [`Field::ALL`].
+    #[error("no field `{0}`; known: speed, vx, vy, pressure, density, temperature, id")]
+    UnknownField(String),
+    /// The run did not write the field.
+    #[error("the run did not write `{field}` ({}{}); it wrote: {}", path.display(),
+        if field == "temperature" { ", a case without [energy]" } else { "" }, written.join(", "))]
+    MissingField {
+        /// The field asked for.
+        field: String,
+        /// The frame without it.
+        path: PathBuf,
+        /// The arrays the frame has.
+        written: Vec<String>,
+    },
+    /// A bad option value.
+    #[error("{option} {value}: {why}")]
+    BadOption {
+        /// The option (`--size`).
+        option: &'static str,
+        /// Its value.
+        value: String,
+        /// What is wrong.
+        why: &'static str,
+    },
+    /// A file that cannot be read.
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// A file that is not what a run writes.
+    #[error("{}: {msg}", path.display())]
+    BadFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        msg: String,
+    },
+    /// A picture that cannot be written.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file or folder.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+impl RenderError {
+    fn read(path: &Path, source: std::io::Error) -> Self {
+        Self::Read {
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+
+    fn bad(path: &Path, msg: impl Into<String>) -> Self {
+        Self::BadFile {
+            path: path.to_path_buf(),
+            msg: msg.into(),
+        }
+    }
+
+    fn write(path: &Path, source: std::io::Error) -> Self {
+        Self::Write {
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+}
+
+/// The field that colours the particles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Field {
+    /// |v| (m/s).
+    Speed,
+    /// Horizontal velocity (m/s).
+    Vx,
+    /// Vertical velocity (m/s).
+    Vy,
+    /// Pressure (Pa).
+    Pressure,
+    /// Density (kg/m³).
+    Density,
+    /// Temperature (the case's unit: °C in the shipped cases).
+    Temperature,
+    /// The particle's id (follows the material).
+    Id,
+}
+
+impl Field {
+    /// Every field.
+    pub const ALL: [Field; 7] = [
+        Field::Speed,
+        Field::Vx,
+        Field::Vy,
+        Field::Pressure,
+        Field::Density,
+        Field::Temperature,
+        Field::Id,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> String {
+        format!("{self:?}").to_lowercase()
+    }
+
+    /// Parses a name of [`Field::ALL`].
+    pub fn parse(s: &str) -> Result<Self, RenderError> {
+        Self::ALL
+            .into_iter()
+            .find(|f| f.name() == s)
+            .ok_or_else(|| RenderError::UnknownField(s.to_string()))
+    }
+
+    /// The frame's array and component that hold it.
+    pub fn array(self) -> (&'static str, usize) {
+        match self {
+            Field::Speed => ("speed", 0),
+            Field::Vx => ("velocity", 0),
+            Field::Vy => ("velocity", 1),
+            Field::Pressure => ("pressure", 0),
+            Field::Density => ("density", 0),
+            Field::Temperature => ("temperature", 0),
+            Field::Id => ("id", 0),
+        }
+    }
+
+    /// The units, for the colour bar.
+    pub fn units(self) -> &'static str {
+        match self {
+            Field::Speed | Field::Vx | Field::Vy => "m/s",
+            Field::Pressure => "Pa",
+            Field::Density => "kg/m³",
+            Field::Temperature => "°C",
+            Field::Id => "",
+        }
+    }
+
+    /// Whether the sign matters (a diverging map, a range symmetric about zero).
+    pub fn signed(self) -> bool {
+        matches!(self, Field::Vx | Field::Vy)
+    }
+
+    /// The colour bar's caption, "pressure (Pa)".
+    pub fn caption(self) -> String {
+        match self.units() {
+            "" => self.name(),
+            u => format!("{} ({u})", self.name()),
+        }
+    }
+}
+
+/// What to render.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The field.
+    pub field: Field,
+    /// Every k-th frame of `fluid.pvd` (from the first).
+    pub every: usize,
+    /// Picture width and height (px).
+    pub size: (u32, u32),
+    /// The colour range; by default the field's extremes over the frames rendered.
+    pub range: Option<(f64, f64)>,
+    /// Also write the frames as one GIF.
+    pub gif: bool,
+    /// GIF frames per second.
+    pub fps: f64,
+    /// Output folder; by default `<dir>/render`.
+    pub out: Option<PathBuf>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            field: Field::Speed,
+            every: 1,
+            size: (1280, 720),
+            range: None,
+            gif: false,
+            fps: 25.0,
+            out: None,
+        }
+    }
+}
+
+/// The largest side of a picture (px).
+pub const MAX_SIDE: u32 = 16384;
+/// The smallest side: room for the colour bar and the time.
+pub const MIN_SIDE: u32 = 64;
+
+/// Parses `--size WxH`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), RenderError> {
+    let bad = |why| RenderError::BadOption {
+        option: "--size",
+        value: s.to_string(),
+        why,
+    };
+    let (w, h) = s
+        .split_once(['x', 'X', '×'])
+        .ok_or(bad("expected WIDTHxHEIGHT, e.g. 1280x720"))?;
+    let (w, h): (u32, u32) = match (w.trim().parse(), h.trim().parse()) {
+        (Ok(w), Ok(h)) => (w, h),
+        _ => return Err(bad("expected WIDTHxHEIGHT in whole pixels, e.g. 1280x720")),
+    };
+    if !(MIN_SIDE..=MAX_SIDE).contains(&w) || !(MIN_SIDE..=MAX_SIDE).contains(&h) {
+        return Err(bad("each side must be 64 to 16384 pixels"));
+    }
+    Ok((w, h))
+}
+
+/// Parses `--range LO,HI`.
+pub fn parse_range(s: &str) -> Result<(f64, f64), RenderError> {
+    let bad = |why| RenderError::BadOption {
+        option: "--range",
+        value: s.to_string(),
+        why,
+    };
+    let (lo, hi) = s.split_once(',').ok_or(bad("expected LO,HI, e.g. 0,2.5"))?;
+    let (lo, hi): (f64, f64) = match (lo.trim().parse(), hi.trim().parse()) {
+        (Ok(lo), Ok(hi)) => (lo, hi),
+        _ => return Err(bad("expected two numbers LO,HI")),
+    };
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(bad("both ends must be finite"));
+    }
+    if lo >= hi {
+        return Err(bad("LO must be less than HI"));
+    }
+    Ok((lo, hi))
+}
+
+impl Options {
+    fn check(&self) -> Result<(), RenderError> {
+        let bad = |option, value: String, why| RenderError::BadOption { option, value, why };
+        let (w, h) = self.size;
+        if !(MIN_SIDE..=MAX_SIDE).contains(&w) || !(MIN_SIDE..=MAX_SIDE).contains(&h) {
+            return Err(bad(
+                "--size",
+                format!("{w}x{h}"),
+                "each side must be 64 to 16384 pixels",
+            ));
+        }
+        if let Some((lo, hi)) = self.range
+            && !(lo < hi && lo.is_finite() && hi.is_finite())
+        {
+            return Err(bad(
+                "--range",
+                format!("{lo},{hi}"),
+                "LO must be less than HI",
+            ));
+        }
+        if self.every == 0 {
+            return Err(bad("--every", "0".into(), "must be 1 or more"));
+        }
+        if !(self.fps > 0.0 && self.fps <= 100.0) {
+            return Err(bad(
+                "--fps",
+                self.fps.to_string(),
+                "must be above 0 and at most 100 (a GIF counts hundredths of a second)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// What a rendering wrote, also saved as `render.json` beside the pictures (with the view,
+/// a picture's pixel of a world point: `px = a + s x`, `py = b - s y`).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Report {
+    /// The field.
+    pub field: Field,
+    /// Its units.
+    pub units: &'static str,
+    /// The colour map.
+    pub colormap: &'static str,
+    /// The colour range.
+    pub range: [f64; 2],
+    /// World to pixels.
+    pub view: View,
+    /// The pictures, as (time, file name).
+    pub frames: Vec<(f64, String)>,
+    /// The GIF's file name.
+    pub gif: Option<String>,
+    /// The output folder.
+    #[serde(skip)]
+    pub out: PathBuf,
+}
+
+/// The field's extremes over `frames`, read in parallel (NaN left out).
+fn extremes(frames: &[FrameRef], field: Field) -> Result<(f64, f64), RenderError> {
+    frames
+        .par_iter()
+        .map(|f| {
+            let mut v = Vec::new();
+            FluidFile::open(&f.path)?.field(field, &mut v)?;
+            Ok(v.iter()
+                .filter(|x| x.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x as f64), hi.max(x as f64))
+                }))
+        })
+        .try_reduce(
+            || (f64::INFINITY, f64::NEG_INFINITY),
+            |a, b| Ok((a.0.min(b.0), a.1.max(b.1))),
+        )
+}
+
+/// The automatic range: the extremes, symmetric about zero for a signed field, widened
+/// when they are one value.
+fn auto_range(field: Field, (lo, hi): (f64, f64)) -> (f64, f64) {
+    if lo.is_nan() || hi.is_nan() || lo > hi {
+        return (0.0, 1.0);
+    }
+    let (lo, hi) = if field.signed() {
+        let m = lo.abs().max(hi.abs());
+        (-m, m)
+    } else {
+        (lo, hi)
+    };
+    if lo < hi {
+        return (lo, hi);
+    }
+    let d = if lo == 0.0 { 1.0 } else { 0.01 * lo.abs() };
+    (lo - d, hi + d)
+}
+
+/// Everything a frame's picture needs that is the same for all frames.
+struct Scene {
+    background: tiny_skia::Pixmap,
+    layout: Layout,
+    view: View,
+    scale: Scale,
+    radius: f32,
+    dx: f64,
+    bodies: Vec<(String, crate::case::BodyShape)>,
+    trajectories: Trajectories,
+    field: Field,
+}
+
+impl Scene {
+    fn draw(&self, frame: &FrameRef) -> Result<tiny_skia::Pixmap, RenderError> {
+        let mut file = FluidFile::open(&frame.path)?;
+        let (mut pos, mut val) = (
+            Vec::with_capacity(file.len()),
+            Vec::with_capacity(file.len()),
+        );
+        file.positions(&mut pos)?;
+        file.field(self.field, &mut val)?;
+        let mut pix = self.background.clone();
+        for (&p, &v) in pos.iter().zip(&val) {
+            let (x, y) = self.view.px(p);
+            draw::disc(&mut pix, x, y, self.radius, self.scale.colour(v));
+        }
+        let width = (0.15 * self.layout.font).max(2.0);
+        for (name, shape) in &self.bodies {
+            if let Some(pose) = self.trajectories.pose(name, frame.time) {
+                draw::body(&mut pix, &self.view, shape, pose, self.dx, width);
+            }
+        }
+        draw::time(&mut pix, self.layout, frame.time);
+        Ok(pix)
+    }
+}
+
+/// Renders the run in `dir` as `opts` asks.
+pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
+    opts.check()?;
+    let all = frames::list_frames(dir)?;
+    let chosen: Vec<FrameRef> = all.iter().step_by(opts.every).cloned().collect();
+    let info = frames::case_info(dir)?;
+    let mut first = FluidFile::open(&all[0].path)?;
+    let (name, _) = opts.field.array();
+    if !first.has(name) {
+        return Err(RenderError::MissingField {
+            field: opts.field.name(),
+            path: all[0].path.clone(),
+            written: first.names().map(str::to_string).collect(),
+        });
+    }
+    let mut start = Vec::new();
+    first.positions(&mut start)?;
+    let boundary = frames::boundary(dir, info.walls)?;
+
+    let (lo, hi) = match opts.range {
+        Some(r) => r,
+        None => auto_range(opts.field, extremes(&chosen, opts.field)?),
+    };
+    let map = if opts.field.signed() {
+        Colormap::blue_red()
+    } else {
+        Colormap::viridis()
+    };
+    let scale = Scale { map, lo, hi };
+    let caption = opts.field.caption();
+    let (w, h) = opts.size;
+    let layout = Layout::new(h, &caption, &draw::tick_labels(lo, hi));
+    let plot_w = (w as f64 - layout.strip as f64).max(w as f64 / 2.0);
+    let view = View::fit(
+        start.iter().chain(&boundary.all).copied(),
+        info.dx,
+        plot_w,
+        h as f64,
+    );
+    let radius = (0.5 * info.dx * view.s) as f32;
+    let wall_radius = (0.3 * info.dx * view.s).max(0.7) as f32;
+    let walls = draw::Dots {
+        points: &boundary.walls,
+        radius: wall_radius,
+    };
+    let background = draw::background(w, h, layout, &view, walls, &scale, &caption)
+        .expect("the size is checked");
+
+    let out = opts.out.clone().unwrap_or_else(|| dir.join("render"));
+    std::fs::create_dir_all(&out).map_err(|e| RenderError::write(&out, e))?;
+    let scene = Scene {
+        background,
+        layout,
+        view,
+        scale,
+        radius,
+        dx: info.dx,
+        bodies: info.bodies,
+        trajectories: Trajectories::read(dir)?,
+        field: opts.field,
+    };
+    let gif_name = format!("{}.gif", opts.field.name());
+    let mut gif = if opts.gif {
+        Some(gif::GifWriter::create(&out.join(&gif_name), w, h)?)
+    } else {
+        None
+    };
+    let delay = (100.0 / opts.fps).round().max(1.0) as u16;
+    // A few frames per worker at a time: in parallel, and written in order without holding
+    // every picture.
+    let batch = 2 * rayon::current_num_threads();
+    let mut written = Vec::with_capacity(chosen.len());
+    for group in chosen.chunks(batch) {
+        let gif_frames = group
+            .par_iter()
+            .map(|f| {
+                let pix = scene.draw(f)?;
+                let png = out.join(format!("{}.png", f.stem()));
+                let bytes = pix
+                    .encode_png()
+                    .map_err(|e| RenderError::write(&png, std::io::Error::other(e)))?;
+                std::fs::write(&png, bytes).map_err(|e| RenderError::write(&png, e))?;
+                Ok(gif.is_some().then(|| gif::frame(&pix, delay)))
+            })
+            .collect::<Result<Vec<_>, RenderError>>()?;
+        for (f, g) in group.iter().zip(gif_frames) {
+            written.push((f.time, format!("{}.png", f.stem())));
+            if let (Some(writer), Some(g)) = (gif.as_mut(), g) {
+                writer.push(&g)?;
+            }
+        }
+    }
+    if let Some(g) = gif {
+        g.finish()?;
+    }
+    let report = Report {
+        field: opts.field,
+        units: opts.field.units(),
+        colormap: scene.scale.map.name,
+        range: [lo, hi],
+        view,
+        frames: written,
+        gif: opts.gif.then_some(gif_name),
+        out: out.clone(),
+    };
+    let json = out.join("render.json");
+    let text = serde_json::to_string_pretty(&report).expect("the report serialises");
+    std::fs::write(&json, text).map_err(|e| RenderError::write(&json, e))?;
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn options_are_parsed_and_checked() {
+        assert_eq!(parse_size("1280x720").unwrap(), (1280, 720));
+        assert!(parse_size("0x720").is_err());
+        assert!(parse_size("20000x720").is_err());
+        assert!(parse_size("big").is_err());
+        assert_eq!(parse_range("-1,2.5").unwrap(), (-1.0, 2.5));
+        assert!(parse_range("2,1").is_err());
+        assert!(parse_range("1,1").is_err());
+        assert_eq!(Field::parse("vx").unwrap(), Field::Vx);
+        assert!(Field::parse("vorticity").is_err());
+        let o = Options {
+            every: 0,
+            ..Options::default()
+        };
+        assert!(o.check().is_err());
+    }
+
+    #[test]
+    fn automatic_ranges() {
+        assert_eq!(auto_range(Field::Vx, (-1.0, 3.0)), (-3.0, 3.0));
+        assert_eq!(auto_range(Field::Pressure, (2.0, 3.0)), (2.0, 3.0));
+        assert_eq!(auto_range(Field::Vx, (0.0, 0.0)), (-1.0, 1.0));
+        assert_eq!(auto_range(Field::Temperature, (20.0, 20.0)), (19.8, 20.2));
+        assert_eq!(
+            auto_range(Field::Speed, (f64::INFINITY, f64::NEG_INFINITY)),
+            (0.0, 1.0)
+        );
+    }
+}
