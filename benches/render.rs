@@ -39,7 +39,7 @@ fn main() {
         "dam_break",
         &[
             "discretization.dx=0.004464285714285714",
-            "settling.duration=0",
+            "settling.duration=1e-5",
             "time.end=1e-5",
             "time.output_interval=1e-5",
         ],

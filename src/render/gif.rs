@@ -7,10 +7,10 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use tiny_skia::Pixmap;
 
-/// NeuQuant's sampling factor, 1 (best) to 30 (fastest): 10 is the crate's own default,
-/// where the few colours of a frame (one colour map, grey, black and white) come out
-/// without visible banding.
-const SPEED: i32 = 10;
+/// NeuQuant's sampling factor, 1 (best) to 30 (fastest). A frame has few colours (one
+/// colour map's, grey, black, white and their blends), which the fastest sampling still
+/// finds; at the crate's default of 10 the quantisation takes two thirds of a frame's time.
+const SPEED: i32 = 30;
 
 /// The indexed GIF frame of `pix`, shown for `delay` hundredths of a second.
 pub fn frame(pix: &Pixmap, delay: u16) -> gif::Frame<'static> {

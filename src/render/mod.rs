@@ -366,7 +366,14 @@ fn auto_range(field: Field, (lo, hi): (f64, f64)) -> (f64, f64) {
     if lo < hi {
         return (lo, hi);
     }
-    let d = if lo == 0.0 { 1.0 } else { 0.01 * lo.abs() };
+    if lo == 0.0 {
+        return if field.signed() {
+            (-1.0, 1.0)
+        } else {
+            (0.0, 1.0)
+        };
+    }
+    let d = 0.01 * lo.abs();
     (lo - d, hi + d)
 }
 
@@ -447,7 +454,9 @@ pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
         plot_w,
         h as f64,
     );
-    let radius = (0.5 * info.dx * view.s) as f32;
+    // At least 1.4 px across: a smaller disc would be faded towards the background and
+    // show the colour map's colours wrong.
+    let radius = ((0.5 * info.dx * view.s) as f32).max(0.7);
     let wall_radius = (0.3 * info.dx * view.s).max(0.7) as f32;
     let walls = draw::Dots {
         points: &boundary.walls,
@@ -546,6 +555,7 @@ mod tests {
         assert_eq!(auto_range(Field::Vx, (-1.0, 3.0)), (-3.0, 3.0));
         assert_eq!(auto_range(Field::Pressure, (2.0, 3.0)), (2.0, 3.0));
         assert_eq!(auto_range(Field::Vx, (0.0, 0.0)), (-1.0, 1.0));
+        assert_eq!(auto_range(Field::Speed, (0.0, 0.0)), (0.0, 1.0));
         assert_eq!(auto_range(Field::Temperature, (20.0, 20.0)), (19.8, 20.2));
         assert_eq!(
             auto_range(Field::Speed, (f64::INFINITY, f64::NEG_INFINITY)),
