@@ -45,13 +45,6 @@ fn runs(model: &'static str) -> &'static Runs {
 const REPULSIVE: &str = "monaghan_kos";
 const DUMMY: &str = "adami";
 
-fn experiment() -> Vec<(f64, f64)> {
-    common::reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
-        .into_iter()
-        .map(|r| (r[0], r[1]))
-        .collect()
-}
-
 /// The delay of the experiment's release in T, as Lethe's dam-break example corrects for
 /// it (simulated time shifted by +0.175 in T): a published value, not fitted here. Only
 /// reported, beside the measures the tests assert, which use the table as it stands.
@@ -59,7 +52,7 @@ const RELEASE_DELAY_T: f64 = 0.175;
 
 /// RMS of (Z_sim(T - delay) - Z_exp(T))/Z_exp(T) over the table's points with T ≤ 3.
 fn rms_deviation(sim: &[(f64, f64)], delay: f64) -> f64 {
-    let pts: Vec<f64> = experiment()
+    let pts: Vec<f64> = common::martin_moyce_front()
         .into_iter()
         .filter(|p| p.0 <= 3.0)
         .map(|(t, z)| (common::interp(sim, t - delay) - z) / z)
@@ -67,21 +60,11 @@ fn rms_deviation(sim: &[(f64, f64)], delay: f64) -> f64 {
     (pts.iter().map(|e| e * e).sum::<f64>() / pts.len() as f64).sqrt()
 }
 
-/// Least-squares dZ/dT over 1.5 ≤ T ≤ 3.
-fn front_slope(pts: &[(f64, f64)]) -> f64 {
-    let window: Vec<(f64, f64)> = pts
-        .iter()
-        .copied()
-        .filter(|p| (1.5..=3.0).contains(&p.0))
-        .collect();
-    common::slope(&window)
-}
-
 fn report(model: &'static str) -> (f64, f64, f64, f64, f64, f64) {
     let r = runs(model);
     println!("walls: {model}");
-    let exp_slope = front_slope(&experiment());
-    let (sc, sf) = (front_slope(&r.coarse), front_slope(&r.fine));
+    let exp_slope = common::front_slope(&common::martin_moyce_front());
+    let (sc, sf) = (common::front_slope(&r.coarse), common::front_slope(&r.fine));
     let (rc, rf) = (rms_deviation(&r.coarse, 0.0), rms_deviation(&r.fine, 0.0));
     let delayed = |sim: &[(f64, f64)]| 100.0 * rms_deviation(sim, RELEASE_DELAY_T);
     let diff = r

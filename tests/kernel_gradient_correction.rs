@@ -9,22 +9,6 @@ mod common;
 const A: f64 = 1.0;
 const G: f64 = 9.81;
 
-fn experiment() -> Vec<(f64, f64)> {
-    common::reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
-        .into_iter()
-        .map(|r| (r[0], r[1]))
-        .collect()
-}
-
-fn front_slope(pts: &[(f64, f64)]) -> f64 {
-    let window: Vec<(f64, f64)> = pts
-        .iter()
-        .copied()
-        .filter(|p| (1.5..=3.0).contains(&p.0))
-        .collect();
-    common::slope(&window)
-}
-
 fn runs_to_the_papers_end(model: &str) {
     let model = format!("boundary.model=\"{model}\"");
     let mut sim = common::settled(
@@ -45,11 +29,11 @@ fn runs_to_the_papers_end(model: &str) {
     }
     // A splash over the rim is removed and counted; more than 1 % stops the run.
     let kept = sim.fluid.len() as f64 / n0 as f64;
-    let exp = front_slope(&experiment());
+    let exp = common::front_slope(&common::martin_moyce_front());
     println!(
         "{model}: correction every 40 steps, t = 6.2 s, {} steps; front dZ/dT {:+.1} % against the experiment; {} of {n0} particles lost",
         sim.step,
-        100.0 * (front_slope(&front) / exp - 1.0),
+        100.0 * (common::front_slope(&front) / exp - 1.0),
         sim.lost
     );
     assert!((sim.time - 6.2).abs() < 1e-9);

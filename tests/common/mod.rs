@@ -49,3 +49,22 @@ pub fn interp(pts: &[(f64, f64)], x: f64) -> f64 {
     let (a, b) = (pts[k], pts[k + 1]);
     a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
 }
+
+/// Martin & Moyce (1952), n² = 2: the surge front (T, Z) of Table 2.
+pub fn martin_moyce_front() -> Vec<(f64, f64)> {
+    reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
+        .into_iter()
+        .map(|r| (r[0], r[1]))
+        .collect()
+}
+
+/// Least-squares dZ/dT of a dam-break front over 1.5 ≤ T ≤ 3, where the front runs at a
+/// steady speed in the experiment.
+pub fn front_slope(pts: &[(f64, f64)]) -> f64 {
+    let window: Vec<(f64, f64)> = pts
+        .iter()
+        .copied()
+        .filter(|p| (1.5..=3.0).contains(&p.0))
+        .collect();
+    slope(&window)
+}
