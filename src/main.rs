@@ -29,6 +29,63 @@ struct Cli {
     command: Command,
 }
 
+/// How a simulating command runs.
+#[derive(clap::Args)]
+struct HowToRun {
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+/// Pictures drawn while the run goes (see `sphfsi render`).
+#[derive(clap::Args)]
+struct LiveRender {
+    /// Draw each fluid frame as a PNG into OUT/render/ as it is written, coloured by FIELD
+    /// (speed, vx, vy, pressure, density, temperature or id) [default field: speed].
+    #[arg(long, value_name = "FIELD", num_args = 0..=1, default_missing_value = "speed")]
+    render: Option<String>,
+    /// The pictures' size in pixels.
+    #[arg(
+        long,
+        value_name = "WxH",
+        default_value = "1280x720",
+        requires = "render"
+    )]
+    render_size: String,
+    /// The pictures' colour range [default: from the case's flow speed, density and
+    /// sound speed, and frame 0].
+    #[arg(
+        long,
+        value_name = "LO,HI",
+        allow_hyphen_values = true,
+        requires = "render"
+    )]
+    render_range: Option<String>,
+}
+
+impl LiveRender {
+    /// The render options asked for, if any.
+    fn options(&self) -> Result<Option<sphfsi::render::Options>, sphfsi::render::RenderError> {
+        use sphfsi::render;
+        let Some(field) = &self.render else {
+            return Ok(None);
+        };
+        Ok(Some(render::Options {
+            field: render::Field::parse(field)?,
+            size: render::parse_size(&self.render_size)?,
+            range: self
+                .render_range
+                .as_deref()
+                .map(render::parse_range)
+                .transpose()?,
+            ..render::Options::default()
+        }))
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run a case and write its results (ParaView series, CSV, summary).
@@ -42,16 +99,14 @@ enum Command {
         /// Override a key by its dotted path, e.g. --set time.end=0.5 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-        /// Worker threads [default: all cores].
-        #[arg(long)]
-        threads: Option<usize>,
         /// Write into an output folder that holds another case's results or other files
         /// (only sphfsi's own files there are replaced).
         #[arg(long)]
         force: bool,
+        #[command(flatten)]
+        how: HowToRun,
+        #[command(flatten)]
+        render: LiveRender,
     },
     /// Continue a run from the newest checkpoint in its output folder, appending to its
     /// frames, CSV files and summary: the result is the bits of a run never stopped.
@@ -63,12 +118,10 @@ enum Command {
         /// time.checkpoint_interval (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-        /// Worker threads [default: all cores].
-        #[arg(long)]
-        threads: Option<usize>,
+        #[command(flatten)]
+        how: HowToRun,
+        #[command(flatten)]
+        render: LiveRender,
     },
     /// Validate a case and print what it would run.
     #[command(after_help = EXIT_CODES)]
@@ -143,13 +196,12 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let (Command::Run { threads, .. }
-    | Command::Resume { threads, .. }
-    | Command::Validate { threads, .. }) = &cli.command
-    else {
-        return dispatch(cli);
+    let threads = match &cli.command {
+        Command::Run { how, .. } | Command::Resume { how, .. } => how.threads,
+        Command::Validate { threads, .. } => *threads,
+        _ => return dispatch(cli),
     };
-    if !set_threads(*threads) {
+    if !set_threads(threads) {
         eprintln!("error: --threads must be a positive number");
         return ExitCode::from(2);
     }
@@ -166,16 +218,16 @@ fn dispatch(cli: Cli) -> ExitCode {
             case,
             out,
             set,
-            quiet,
-            threads: _,
             force,
-        } => cmd_run(&case, out, &set, quiet, force),
+            how,
+            render,
+        } => cmd_run(&case, out, &set, how.quiet, force, &render),
         Command::Resume {
             dir,
             set,
-            quiet,
-            threads: _,
-        } => cmd_resume(&dir, &set, quiet),
+            how,
+            render,
+        } => cmd_resume(&dir, &set, how.quiet, &render),
         Command::Check { case, set } => cmd_check(&case, &set),
         Command::List { dir } => cmd_list(&dir),
         Command::Render {
@@ -361,7 +413,15 @@ fn cmd_run(
     set: &[String],
     quiet: bool,
     force: bool,
+    render: &LiveRender,
 ) -> ExitCode {
+    let render = match render.options() {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let loaded = match Case::load(path, set) {
         Ok(l) => l,
         Err(e) => return bad_input(&e),
@@ -372,14 +432,22 @@ fn cmd_run(
         quiet,
         interrupt: Some(signals::listen()),
         force,
+        render,
     };
     finish(run(&loaded, &opts), &out_dir, quiet)
 }
 
-fn cmd_resume(dir: &Path, set: &[String], quiet: bool) -> ExitCode {
+fn cmd_resume(dir: &Path, set: &[String], quiet: bool, render: &LiveRender) -> ExitCode {
     if let Err(e) = sphfsi::run::check_resume_overrides(set) {
         return bad_input(&e);
     }
+    let render = match render.options() {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let found = match sphfsi::checkpoint::store::newest_valid(dir) {
         Ok(f) => f,
         Err(e) => {
@@ -404,6 +472,7 @@ fn cmd_resume(dir: &Path, set: &[String], quiet: bool) -> ExitCode {
         quiet,
         interrupt: Some(signals::listen()),
         force: false,
+        render,
     };
     finish(sphfsi::run::resume(found, set, &opts), dir, quiet)
 }
@@ -432,6 +501,10 @@ fn finish(
         }
         Err(Error::Case(e)) => bad_input(&e),
         Err(Error::Checkpoint(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(Error::Render(e)) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
         }

@@ -15,6 +15,9 @@ use crate::output::folder;
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
 use crate::output::write_atomic;
+use crate::output::writer::FrameHook;
+use crate::render::RenderError;
+use crate::render::live::Live;
 use crate::simulation::Simulation;
 use std::borrow::Cow;
 use std::path::{Path, PathBuf};
@@ -40,12 +43,25 @@ pub struct RunOptions {
     pub interrupt: Option<Arc<AtomicUsize>>,
     /// Write into a folder holding another case's results, or other files.
     pub force: bool,
+    /// Draw each fluid frame as a picture as it is written (`--render`): the field, size
+    /// and range of these options.
+    pub render: Option<crate::render::Options>,
 }
 
 impl RunOptions {
     fn signal(&self) -> Option<i32> {
         let s = self.interrupt.as_ref()?.load(Ordering::Relaxed);
         (s != 0).then_some(s as i32)
+    }
+
+    /// The pictures' hook, refused before anything is written if the case cannot give
+    /// them.
+    fn hook(&self, sim: &Simulation) -> Result<Option<Box<dyn FrameHook>>, RenderError> {
+        let Some(r) = &self.render else {
+            return Ok(None);
+        };
+        let live = Live::new(&self.out_dir, r, sim)?;
+        Ok(Some(Box::new(live)))
     }
 }
 
@@ -58,6 +74,9 @@ pub enum Error {
     /// A checkpoint that cannot be resumed (exit code 2).
     #[error(transparent)]
     Checkpoint(#[from] CheckpointError),
+    /// Pictures asked for that the case cannot give (exit code 2).
+    #[error(transparent)]
+    Render(#[from] RenderError),
     /// The run stopped early or could not write (exit code: [`RunError::exit_code`]).
     #[error(transparent)]
     Run(#[from] RunError),
@@ -68,8 +87,9 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
     let started = Instant::now();
     folder::claim(&opts.out_dir, &loaded.case.name, opts.force)?;
     let mut sim = Simulation::new(loaded)?;
+    let hook = opts.hook(&sim)?;
     let settled = sim.settle_unless(|| opts.signal());
-    let mut files = RunFiles::create(&opts.out_dir, &sim, &loaded.text)?;
+    let mut files = RunFiles::create(&opts.out_dir, &sim, &loaded.text, hook)?;
     let first = settled.and_then(|_| files.frame(&mut sim));
     let state = Loop {
         sim,
@@ -118,8 +138,9 @@ pub fn resume(found: Found, overrides: &[String], opts: &RunOptions) -> Result<S
     let loaded = Case::from_text(&checkpoint.case_text, &origin, overrides)?;
     let mut sim = Simulation::new(&loaded)?;
     sim.restore(checkpoint.sim).map_err(mismatch)?;
+    let hook = opts.hook(&sim)?;
     let output = checkpoint.output;
-    let files = match RunFiles::reopen(&opts.out_dir, &sim, &loaded.text, &output) {
+    let files = match RunFiles::reopen(&opts.out_dir, &sim, &loaded.text, &output, hook) {
         Ok(f) => f,
         Err(e) => {
             return Err(match e.into_error(&path) {

@@ -5,18 +5,10 @@ mod common;
 
 use std::process::Command;
 
-fn sphfsi(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
-        .args(args)
-        .current_dir(common::crate_path(""))
-        .output()
-        .unwrap()
-}
+use common::sphfsi;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("sphfsi-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::fresh_tmp("cli", name)
 }
 
 #[test]

@@ -11,18 +11,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-fn sphfsi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
-        .args(args)
-        .current_dir(common::crate_path(""))
-        .output()
-        .unwrap()
-}
+use common::sphfsi;
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("sphfsi-render-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::fresh_tmp("render", name)
 }
 
 /// Runs `case` once per test binary into its own folder.
@@ -315,4 +307,187 @@ fn bad_input_exits_with_2_and_a_message() {
         &["render", d, "--out", target.to_str().unwrap()],
         "cannot write",
     );
+}
+
+/// Runs `case` with `args` (and `--render ...`) into a fresh folder `name`.
+fn run_rendering(name: &str, case: &str, args: &[&str]) -> PathBuf {
+    let out = tmp(name);
+    let mut all = vec!["run", case, "--out", out.to_str().unwrap(), "--quiet"];
+    all.extend(args);
+    let o = sphfsi(&all);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+fn read_json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// The (time, picture) pairs a `render.json` lists.
+fn pictures(report: &serde_json::Value) -> Vec<(f64, String)> {
+    report["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| (f[0].as_f64().unwrap(), f[1].as_str().unwrap().to_string()))
+        .collect()
+}
+
+/// The largest difference of any channel of any pixel of two pictures of one size.
+fn max_difference(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap) -> u8 {
+    assert_eq!((a.width(), a.height()), (b.width(), b.height()));
+    a.data()
+        .iter()
+        .zip(b.data())
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn run_with_render_draws_every_frame_as_render_does_on_the_physical_range() {
+    let dir = run_rendering(
+        "live-heat",
+        "cases/heat_fixed_walls.toml",
+        &["--set", "time.end=0.072", "--render", "temperature"],
+    );
+    let listed = frames::list_frames(&dir).unwrap();
+    let report = read_json(&dir.join("render/render.json"));
+    let drawn = pictures(&report);
+    assert_eq!(drawn.len(), listed.len(), "one picture per frame");
+    for (f, (t, name)) in listed.iter().zip(&drawn) {
+        assert_eq!(*t, f.time);
+        assert_eq!(*name, format!("{}.png", f.stem()));
+    }
+    // The range is fixed before the run from the fluid's 20 °C and the wall's 60 °C.
+    assert_eq!(report["range"], serde_json::json!([20.0, 60.0]));
+    // `sphfsi render` of the finished run on that range draws the same pictures.
+    let after = tmp("live-heat-after");
+    render_ok(
+        &dir,
+        &[
+            "--field",
+            "temperature",
+            "--range",
+            "20,60",
+            "--out",
+            after.to_str().unwrap(),
+        ],
+    );
+    for (_, name) in &drawn {
+        let (live, later) = (png(&dir.join("render").join(name)), png(&after.join(name)));
+        assert_eq!(max_difference(&live, &later), 0, "{name}");
+    }
+}
+
+#[test]
+fn a_resumed_run_draws_the_pictures_of_a_run_never_stopped() {
+    let box_case = "cases/dam_break_floating_box.toml";
+    let whole = run_rendering(
+        "live-whole",
+        box_case,
+        &[
+            "--set",
+            "time.end=0.14",
+            "--render",
+            "--render-size",
+            "320x180",
+        ],
+    );
+    let part = run_rendering(
+        "live-part",
+        box_case,
+        &[
+            "--set",
+            "time.end=0.1",
+            "--set",
+            "time.checkpoint_interval=0.05",
+            "--render",
+            "--render-size",
+            "320x180",
+        ],
+    );
+    let o = sphfsi(&[
+        "resume",
+        part.to_str().unwrap(),
+        "--set",
+        "time.end=0.14",
+        "--quiet",
+        "--render",
+        "--render-size",
+        "320x180",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (
+        read_json(&whole.join("render/render.json")),
+        read_json(&part.join("render/render.json")),
+    );
+    assert_eq!(pictures(&a), pictures(&b));
+    assert_eq!(pictures(&a).len(), 8, "0 to 0.14 s every 0.02 s");
+    assert_eq!(a["range"], b["range"]);
+    // The resumed run is the bits of the one never stopped, so are its pictures.
+    for (_, name) in pictures(&a) {
+        let (x, y) = (
+            png(&whole.join("render").join(&name)),
+            png(&part.join("render").join(&name)),
+        );
+        assert_eq!(max_difference(&x, &y), 0, "{name}");
+    }
+    // The box is drawn: the picture has black outline pixels.
+    let last = png(&whole.join("render/fluid_000007.png"));
+    let black = last
+        .data()
+        .chunks(4)
+        .filter(|p| p[..3] == [0, 0, 0])
+        .count();
+    assert!(black > 20, "{black} black pixels");
+}
+
+#[test]
+fn run_with_render_refuses_what_it_cannot_draw_before_writing_anything() {
+    let out = tmp("live-bad");
+    let o = out.to_str().unwrap();
+    let case = "cases/hydrostatic.toml";
+    fails_with_2(
+        &["run", case, "--out", o, "--render", "temperature"],
+        "[energy]",
+    );
+    fails_with_2(
+        &["run", case, "--out", o, "--render", "vorticity"],
+        "no field",
+    );
+    fails_with_2(
+        &[
+            "run",
+            case,
+            "--out",
+            o,
+            "--render",
+            "--render-size",
+            "0x720",
+        ],
+        "64 to 16384",
+    );
+    fails_with_2(
+        &["run", case, "--out", o, "--render", "--render-range", "2,1"],
+        "LO must be less than HI",
+    );
+    fails_with_2(
+        &[
+            "run",
+            case,
+            "--out",
+            o,
+            "--render",
+            "--set",
+            "output.vtk=false",
+        ],
+        "output.vtk = false",
+    );
+    // Render options without --render are a usage error.
+    fails_with_2(
+        &["run", case, "--out", o, "--render-size", "320x180"],
+        "--render",
+    );
+    assert!(!out.exists(), "nothing is written");
 }

@@ -10,17 +10,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-fn sphfsi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
-        .args(args)
-        .current_dir(common::crate_path(""))
-        .output()
-        .unwrap()
-}
+use common::sphfsi;
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("sphfsi-sweep-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
+    let d = common::fresh_tmp("sweep", name);
     std::fs::create_dir_all(&d).unwrap();
     d
 }

@@ -5,7 +5,7 @@ use super::csv::CsvWriter;
 use super::folder::{remove_frames, remove_frames_from};
 use super::probes::Probe;
 use super::vtk::{PvdSeries, write_bodies, write_boundary};
-use super::writer::FrameWriter;
+use super::writer::{FrameHook, FrameWriter};
 use super::{create_dir, write_atomic};
 use crate::checkpoint::{CheckpointError, OutputState};
 use crate::diagnostics::Diagnostics;
@@ -36,15 +36,26 @@ pub struct RunFiles {
 impl RunFiles {
     /// Starts the output of a new run in `dir`: the resolved case, the boundary, empty
     /// series and CSV files with their headers. The files of an earlier run there are
-    /// replaced (its frames, checkpoints and summary removed); no other file is touched.
-    pub fn create(dir: &Path, sim: &Simulation, resolved_case: &str) -> Result<Self, RunError> {
+    /// replaced (its frames, their pictures, checkpoints and summary removed); no other
+    /// file is touched. `hook` runs after each fluid frame is written.
+    pub fn create(
+        dir: &Path,
+        sim: &Simulation,
+        resolved_case: &str,
+        hook: Option<Box<dyn FrameHook>>,
+    ) -> Result<Self, RunError> {
         create_dir(dir)?;
         for (sub, prefix) in [
             ("fluid", "fluid_"),
             ("boundary", "boundary_"),
             ("bodies", "bodies_"),
+            ("render", "fluid_"),
         ] {
             remove_frames(dir, sub, prefix)?;
+        }
+        let pictures = dir.join("render/render.json");
+        if pictures.exists() {
+            std::fs::remove_file(&pictures).map_err(|e| RunError::io(&pictures, &e))?;
         }
         crate::checkpoint::store::clear(dir)?;
         let summary = dir.join("summary.json");
@@ -76,7 +87,7 @@ impl RunFiles {
         Ok(Self {
             probes,
             dir: dir.to_path_buf(),
-            fluid: FrameWriter::new(PvdSeries::new(dir.join("fluid.pvd"))),
+            fluid: FrameWriter::with_hook(PvdSeries::new(dir.join("fluid.pvd")), hook),
             bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
             bodies_csv: if has_bodies {
                 Some(CsvWriter::create(&dir.join(BODIES_CSV), BODIES_HEADER)?)
@@ -97,6 +108,7 @@ impl RunFiles {
         sim: &Simulation,
         resolved_case: &str,
         state: &OutputState,
+        hook: Option<Box<dyn FrameHook>>,
     ) -> Result<Self, Reopen> {
         let length = |rel: &str| {
             state
@@ -131,6 +143,11 @@ impl RunFiles {
                 remove_frames_from(dir, "bodies", "bodies_", state.frames)?;
                 create_dir(&dir.join("bodies"))?;
             }
+            // Pictures drawn again from the checkpoint on; without a hook those of the
+            // same run stay.
+            if hook.is_some() {
+                remove_frames_from(dir, "render", "fluid_", state.frames)?;
+            }
         }
         let mut probes = Vec::new();
         let pdir = dir.join("probes");
@@ -141,7 +158,7 @@ impl RunFiles {
         Ok(Self {
             probes,
             dir: dir.to_path_buf(),
-            fluid: FrameWriter::new(fluid_pvd),
+            fluid: FrameWriter::with_hook(fluid_pvd, hook),
             bodies_pvd,
             bodies_csv: bodies_len
                 .map(|n| CsvWriter::append(&dir.join(BODIES_CSV), n))
@@ -159,7 +176,13 @@ impl RunFiles {
         if self.vtk {
             let name = format!("fluid/fluid_{:06}.vtu", self.frames);
             let path = self.dir.join(&name);
-            self.fluid.fluid_frame(path, name, sim.time, &sim.fluid)?;
+            let poses = sim
+                .bodies()
+                .into_iter()
+                .map(|b| (b.name, [b.position.x, b.position.y, b.angle]))
+                .collect();
+            self.fluid
+                .fluid_frame(path, name, sim.time, &sim.fluid, poses)?;
         }
         if let Some(csv) = &mut self.bodies_csv {
             for b in sim.bodies() {
@@ -224,9 +247,10 @@ impl RunFiles {
         &self.dir
     }
 
-    /// Waits until every frame is written; the first write error, if any.
+    /// Waits until every frame is written and its hook done; the first write error, if
+    /// any.
     pub fn finish(&mut self) -> Result<(), RunError> {
-        self.fluid.finish()
+        self.fluid.close()
     }
 }
 

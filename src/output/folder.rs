@@ -82,12 +82,14 @@ pub fn remove_frames_from(
     Ok(())
 }
 
-/// The number of a frame file `<prefix>NNNNNN.vtu` (or its `.vtu.tmp`).
+/// The number of a frame file `<prefix>NNNNNN.vtu` or of its picture `.png` (or their
+/// temporary names, `.tmp` added).
 fn frame_number(name: &str, prefix: &str) -> Option<usize> {
     let rest = name.strip_prefix(prefix)?;
+    let rest = rest.strip_suffix(".tmp").unwrap_or(rest);
     let digits = rest
         .strip_suffix(".vtu")
-        .or_else(|| rest.strip_suffix(".vtu.tmp"))?;
+        .or_else(|| rest.strip_suffix(".png"))?;
     if digits.len() < 6 || !digits.bytes().all(|b| b.is_ascii_digit()) {
         return None;
     }
@@ -102,6 +104,9 @@ mod tests {
     fn only_frame_files_are_recognised() {
         assert_eq!(frame_number("fluid_000012.vtu", "fluid_"), Some(12));
         assert_eq!(frame_number("fluid_000012.vtu.tmp", "fluid_"), Some(12));
+        assert_eq!(frame_number("fluid_000012.png", "fluid_"), Some(12));
+        assert_eq!(frame_number("fluid_000012.png.tmp", "fluid_"), Some(12));
+        assert_eq!(frame_number("fluid_000012.gif", "fluid_"), None);
         assert_eq!(frame_number("fluid_12.vtu", "fluid_"), None);
         assert_eq!(frame_number("fluid_000012.vtk", "fluid_"), None);
         assert_eq!(frame_number("notes.txt", "fluid_"), None);

@@ -9,13 +9,15 @@
 
 pub mod colormap;
 pub mod draw;
+pub mod encode;
 pub mod frames;
 pub mod gif;
+pub mod live;
 pub mod text;
 
 use colormap::{Colormap, Scale};
 use draw::{Layout, View};
-use frames::{FluidFile, FrameRef, Trajectories};
+use frames::{FluidFile, FrameRef, Pose, Trajectories};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -377,6 +379,16 @@ fn auto_range(field: Field, (lo, hi): (f64, f64)) -> (f64, f64) {
     (lo - d, hi + d)
 }
 
+/// Where the colour range comes from.
+enum RangeSource<'a> {
+    /// Given (`--range`).
+    Given((f64, f64)),
+    /// The field's extremes over these frames.
+    Frames(&'a [FrameRef]),
+    /// The run's physical scales and its first frame, before the other frames exist.
+    Physics(&'a live::Scales),
+}
+
 /// Everything a frame's picture needs that is the same for all frames.
 struct Scene {
     background: tiny_skia::Pixmap,
@@ -386,12 +398,84 @@ struct Scene {
     radius: f32,
     dx: f64,
     bodies: Vec<(String, crate::case::BodyShape)>,
-    trajectories: Trajectories,
     field: Field,
 }
 
 impl Scene {
-    fn draw(&self, frame: &FrameRef) -> Result<tiny_skia::Pixmap, RenderError> {
+    /// The scene of the run in `dir`, its view fitted to the frame `first` (frame 0) and
+    /// the boundary.
+    fn new(
+        dir: &Path,
+        first: &Path,
+        field: Field,
+        (w, h): (u32, u32),
+        range: RangeSource<'_>,
+    ) -> Result<Self, RenderError> {
+        let info = frames::case_info(dir)?;
+        let mut file = FluidFile::open(first)?;
+        let (name, _) = field.array();
+        if !file.has(name) {
+            return Err(RenderError::MissingField {
+                field: field.name(),
+                path: first.to_path_buf(),
+                written: file.names().map(str::to_string).collect(),
+            });
+        }
+        let mut start = Vec::new();
+        file.positions(&mut start)?;
+        let boundary = frames::boundary(dir, info.walls)?;
+        let (lo, hi) = match range {
+            RangeSource::Given(r) => r,
+            RangeSource::Frames(frames) => auto_range(field, extremes(frames, field)?),
+            RangeSource::Physics(scales) => {
+                let mut v = Vec::new();
+                file.field(field, &mut v)?;
+                scales.range(field, &v)
+            }
+        };
+        let map = if field.signed() {
+            Colormap::blue_red()
+        } else {
+            Colormap::viridis()
+        };
+        let scale = Scale { map, lo, hi };
+        let caption = field.caption();
+        let layout = Layout::new(h, &caption, &draw::tick_labels(lo, hi));
+        let plot_w = (w as f64 - layout.strip as f64).max(w as f64 / 2.0);
+        let view = View::fit(
+            start.iter().chain(&boundary.all).copied(),
+            info.dx,
+            plot_w,
+            h as f64,
+        );
+        // At least 1.4 px across: a smaller disc would be faded towards the background and
+        // show the colour map's colours wrong.
+        let radius = ((0.5 * info.dx * view.s) as f32).max(0.7);
+        let wall_radius = (0.3 * info.dx * view.s).max(0.7) as f32;
+        let walls = draw::Dots {
+            points: &boundary.walls,
+            radius: wall_radius,
+        };
+        let background = draw::background(w, h, layout, &view, walls, &scale, &caption)
+            .expect("the size is checked");
+        Ok(Self {
+            background,
+            layout,
+            view,
+            scale,
+            radius,
+            dx: info.dx,
+            bodies: info.bodies,
+            field,
+        })
+    }
+
+    /// The picture of `frame`, with each body at `pose(name)`.
+    fn draw(
+        &self,
+        frame: &FrameRef,
+        pose: impl Fn(&str) -> Option<Pose>,
+    ) -> Result<tiny_skia::Pixmap, RenderError> {
         let mut file = FluidFile::open(&frame.path)?;
         let (mut pos, mut val) = (
             Vec::with_capacity(file.len()),
@@ -406,13 +490,49 @@ impl Scene {
         }
         let width = (0.15 * self.layout.font).max(2.0);
         for (name, shape) in &self.bodies {
-            if let Some(pose) = self.trajectories.pose(name, frame.time) {
-                draw::body(&mut pix, &self.view, shape, pose, self.dx, width);
+            if let Some(p) = pose(name) {
+                draw::body(&mut pix, &self.view, shape, p, self.dx, width);
             }
         }
         draw::time(&mut pix, self.layout, frame.time);
         Ok(pix)
     }
+
+    /// What was rendered into `out`, saved there as `render.json`.
+    fn report(
+        &self,
+        out: &Path,
+        frames: Vec<(f64, String)>,
+        gif: Option<String>,
+    ) -> Result<Report, RenderError> {
+        let report = Report {
+            field: self.field,
+            units: self.field.units(),
+            colormap: self.scale.map.name,
+            range: [self.scale.lo, self.scale.hi],
+            view: self.view,
+            frames,
+            gif,
+            out: out.to_path_buf(),
+        };
+        let json = out.join("render.json");
+        let text = serde_json::to_string_pretty(&report).expect("the report serialises");
+        std::fs::write(&json, text).map_err(|e| RenderError::write(&json, e))?;
+        Ok(report)
+    }
+}
+
+/// Writes `pix` as the PNG `path`, under a temporary name first so that a picture is
+/// either whole or absent.
+fn write_png(pix: &tiny_skia::Pixmap, path: &Path) -> Result<(), RenderError> {
+    let bytes = encode::png(pix).map_err(|e| RenderError::write(path, std::io::Error::other(e)))?;
+    let tmp = path.with_extension("png.tmp");
+    std::fs::write(&tmp, bytes)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            RenderError::write(path, e)
+        })
 }
 
 /// Renders the run in `dir` as `opts` asks.
@@ -420,64 +540,15 @@ pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
     opts.check()?;
     let all = frames::list_frames(dir)?;
     let chosen: Vec<FrameRef> = all.iter().step_by(opts.every).cloned().collect();
-    let info = frames::case_info(dir)?;
-    let mut first = FluidFile::open(&all[0].path)?;
-    let (name, _) = opts.field.array();
-    if !first.has(name) {
-        return Err(RenderError::MissingField {
-            field: opts.field.name(),
-            path: all[0].path.clone(),
-            written: first.names().map(str::to_string).collect(),
-        });
-    }
-    let mut start = Vec::new();
-    first.positions(&mut start)?;
-    let boundary = frames::boundary(dir, info.walls)?;
-
-    let (lo, hi) = match opts.range {
-        Some(r) => r,
-        None => auto_range(opts.field, extremes(&chosen, opts.field)?),
+    let range = match opts.range {
+        Some(r) => RangeSource::Given(r),
+        None => RangeSource::Frames(&chosen),
     };
-    let map = if opts.field.signed() {
-        Colormap::blue_red()
-    } else {
-        Colormap::viridis()
-    };
-    let scale = Scale { map, lo, hi };
-    let caption = opts.field.caption();
-    let (w, h) = opts.size;
-    let layout = Layout::new(h, &caption, &draw::tick_labels(lo, hi));
-    let plot_w = (w as f64 - layout.strip as f64).max(w as f64 / 2.0);
-    let view = View::fit(
-        start.iter().chain(&boundary.all).copied(),
-        info.dx,
-        plot_w,
-        h as f64,
-    );
-    // At least 1.4 px across: a smaller disc would be faded towards the background and
-    // show the colour map's colours wrong.
-    let radius = ((0.5 * info.dx * view.s) as f32).max(0.7);
-    let wall_radius = (0.3 * info.dx * view.s).max(0.7) as f32;
-    let walls = draw::Dots {
-        points: &boundary.walls,
-        radius: wall_radius,
-    };
-    let background = draw::background(w, h, layout, &view, walls, &scale, &caption)
-        .expect("the size is checked");
-
+    let scene = Scene::new(dir, &all[0].path, opts.field, opts.size, range)?;
+    let trajectories = Trajectories::read(dir)?;
     let out = opts.out.clone().unwrap_or_else(|| dir.join("render"));
     std::fs::create_dir_all(&out).map_err(|e| RenderError::write(&out, e))?;
-    let scene = Scene {
-        background,
-        layout,
-        view,
-        scale,
-        radius,
-        dx: info.dx,
-        bodies: info.bodies,
-        trajectories: Trajectories::read(dir)?,
-        field: opts.field,
-    };
+    let (w, h) = opts.size;
     let gif_name = format!("{}.gif", opts.field.name());
     let mut gif = if opts.gif {
         Some(gif::GifWriter::create(&out.join(&gif_name), w, h)?)
@@ -493,12 +564,8 @@ pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
         let gif_frames = group
             .par_iter()
             .map(|f| {
-                let pix = scene.draw(f)?;
-                let png = out.join(format!("{}.png", f.stem()));
-                let bytes = pix
-                    .encode_png()
-                    .map_err(|e| RenderError::write(&png, std::io::Error::other(e)))?;
-                std::fs::write(&png, bytes).map_err(|e| RenderError::write(&png, e))?;
+                let pix = scene.draw(f, |name| trajectories.pose(name, f.time))?;
+                write_png(&pix, &out.join(format!("{}.png", f.stem())))?;
                 Ok(gif.is_some().then(|| gif::frame(&pix, delay)))
             })
             .collect::<Result<Vec<_>, RenderError>>()?;
@@ -512,20 +579,7 @@ pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
     if let Some(g) = gif {
         g.finish()?;
     }
-    let report = Report {
-        field: opts.field,
-        units: opts.field.units(),
-        colormap: scene.scale.map.name,
-        range: [lo, hi],
-        view,
-        frames: written,
-        gif: opts.gif.then_some(gif_name),
-        out: out.clone(),
-    };
-    let json = out.join("render.json");
-    let text = serde_json::to_string_pretty(&report).expect("the report serialises");
-    std::fs::write(&json, text).map_err(|e| RenderError::write(&json, e))?;
-    Ok(report)
+    scene.report(&out, written, opts.gif.then_some(gif_name))
 }
 
 #[cfg(test)]

@@ -11,6 +11,23 @@ pub fn crate_path(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
 }
 
+/// Runs the `sphfsi` binary with `args` in the crate's folder.
+pub fn sphfsi(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+        .args(args)
+        .current_dir(crate_path(""))
+        .output()
+        .unwrap()
+}
+
+/// A path in the temporary folder of this test process, `sphfsi-<kind>-<name>-<pid>`,
+/// with nothing there.
+pub fn fresh_tmp(kind: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphfsi-{kind}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
 /// Loads `cases/<name>.toml` with overrides.
 pub fn load(name: &str, overrides: &[&str]) -> LoadedCase {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();

@@ -1,0 +1,273 @@
+//! `sphfsi run --render`: a picture of each fluid frame as the run writes it, drawn on the
+//! frame writer's thread after the frame is on disk (never on the step's), into
+//! `<out>/render/` under the names `sphfsi render` gives them.
+//!
+//! The colour range must be fixed before the frames after the first exist, so without
+//! `--render-range` it comes from the run's physical scales ([`Scales`]): the weakly
+//! compressible scheme chooses its sound speed as about ten times the fastest flow it
+//! expects, so that speed, its dynamic pressure and its Mach number bound what the frames
+//! can show. Values beyond the range take the end colours. A resumed run rebuilds the same
+//! range from the same case and frame 0, so its pictures match those before the stop.
+
+use super::frames::{FrameRef, Pose};
+use super::{Field, Options, RangeSource, RenderError, Scene, write_png};
+use crate::error::RunError;
+use crate::output::writer::{BodyPose, FrameHook};
+use crate::simulation::Simulation;
+use std::path::{Path, PathBuf};
+
+/// The scales that bound a run's fields.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// The flow's reference speed (m/s): the sound speed over its factor (10 when the
+    /// case gives the sound speed itself).
+    pub speed: f64,
+    /// The reference density ρ0 (kg/m³).
+    pub density: f64,
+    /// The Mach number of the reference speed.
+    pub mach: f64,
+    /// The extremes of the prescribed wall temperatures at the start, if any.
+    pub wall_temperature: Option<(f64, f64)>,
+}
+
+/// The sound speed's factor over the fastest expected flow when a case gives the sound
+/// speed itself: the usual weakly compressible choice, which keeps density variations
+/// near 1 %.
+const DEFAULT_SOUND_SPEED_FACTOR: f64 = 10.0;
+
+impl Scales {
+    /// The scales of `sim`'s case.
+    pub fn of(sim: &Simulation) -> Self {
+        let fluid = &sim.case.fluid;
+        let c0 = sim.scheme().c0;
+        let factor = if fluid.sound_speed.is_some() {
+            DEFAULT_SOUND_SPEED_FACTOR
+        } else {
+            fluid.sound_speed_factor
+        };
+        let speed = c0 / factor;
+        let b = &sim.boundary;
+        let wall_temperature = b
+            .temp
+            .iter()
+            .zip(&b.thermal)
+            .filter(|(t, w)| **w > 0.0 && t.is_finite())
+            .fold(None, |acc: Option<(f64, f64)>, (&t, _)| {
+                Some(acc.map_or((t, t), |(lo, hi)| (lo.min(t), hi.max(t))))
+            });
+        Self {
+            speed,
+            density: fluid.density,
+            mach: speed / c0,
+            wall_temperature,
+        }
+    }
+
+    /// The colour range of `field`, whose values in frame 0 are `first`:
+    /// - speed 0 to U, vx and vy ±U;
+    /// - pressure from the lower of 0 and frame 0's minimum to the higher of frame 0's
+    ///   maximum and ρ0 U² (a stagnation or impact pressure of the reference flow);
+    /// - density frame 0's extremes widened to ρ0 (1 ± 2 Ma²), twice the variation the
+    ///   Mach number allows;
+    /// - temperature frame 0's extremes and the prescribed wall temperatures;
+    /// - id frame 0's extremes.
+    pub fn range(&self, field: Field, first: &[f32]) -> (f64, f64) {
+        let (lo, hi) = first
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v as f64), hi.max(v as f64))
+            });
+        let u = self.speed;
+        let (lo, hi) = match field {
+            Field::Speed => (0.0, u),
+            Field::Vx | Field::Vy => (-u, u),
+            Field::Pressure => (lo.min(0.0), hi.max(self.density * u * u)),
+            Field::Density => {
+                let d = 2.0 * self.mach * self.mach * self.density;
+                (lo.min(self.density - d), hi.max(self.density + d))
+            }
+            Field::Temperature => match self.wall_temperature {
+                Some((a, b)) => (lo.min(a), hi.max(b)),
+                None => (lo, hi),
+            },
+            Field::Id => (lo, hi),
+        };
+        super::auto_range(field, (lo, hi))
+    }
+}
+
+/// The pictures of a run being drawn as it goes.
+pub struct Live {
+    dir: PathBuf,
+    out: PathBuf,
+    field: Field,
+    size: (u32, u32),
+    range: Option<(f64, f64)>,
+    scales: Scales,
+    /// Built from frame 0 when the first picture is drawn.
+    scene: Option<Scene>,
+    /// Pictures of this process, as (time, file name).
+    written: Vec<(f64, String)>,
+}
+
+impl Live {
+    /// Pictures of `opts.field` at `opts.size` (and `opts.range`, if given) for the run in
+    /// `dir`, into `dir/render/`. Refuses what cannot be drawn before the run starts.
+    pub fn new(dir: &Path, opts: &Options, sim: &Simulation) -> Result<Self, RenderError> {
+        opts.check()?;
+        if !sim.case.output.vtk {
+            return Err(RenderError::BadOption {
+                option: "--render",
+                value: opts.field.name(),
+                why: "the case writes no fluid frames (output.vtk = false)",
+            });
+        }
+        if opts.field == Field::Temperature && sim.case.energy.is_none() {
+            return Err(RenderError::BadOption {
+                option: "--render",
+                value: opts.field.name(),
+                why: "the case has no [energy], so its frames hold no temperature",
+            });
+        }
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            out: dir.join("render"),
+            field: opts.field,
+            size: opts.size,
+            range: opts.range,
+            scales: Scales::of(sim),
+            scene: None,
+            written: Vec::new(),
+        })
+    }
+
+    /// Draws the frame just written to `path` at `time`, with the bodies at `poses`.
+    pub fn frame(&mut self, path: &Path, time: f64, poses: &[BodyPose]) -> Result<(), RenderError> {
+        if self.scene.is_none() {
+            std::fs::create_dir_all(&self.out).map_err(|e| RenderError::write(&self.out, e))?;
+            let first = self.dir.join("fluid/fluid_000000.vtu");
+            let range = match self.range {
+                Some(r) => RangeSource::Given(r),
+                None => RangeSource::Physics(&self.scales),
+            };
+            self.scene = Some(Scene::new(&self.dir, &first, self.field, self.size, range)?);
+        }
+        let scene = self.scene.as_ref().expect("built above");
+        let frame = FrameRef {
+            time,
+            path: path.to_path_buf(),
+        };
+        let pix = scene.draw(&frame, |name| {
+            let (_, [x, y, angle]) = poses.iter().find(|(n, _)| n == name)?;
+            Some(Pose {
+                x: *x,
+                y: *y,
+                angle: *angle,
+            })
+        })?;
+        let name = format!("{}.png", frame.stem());
+        write_png(&pix, &self.out.join(&name))?;
+        self.written.push((time, name));
+        Ok(())
+    }
+
+    /// Writes `render.json`: the pictures of an earlier part of the run (before a resume)
+    /// that come before this one's, then this one's.
+    pub fn finish(&mut self) -> Result<(), RenderError> {
+        let Some(scene) = &self.scene else {
+            return Ok(());
+        };
+        let first = self.written.first().map_or(f64::INFINITY, |w| w.0);
+        let mut frames = earlier_pictures(&self.out.join("render.json"), first);
+        frames.append(&mut self.written);
+        scene.report(&self.out, frames, None)?;
+        Ok(())
+    }
+}
+
+/// A picture that cannot be drawn or written stops the run as an output error (exit
+/// code 4), naming the file.
+fn as_run_error(e: RenderError) -> RunError {
+    match e {
+        RenderError::Write { path, source } | RenderError::Read { path, source } => {
+            RunError::io(path, &source)
+        }
+        RenderError::BadFile { path, msg } => RunError::output(path, msg),
+        other => RunError::output("render", other),
+    }
+}
+
+impl FrameHook for Live {
+    fn frame(&mut self, path: &Path, time: f64, poses: &[BodyPose]) -> Result<(), RunError> {
+        Live::frame(self, path, time, poses).map_err(as_run_error)
+    }
+
+    fn finish(&mut self) -> Result<(), RunError> {
+        Live::finish(self).map_err(as_run_error)
+    }
+}
+
+/// The pictures `render.json` lists before time `before`, if it exists and reads.
+fn earlier_pictures(json: &Path, before: f64) -> Vec<(f64, String)> {
+    let Some(v) = std::fs::read_to_string(json)
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+    else {
+        return Vec::new();
+    };
+    let listed = v.get("frames").and_then(|f| f.as_array());
+    listed
+        .into_iter()
+        .flatten()
+        .filter_map(|f| {
+            let t = f.get(0)?.as_f64()?;
+            let name = f.get(1)?.as_str()?;
+            (t < before).then(|| (t, name.to_string()))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scales() -> Scales {
+        Scales {
+            speed: 2.0,
+            density: 1000.0,
+            mach: 0.1,
+            wall_temperature: Some((20.0, 60.0)),
+        }
+    }
+
+    #[test]
+    fn ranges_follow_the_physical_scales() {
+        let s = scales();
+        assert_eq!(s.range(Field::Speed, &[0.0; 3]), (0.0, 2.0));
+        assert_eq!(s.range(Field::Vy, &[0.0; 3]), (-2.0, 2.0));
+        // Hydrostatic frame 0 up to 1 kPa: the top is ρ0 U² = 4 kPa.
+        assert_eq!(s.range(Field::Pressure, &[0.0, 1000.0]), (0.0, 4000.0));
+        // A frame 0 beyond ρ0 U² keeps its own top.
+        assert_eq!(s.range(Field::Pressure, &[-5.0, 9000.0]), (-5.0, 9000.0));
+        assert_eq!(s.range(Field::Density, &[1000.0]), (980.0, 1020.0));
+        assert_eq!(s.range(Field::Temperature, &[20.0, 20.0]), (20.0, 60.0));
+        assert_eq!(s.range(Field::Id, &[0.0, 99.0]), (0.0, 99.0));
+    }
+
+    #[test]
+    fn earlier_pictures_are_kept_before_the_resumed_ones() {
+        let dir = std::env::temp_dir().join(format!("sphfsi-live-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let json = dir.join("render.json");
+        std::fs::write(
+            &json,
+            r#"{"frames": [[0.0, "a.png"], [0.5, "b.png"], [1.0, "c.png"]]}"#,
+        )
+        .unwrap();
+        let kept = earlier_pictures(&json, 0.75);
+        assert_eq!(kept, vec![(0.0, "a.png".into()), (0.5, "b.png".into())]);
+        assert!(earlier_pictures(&dir.join("none.json"), 1.0).is_empty());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
