@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::process::Command;
-
 use common::sphfsi;
 
 fn tmp(name: &str) -> std::path::PathBuf {

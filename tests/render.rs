@@ -8,7 +8,6 @@ use sphfsi::render::colormap::Colormap;
 use sphfsi::render::frames::{FluidFile, Trajectories};
 use sphfsi::render::{Field, frames};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 use common::sphfsi;
