@@ -64,6 +64,12 @@ struct LiveRender {
         requires = "render"
     )]
     render_range: Option<String>,
+    /// Velocity arrows over the pictures' particles.
+    #[arg(long, requires = "render")]
+    render_arrows: bool,
+    /// Streamlines over the pictures' particles.
+    #[arg(long, requires = "render")]
+    render_streamlines: bool,
 }
 
 impl LiveRender {
@@ -81,6 +87,8 @@ impl LiveRender {
                 .as_deref()
                 .map(render::parse_range)
                 .transpose()?,
+            arrows: self.render_arrows,
+            streamlines: self.render_streamlines,
             ..render::Options::default()
         }))
     }
@@ -185,6 +193,12 @@ enum Command {
         /// Output folder [default: DIR/render/].
         #[arg(long, value_name = "DIR2")]
         out: Option<PathBuf>,
+        /// Velocity arrows over the particles, from the velocity interpolated on a grid.
+        #[arg(long)]
+        arrows: bool,
+        /// Evenly spaced streamlines over the particles.
+        #[arg(long)]
+        streamlines: bool,
     },
     /// List the cases in a folder.
     List {
@@ -239,7 +253,18 @@ fn dispatch(cli: Cli) -> ExitCode {
             gif,
             fps,
             out,
-        } => cmd_render(&dir, &field, every, &size, range.as_deref(), gif, fps, out),
+            arrows,
+            streamlines,
+        } => cmd_render(
+            &dir,
+            &field,
+            every,
+            &size,
+            range.as_deref(),
+            (gif, fps),
+            out,
+            (arrows, streamlines),
+        ),
         Command::Sweep(args) => sweep_cmd::cmd_sweep(args),
         Command::Validate {
             names,
@@ -366,9 +391,9 @@ fn cmd_render(
     every: usize,
     size: &str,
     range: Option<&str>,
-    gif: bool,
-    fps: f64,
+    (gif, fps): (bool, f64),
     out: Option<PathBuf>,
+    (arrows, streamlines): (bool, bool),
 ) -> ExitCode {
     use sphfsi::render;
     let opts = (|| {
@@ -380,6 +405,8 @@ fn cmd_render(
             gif,
             fps,
             out,
+            arrows,
+            streamlines,
         })
     })();
     match opts.and_then(|o| render::render(dir, &o)) {

@@ -490,3 +490,81 @@ fn run_with_render_refuses_what_it_cannot_draw_before_writing_anything() {
     );
     assert!(!out.exists(), "nothing is written");
 }
+
+#[test]
+fn arrows_and_streamlines_follow_the_exact_taylor_green_field() {
+    use sphfsi::kernel::KernelKind;
+    use sphfsi::math::Vec2;
+    use sphfsi::render::flow::{Particles, VelocityGrid};
+    use std::f64::consts::PI;
+    let dir = run_rendering(
+        "tg",
+        "cases/taylor_green.toml",
+        &[
+            "--set",
+            "time.end=0.001",
+            "--set",
+            "time.output_interval=0.001",
+        ],
+    );
+    // Frame 0: u = -cos 2πx sin 2πy, v = sin 2πx cos 2πy, stream function
+    // ψ = cos 2πx cos 2πy / 2π.
+    let exact = |p: Vec2| {
+        let (x, y) = (2.0 * PI * p.x, 2.0 * PI * p.y);
+        Vec2::new(-x.cos() * y.sin(), x.sin() * y.cos())
+    };
+    let psi = |p: Vec2| (2.0 * PI * p.x).cos() * (2.0 * PI * p.y).cos() / (2.0 * PI);
+    let frame = &frames::list_frames(&dir).unwrap()[0];
+    let mut f = FluidFile::open(&frame.path).unwrap();
+    let (mut pos, mut vel, mut mass, mut rho) = (vec![], vec![], vec![], vec![]);
+    f.positions(&mut pos).unwrap();
+    f.velocities(&mut vel).unwrap();
+    f.component("mass", 0, &mut mass).unwrap();
+    f.component("density", 0, &mut rho).unwrap();
+    let p = Particles {
+        pos: &pos,
+        vel: &vel,
+        mass: &mass,
+        rho: &rho,
+    };
+    let dx = 0.01;
+    let (lo, hi) = (Vec2::new(0.05, 0.05), Vec2::new(0.95, 0.95));
+    let grid = VelocityGrid::new(&p, (KernelKind::CubicSpline, 1.3 * dx, dx), lo, hi, dx);
+    // The linear MLS fit smooths a sine over the support by about (k h)² = 0.7 % (k = 2π,
+    // h = 1.3 dx); 2 % of U leaves room for the f32 frame.
+    for (x, v) in grid.nodes() {
+        let v = v.expect("every node is in the water");
+        assert!(
+            (v - exact(x)).norm() < 0.02,
+            "{x:?}: {v:?} vs {:?}",
+            exact(x)
+        );
+    }
+    // Streamlines are lines of constant ψ. The smoothing above scales the velocity without
+    // turning it (the field is an eigenfunction of the Laplacian); the bilinear field
+    // between nodes turns it by about (k dx)² / 8 = 0.5 %, which over a vortex's loop
+    // (length about 1) moves ψ by 0.005, 3 % of ψ's largest value 1/2π: 5 % is the bound.
+    let lines = grid.streamlines(0.05);
+    assert!(lines.len() >= 8, "{} streamlines", lines.len());
+    for l in &lines {
+        let (a, b) = l
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &q| {
+                (a.min(psi(q)), b.max(psi(q)))
+            });
+        assert!(b - a < 0.05 / (2.0 * PI), "ψ from {a} to {b} along a line");
+    }
+    // The command draws them: the flow's dark grey appears over the particles.
+    let out = tmp("tg-out");
+    render_ok(
+        &dir,
+        &["--arrows", "--streamlines", "--out", out.to_str().unwrap()],
+    );
+    let pix = png(&out.join("fluid_000000.png"));
+    let flow = pix
+        .data()
+        .chunks(4)
+        .filter(|q| q[..3] == [30, 30, 30])
+        .count();
+    assert!(flow > 1000, "{flow} pixels of arrows and streamlines");
+}

@@ -243,6 +243,67 @@ pub fn body(pix: &mut Pixmap, view: &View, shape: &BodyShape, pose: Pose, dx: f6
     pix.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
 }
 
+/// The colour of arrows and streamlines: a dark grey, not the bodies' black, so that an
+/// outline stays apart from the flow drawn over it.
+const FLOW: [u8; 3] = [30, 30, 30];
+
+/// Strokes the world polylines `lines` in the flow's colour, `width` pixels wide, over a
+/// white halo that keeps them visible on the colour maps' dark ends.
+pub fn polylines<'a>(
+    pix: &mut Pixmap,
+    view: &View,
+    lines: impl IntoIterator<Item = &'a [crate::math::Vec2]>,
+    width: f32,
+) {
+    let mut pb = PathBuilder::new();
+    for line in lines {
+        for (k, q) in line.iter().enumerate() {
+            let (x, y) = view.px([q.x as f32, q.y as f32]);
+            if k == 0 {
+                pb.move_to(x, y);
+            } else {
+                pb.line_to(x, y);
+            }
+        }
+    }
+    let Some(path) = pb.finish() else {
+        return;
+    };
+    for (colour, alpha, w) in [([255, 255, 255], 150, 2.2 * width), (FLOW, 255, width)] {
+        let mut paint = Paint::default();
+        paint.set_color_rgba8(colour[0], colour[1], colour[2], alpha);
+        paint.anti_alias = true;
+        let stroke = Stroke {
+            width: w,
+            line_cap: tiny_skia::LineCap::Round,
+            line_join: tiny_skia::LineJoin::Round,
+            ..Stroke::default()
+        };
+        pix.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+    }
+}
+
+/// Arrows from each world point `from` along its world vector `along`, heads a third of
+/// their length, `width` pixels wide.
+pub fn arrows(
+    pix: &mut Pixmap,
+    view: &View,
+    arrows: &[(crate::math::Vec2, crate::math::Vec2)],
+    width: f32,
+) {
+    let mut lines: Vec<[crate::math::Vec2; 3]> = Vec::with_capacity(2 * arrows.len());
+    let (s, c) = 0.45f64.sin_cos();
+    for &(from, along) in arrows {
+        let tip = from + along;
+        let back = -along / 3.0;
+        let left = crate::math::Vec2::new(c * back.x - s * back.y, s * back.x + c * back.y);
+        let right = crate::math::Vec2::new(c * back.x + s * back.y, -s * back.x + c * back.y);
+        lines.push([from, tip, tip]);
+        lines.push([tip + left, tip, tip + right]);
+    }
+    polylines(pix, view, lines.iter().map(|l| &l[..]), width);
+}
+
 /// Writes "t = 1.234 s" in the top-left corner.
 pub fn time(pix: &mut Pixmap, layout: Layout, t: f64) {
     let f = layout.font;

@@ -7,19 +7,35 @@ use tiny_skia::Pixmap;
 
 /// The PNG file of `pix`.
 pub fn png(pix: &Pixmap) -> Result<Vec<u8>, png::EncodingError> {
-    let mut rgb = Vec::with_capacity(3 * pix.data().len() / 4);
+    let mut buffers = Buffers::default();
+    png_into(pix, &mut buffers)?;
+    Ok(buffers.file)
+}
+
+/// The buffers of one encoding, kept by a caller that encodes picture after picture: a
+/// fresh buffer of a picture's size is new memory, whose page faults cost as much as the
+/// encoding.
+#[derive(Debug, Default)]
+pub struct Buffers {
+    rgb: Vec<u8>,
+    /// The PNG file.
+    pub file: Vec<u8>,
+}
+
+/// Encodes `pix` into `b.file`.
+pub fn png_into(pix: &Pixmap, b: &mut Buffers) -> Result<(), png::EncodingError> {
+    b.rgb.clear();
     for px in pix.data().chunks_exact(4) {
-        rgb.extend_from_slice(&px[..3]);
+        b.rgb.extend_from_slice(&px[..3]);
     }
-    let mut out = Vec::with_capacity(rgb.len() / 8);
-    let mut encoder = png::Encoder::new(&mut out, pix.width(), pix.height());
+    b.file.clear();
+    let mut encoder = png::Encoder::new(&mut b.file, pix.width(), pix.height());
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     encoder.set_compression(png::Compression::Fast);
     let mut writer = encoder.write_header()?;
-    writer.write_image_data(&rgb)?;
-    writer.finish()?;
-    Ok(out)
+    writer.write_image_data(&b.rgb)?;
+    writer.finish()
 }
 
 #[cfg(test)]

@@ -227,12 +227,28 @@ impl FluidFile {
     /// The values of `field`, one per particle.
     pub fn field(&mut self, field: Field, out: &mut Vec<f32>) -> Result<(), RenderError> {
         let (name, component) = field.array();
-        let Some(a) = self.arrays.iter().find(|a| a.name == name).cloned() else {
+        if !self.has(name) {
             return Err(RenderError::MissingField {
                 field: field.name(),
                 path: self.path.clone(),
                 written: self.names().map(str::to_string).collect(),
             });
+        }
+        self.component(name, component, out)
+    }
+
+    /// Component `component` of the array `name`, one per particle.
+    pub fn component(
+        &mut self,
+        name: &str,
+        component: usize,
+        out: &mut Vec<f32>,
+    ) -> Result<(), RenderError> {
+        let Some(a) = self.arrays.iter().find(|a| a.name == name).cloned() else {
+            return Err(RenderError::bad(
+                &self.path,
+                format!("the frame has no array `{name}`"),
+            ));
         };
         if component >= a.components {
             return Err(RenderError::bad(
@@ -252,6 +268,16 @@ impl FluidFile {
                 f32::from_le_bytes(b)
             }
         }));
+        Ok(())
+    }
+
+    /// The velocities, as (u, v).
+    pub fn velocities(&mut self, out: &mut Vec<[f32; 2]>) -> Result<(), RenderError> {
+        let (mut u, mut v) = (Vec::new(), Vec::new());
+        self.component("velocity", 0, &mut u)?;
+        self.component("velocity", 1, &mut v)?;
+        out.clear();
+        out.extend(u.into_iter().zip(v).map(|(u, v)| [u, v]));
         Ok(())
     }
 }
@@ -313,6 +339,10 @@ pub fn boundary(dir: &Path, walls: usize) -> Result<BoundaryPoints, RenderError>
 pub struct CaseInfo {
     /// Particle spacing (m).
     pub dx: f64,
+    /// Smoothing length over spacing (`discretization.h_factor`).
+    pub h_factor: f64,
+    /// The kernel.
+    pub kernel: Option<crate::kernel::KernelKind>,
     /// Walls in the case.
     pub walls: usize,
     /// The bodies, by name.
@@ -333,6 +363,13 @@ pub fn case_info(dir: &Path) -> Result<CaseInfo, RenderError> {
             .and_then(|d| d.get("dx"))
             .and_then(toml::Value::as_float)
             .unwrap_or(0.0);
+        // The kernel and smoothing length with the case's defaults, for the velocity
+        // grid; a case this version cannot load still renders, without them.
+        if let Ok(loaded) = crate::case::Case::from_text(&text, &path.display().to_string(), &[]) {
+            let d = &loaded.case.discretization;
+            info.h_factor = d.h_factor;
+            info.kernel = Some(d.kernel);
+        }
         info.walls = table
             .get("walls")
             .and_then(toml::Value::as_table)

@@ -10,7 +10,7 @@
 //! range from the same case and frame 0, so its pictures match those before the stop.
 
 use super::frames::{FrameRef, Pose};
-use super::{Field, Options, RangeSource, RenderError, Scene, write_png};
+use super::{Field, Options, RangeSource, RenderError, Scene, encode, write_png_with};
 use crate::error::RunError;
 use crate::output::writer::{BodyPose, FrameHook};
 use crate::simulation::Simulation;
@@ -104,9 +104,14 @@ pub struct Live {
     field: Field,
     size: (u32, u32),
     range: Option<(f64, f64)>,
+    arrows: bool,
+    streamlines: bool,
     scales: Scales,
     /// Built from frame 0 when the first picture is drawn.
     scene: Option<Scene>,
+    /// The picture and the encoder's buffers, reused frame after frame.
+    pix: Option<tiny_skia::Pixmap>,
+    buffers: encode::Buffers,
     /// Pictures of this process, as (time, file name).
     written: Vec<(f64, String)>,
 }
@@ -136,8 +141,12 @@ impl Live {
             field: opts.field,
             size: opts.size,
             range: opts.range,
+            arrows: opts.arrows,
+            streamlines: opts.streamlines,
             scales: Scales::of(sim),
             scene: None,
+            pix: None,
+            buffers: encode::Buffers::default(),
             written: Vec::new(),
         })
     }
@@ -151,23 +160,32 @@ impl Live {
                 Some(r) => RangeSource::Given(r),
                 None => RangeSource::Physics(&self.scales),
             };
-            self.scene = Some(Scene::new(&self.dir, &first, self.field, self.size, range)?);
+            let ask = super::FlowAsk {
+                arrows: self.arrows,
+                streamlines: self.streamlines,
+                speed: self.scales.speed,
+            };
+            self.scene = Some(Scene::new(
+                &self.dir, &first, self.field, self.size, range, ask,
+            )?);
         }
         let scene = self.scene.as_ref().expect("built above");
         let frame = FrameRef {
             time,
             path: path.to_path_buf(),
         };
-        let pix = scene.draw(&frame, |name| {
+        let pix = self.pix.get_or_insert_with(|| scene.background.clone());
+        let pose = |name: &str| {
             let (_, [x, y, angle]) = poses.iter().find(|(n, _)| n == name)?;
             Some(Pose {
                 x: *x,
                 y: *y,
                 angle: *angle,
             })
-        })?;
+        };
+        scene.draw_into(&frame, pose, pix)?;
         let name = format!("{}.png", frame.stem());
-        write_png(&pix, &self.out.join(&name))?;
+        write_png_with(pix, &self.out.join(&name), &mut self.buffers)?;
         self.written.push((time, name));
         Ok(())
     }

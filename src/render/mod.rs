@@ -10,6 +10,7 @@
 pub mod colormap;
 pub mod draw;
 pub mod encode;
+pub mod flow;
 pub mod frames;
 pub mod gif;
 pub mod live;
@@ -215,6 +216,10 @@ pub struct Options {
     pub fps: f64,
     /// Output folder; by default `<dir>/render`.
     pub out: Option<PathBuf>,
+    /// Velocity arrows over the particles.
+    pub arrows: bool,
+    /// Streamlines over the particles.
+    pub streamlines: bool,
 }
 
 impl Default for Options {
@@ -227,6 +232,8 @@ impl Default for Options {
             gif: false,
             fps: 25.0,
             out: None,
+            arrows: false,
+            streamlines: false,
         }
     }
 }
@@ -399,6 +406,41 @@ struct Scene {
     dx: f64,
     bodies: Vec<(String, crate::case::BodyShape)>,
     field: Field,
+    flow: Option<Flow>,
+}
+
+/// How the flow is drawn over the particles: velocity arrows and streamlines from the
+/// velocity on a grid ([`flow::VelocityGrid`]) over the box of frame 0's particles.
+struct Flow {
+    kernel: crate::kernel::KernelKind,
+    h: f64,
+    lo: crate::math::Vec2,
+    hi: crate::math::Vec2,
+    /// Arrows' spacing (m), if drawn.
+    arrows: Option<f64>,
+    /// Streamlines' separation (m), if drawn.
+    streamlines: Option<f64>,
+    /// The speed of an arrow as long as the spacing (m/s).
+    speed: f64,
+}
+
+/// Arrows' spacing and streamlines' separation in pixels: far enough apart to read each.
+const ARROW_SPACING_PX: f64 = 28.0;
+const STREAMLINE_SEPARATION_PX: f64 = 22.0;
+/// The speed drawn as an arrow one spacing long, as a fraction of the flow's top speed: a
+/// flow's bulk moves at a fraction of its fastest (a cavity's lid, a surge's tip), which
+/// arrows scaled to the top would draw as dots.
+const ARROW_SPEED_FRACTION: f64 = 0.5;
+/// The longest arrow, in spacings: a splash much faster than the flow's scale would cross
+/// its neighbours.
+const LONGEST_ARROW: f64 = 1.5;
+
+/// What to draw of the flow, and the speed that scales its arrows.
+#[derive(Debug, Clone, Copy, Default)]
+struct FlowAsk {
+    arrows: bool,
+    streamlines: bool,
+    speed: f64,
 }
 
 impl Scene {
@@ -410,6 +452,7 @@ impl Scene {
         field: Field,
         (w, h): (u32, u32),
         range: RangeSource<'_>,
+        ask: FlowAsk,
     ) -> Result<Self, RenderError> {
         let info = frames::case_info(dir)?;
         let mut file = FluidFile::open(first)?;
@@ -458,6 +501,33 @@ impl Scene {
         };
         let background = draw::background(w, h, layout, &view, walls, &scale, &caption)
             .expect("the size is checked");
+        let flow = (ask.arrows || ask.streamlines)
+            .then(|| {
+                let kernel = info.kernel.ok_or(RenderError::BadFile {
+                    path: dir.join("case.toml"),
+                    msg: "arrows and streamlines need the case's kernel and smoothing length, and this case.toml does not load".into(),
+                })?;
+                let (lo, hi) = start.iter().fold(
+                    (
+                        crate::math::Vec2::repeat(f64::INFINITY),
+                        crate::math::Vec2::repeat(f64::NEG_INFINITY),
+                    ),
+                    |(lo, hi), p| {
+                        let p = crate::math::Vec2::new(p[0] as f64, p[1] as f64);
+                        (lo.inf(&p), hi.sup(&p))
+                    },
+                );
+                Ok::<_, RenderError>(Flow {
+                    kernel,
+                    h: info.h_factor * info.dx,
+                    lo,
+                    hi,
+                    arrows: ask.arrows.then(|| ARROW_SPACING_PX / view.s),
+                    streamlines: ask.streamlines.then(|| STREAMLINE_SEPARATION_PX / view.s),
+                    speed: ask.speed,
+                })
+            })
+            .transpose()?;
         Ok(Self {
             background,
             layout,
@@ -467,7 +537,56 @@ impl Scene {
             dx: info.dx,
             bodies: info.bodies,
             field,
+            flow,
         })
+    }
+
+    /// Draws the arrows and streamlines of the frame `file` over `pix`.
+    fn draw_flow(
+        &self,
+        flow: &Flow,
+        file: &mut FluidFile,
+        pos: &[[f32; 2]],
+        pix: &mut tiny_skia::Pixmap,
+    ) -> Result<(), RenderError> {
+        let (mut vel, mut mass, mut rho) = (Vec::new(), Vec::new(), Vec::new());
+        file.velocities(&mut vel)?;
+        file.component("mass", 0, &mut mass)?;
+        file.component("density", 0, &mut rho)?;
+        let particles = flow::Particles {
+            pos,
+            vel: &vel,
+            mass: &mass,
+            rho: &rho,
+        };
+        let kernel = (flow.kernel, flow.h, self.dx);
+        let width = (0.1 * self.layout.font).max(1.4);
+        if let Some(sep) = flow.streamlines {
+            // Nodes at most a spacing apart, and at least a few pixels.
+            let step = self.dx.max(5.0 / self.view.s).min(0.5 * sep);
+            let grid = flow::VelocityGrid::new(&particles, kernel, flow.lo, flow.hi, step);
+            let lines = grid.streamlines(sep);
+            draw::polylines(pix, &self.view, lines.iter().map(Vec::as_slice), width);
+        }
+        if let Some(spacing) = flow.arrows {
+            let grid = flow::VelocityGrid::new(&particles, kernel, flow.lo, flow.hi, spacing);
+            let speed = ARROW_SPEED_FRACTION
+                * if flow.speed > 0.0 {
+                    flow.speed
+                } else {
+                    grid.max_speed()
+                };
+            let arrows: Vec<_> = grid
+                .nodes()
+                .filter_map(|(x, v)| {
+                    let v = v?;
+                    let len = (v.norm() / speed).min(LONGEST_ARROW);
+                    (speed > 0.0 && len > 0.05).then(|| (x, v.normalize() * (0.9 * len * spacing)))
+                })
+                .collect();
+            draw::arrows(pix, &self.view, &arrows, width);
+        }
+        Ok(())
     }
 
     /// The picture of `frame`, with each body at `pose(name)`.
@@ -476,6 +595,18 @@ impl Scene {
         frame: &FrameRef,
         pose: impl Fn(&str) -> Option<Pose>,
     ) -> Result<tiny_skia::Pixmap, RenderError> {
+        let mut pix = self.background.clone();
+        self.draw_into(frame, pose, &mut pix)?;
+        Ok(pix)
+    }
+
+    /// [`Scene::draw`] into `pix`, a picture of the scene's size.
+    fn draw_into(
+        &self,
+        frame: &FrameRef,
+        pose: impl Fn(&str) -> Option<Pose>,
+        pix: &mut tiny_skia::Pixmap,
+    ) -> Result<(), RenderError> {
         let mut file = FluidFile::open(&frame.path)?;
         let (mut pos, mut val) = (
             Vec::with_capacity(file.len()),
@@ -483,19 +614,22 @@ impl Scene {
         );
         file.positions(&mut pos)?;
         file.field(self.field, &mut val)?;
-        let mut pix = self.background.clone();
+        pix.data_mut().copy_from_slice(self.background.data());
         for (&p, &v) in pos.iter().zip(&val) {
             let (x, y) = self.view.px(p);
-            draw::disc(&mut pix, x, y, self.radius, self.scale.colour(v));
+            draw::disc(pix, x, y, self.radius, self.scale.colour(v));
+        }
+        if let Some(flow) = &self.flow {
+            self.draw_flow(flow, &mut file, &pos, pix)?;
         }
         let width = (0.15 * self.layout.font).max(2.0);
         for (name, shape) in &self.bodies {
             if let Some(p) = pose(name) {
-                draw::body(&mut pix, &self.view, shape, p, self.dx, width);
+                draw::body(pix, &self.view, shape, p, self.dx, width);
             }
         }
-        draw::time(&mut pix, self.layout, frame.time);
-        Ok(pix)
+        draw::time(pix, self.layout, frame.time);
+        Ok(())
     }
 
     /// What was rendered into `out`, saved there as `render.json`.
@@ -525,9 +659,18 @@ impl Scene {
 /// Writes `pix` as the PNG `path`, under a temporary name first so that a picture is
 /// either whole or absent.
 fn write_png(pix: &tiny_skia::Pixmap, path: &Path) -> Result<(), RenderError> {
-    let bytes = encode::png(pix).map_err(|e| RenderError::write(path, std::io::Error::other(e)))?;
+    write_png_with(pix, path, &mut encode::Buffers::default())
+}
+
+/// [`write_png`] with the encoding's buffers `b`.
+fn write_png_with(
+    pix: &tiny_skia::Pixmap,
+    path: &Path,
+    b: &mut encode::Buffers,
+) -> Result<(), RenderError> {
+    encode::png_into(pix, b).map_err(|e| RenderError::write(path, std::io::Error::other(e)))?;
     let tmp = path.with_extension("png.tmp");
-    std::fs::write(&tmp, bytes)
+    std::fs::write(&tmp, &b.file)
         .and_then(|_| std::fs::rename(&tmp, path))
         .map_err(|e| {
             let _ = std::fs::remove_file(&tmp);
@@ -544,7 +687,17 @@ pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
         Some(r) => RangeSource::Given(r),
         None => RangeSource::Frames(&chosen),
     };
-    let scene = Scene::new(dir, &all[0].path, opts.field, opts.size, range)?;
+    let ask = FlowAsk {
+        arrows: opts.arrows,
+        streamlines: opts.streamlines,
+        // The arrows' scale: the fastest particle of the frames rendered.
+        speed: if opts.arrows {
+            extremes(&chosen, Field::Speed)?.1
+        } else {
+            0.0
+        },
+    };
+    let scene = Scene::new(dir, &all[0].path, opts.field, opts.size, range, ask)?;
     let trajectories = Trajectories::read(dir)?;
     let out = opts.out.clone().unwrap_or_else(|| dir.join("render"));
     std::fs::create_dir_all(&out).map_err(|e| RenderError::write(&out, e))?;
