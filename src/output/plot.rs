@@ -1,8 +1,10 @@
-//! PNG line plots of simulation against reference (the `sphfsi validate` figures), drawn
-//! with plotters' bitmap backend and the embedded DejaVu Sans font (assets/fonts, free
+//! PNG line plots: simulation against reference (the `sphfsi validate` figures), a sweep's
+//! metrics, and `sphfsi plot`'s columns of a run. Drawn in memory with plotters' bitmap
+//! backend and the embedded DejaVu Sans font (assets/fonts, free
 //! licence), so no system font is needed.
 
 use crate::error::RunError;
+use plotters::backend::BGRXPixel;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -43,11 +45,54 @@ fn register_font() {
     });
 }
 
+/// The validation and sweep figures' size (pixels).
+pub const DEFAULT_SIZE: (u32, u32) = (900, 600);
+
+/// An axis label with its units, "time (s)"; a quantity without units (a count, a ratio)
+/// is its name alone.
+pub fn axis_label(name: &str, units: &str) -> String {
+    if units.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name} ({units})")
+    }
+}
+
 /// Writes `plot` as a 900 × 600 PNG into `dir`.
 pub fn write_png(dir: &Path, plot: &Plot) -> Result<(), RunError> {
-    register_font();
     let path = dir.join(format!("{}.png", plot.stem));
-    let err = |e: String| RunError::output(&path, std::io::Error::other(e));
+    write_png_file(&path, plot, DEFAULT_SIZE)
+}
+
+/// Writes `plot` as a PNG of `size` pixels to `path`, whole or not at all (drawn in memory,
+/// then written through a temporary file).
+pub fn write_png_file(path: &Path, plot: &Plot, size: (u32, u32)) -> Result<(), RunError> {
+    let png = png_bytes(plot, size).map_err(|e| RunError::output(path, e))?;
+    super::write_atomic(path, &png)
+}
+
+/// `plot` drawn at `size` pixels and encoded as PNG.
+pub fn png_bytes(plot: &Plot, size: (u32, u32)) -> Result<Vec<u8>, String> {
+    let (w, h) = size;
+    let mut pixels = vec![0u8; w as usize * h as usize * 4];
+    draw(plot, size, &mut pixels).map_err(|e| e.to_string())?;
+    // The backend wrote blue, green, red and left the fourth byte; tiny-skia takes
+    // premultiplied RGBA, which for opaque pixels is plain RGBA.
+    for px in pixels.chunks_exact_mut(4) {
+        px.swap(0, 2);
+        px[3] = 255;
+    }
+    let size = tiny_skia::IntSize::from_wh(w, h).ok_or("the picture has no pixels")?;
+    tiny_skia::Pixmap::from_vec(pixels, size)
+        .ok_or("the picture's buffer does not match its size")?
+        .encode_png()
+        .map_err(|e| e.to_string())
+}
+
+type DrawResult = Result<(), Box<dyn std::error::Error>>;
+
+fn draw(plot: &Plot, (w, h): (u32, u32), pixels: &mut [u8]) -> DrawResult {
+    register_font();
     let all = plot
         .series
         .iter()
@@ -72,54 +117,65 @@ pub fn write_png(dir: &Path, plot: &Plot) -> Result<(), RunError> {
         (y0, y1) = (c - 1.0, c + 1.0);
     }
     let pad = 0.05 * (y1 - y0);
-    let root = BitMapBackend::new(&path, (900, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+    // Text and margins grow with the picture, from the 900 × 600 figure's sizes, and
+    // shrink no further than stays readable.
+    let scale = (w as f64 / 900.0).min(h as f64 / 600.0).max(0.75);
+    let px = |n: f64| (n * scale).round() as u32;
+    let root =
+        BitMapBackend::<BGRXPixel>::with_buffer_and_format(pixels, (w, h))?.into_drawing_area();
+    root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(&plot.title, ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-        .map_err(|e| err(e.to_string()))?;
+        .caption(&plot.title, ("sans-serif", px(22.0)))
+        .margin(px(15.0))
+        .x_label_area_size(px(45.0))
+        .y_label_area_size(px(70.0))
+        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
     chart
         .configure_mesh()
         .x_desc(&plot.x_label)
         .y_desc(&plot.y_label)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(e.to_string()))?;
+        .label_style(("sans-serif", px(15.0)))
+        .draw()?;
     let colours = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+    let (stroke, radius) = (px(2.0), px(4.0) as i32);
     for (k, s) in plot.series.iter().enumerate() {
         let c = colours[k % colours.len()];
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .copied()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .collect();
+        let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
         if s.markers {
             chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.stroke_width(2))))
-                .map_err(|e| err(e.to_string()))?
+                .draw_series(
+                    s.points
+                        .iter()
+                        .filter(finite)
+                        .map(|&p| Circle::new(p, radius, c.stroke_width(stroke))),
+                )?
                 .label(&s.label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.stroke_width(2)));
+                .legend(move |(x, y)| Circle::new((x + 10, y), radius, c.stroke_width(stroke)));
         } else {
+            // A point without a value (a probe's point outside the water) breaks the line
+            // rather than being bridged.
+            let mut pieces = s
+                .points
+                .split(|p| !(p.0.is_finite() && p.1.is_finite()))
+                .filter(|piece| !piece.is_empty());
+            let first = pieces.next().unwrap_or_default();
             chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                .map_err(|e| err(e.to_string()))?
+                .draw_series(LineSeries::new(first.to_vec(), c.stroke_width(stroke)))?
                 .label(&s.label)
                 .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(stroke))
                 });
+            for piece in pieces {
+                chart.draw_series(LineSeries::new(piece.to_vec(), c.stroke_width(stroke)))?;
+            }
         }
     }
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(e.to_string()))?;
-    root.present().map_err(|e| err(e.to_string()))?;
+        .label_font(("sans-serif", px(15.0)))
+        .draw()?;
+    root.present()?;
     Ok(())
 }
