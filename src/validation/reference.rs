@@ -30,6 +30,16 @@ pub const GHIA_U: &str = include_str!("../../assets/reference/ghia1982_u_vertica
 /// Ghia et al. 1982, `v/U` on `y = L/2`, Re = 100 and 1000.
 pub const GHIA_V: &str =
     include_str!("../../assets/reference/ghia1982_v_horizontal_centerline.csv");
+/// Martin & Moyce 1952, n² = 2 (Table 2): the dam break's surge front.
+pub const MARTIN_MOYCE: &str =
+    include_str!("../../assets/reference/martin_moyce1952_front_n2_2_table2.csv");
+
+/// Martin & Moyce's surge front `(T, Z)`: `T = t sqrt(2g/a)`, `Z = z/a`, `z` the front's
+/// distance from the back wall and `a` the column's width (its height is `2a`).
+pub fn martin_moyce_front() -> Vec<(f64, f64)> {
+    column(MARTIN_MOYCE, 1)
+}
+
 /// Conduction in a square: centre `θ` against Fo.
 pub const CONDUCTION: &str =
     include_str!("../../assets/reference/conduction_square_center_FORMULA.csv");

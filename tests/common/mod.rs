@@ -52,10 +52,7 @@ pub fn interp(pts: &[(f64, f64)], x: f64) -> f64 {
 
 /// Martin & Moyce (1952), n² = 2: the surge front (T, Z) of Table 2.
 pub fn martin_moyce_front() -> Vec<(f64, f64)> {
-    reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
-        .into_iter()
-        .map(|r| (r[0], r[1]))
-        .collect()
+    sphfsi::validation::reference::martin_moyce_front()
 }
 
 /// Least-squares dZ/dT of a dam-break front over 1.5 ≤ T ≤ 3, where the front runs at a
