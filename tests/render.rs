@@ -8,35 +8,17 @@ use sphfsi::render::colormap::Colormap;
 use sphfsi::render::frames::{FluidFile, Trajectories};
 use sphfsi::render::{Field, frames};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-fn sphfsi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sphfsi"))
-        .args(args)
-        .current_dir(common::crate_path(""))
-        .output()
-        .unwrap()
-}
+use common::cli::{fails_with_2, png, sphfsi};
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("sphfsi-render-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::cli::tmp(&format!("render-{name}"))
 }
 
 /// Runs `case` once per test binary into its own folder.
 fn run(cell: &'static OnceLock<PathBuf>, name: &str, case: &str, set: &[&str]) -> &'static Path {
-    cell.get_or_init(|| {
-        let out = tmp(name);
-        let mut args = vec!["run", case, "--out", out.to_str().unwrap(), "--quiet"];
-        for s in set {
-            args.extend(["--set", s]);
-        }
-        let o = sphfsi(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        out
-    })
+    common::cli::run_once(cell, &format!("render-{name}"), case, set)
 }
 
 fn hydrostatic() -> &'static Path {
@@ -84,10 +66,6 @@ fn render_ok(dir: &Path, args: &[&str]) -> serde_json::Value {
         .map_or(dir.join("render"), |k| PathBuf::from(args[k + 1]));
     let text = std::fs::read_to_string(out.join("render.json")).unwrap();
     serde_json::from_str(&text).unwrap()
-}
-
-fn png(path: &Path) -> tiny_skia::Pixmap {
-    tiny_skia::Pixmap::load_png(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// The pixel of world point `p` under the view of `report`.
@@ -283,14 +261,6 @@ fn the_box_outline_is_drawn_where_bodies_csv_puts_it_and_the_gif_has_every_frame
     assert_eq!(r["colormap"], "RdBu (reversed)");
     let range = r["range"].as_array().unwrap();
     assert_eq!(range[0].as_f64().unwrap(), -range[1].as_f64().unwrap());
-}
-
-fn fails_with_2(args: &[&str], says: &str) {
-    let o = sphfsi(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(err.contains(says), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{err}");
 }
 
 #[test]
