@@ -27,6 +27,7 @@ pub mod neighbors;
 pub mod output;
 pub mod particles;
 pub mod passes;
+pub mod plot;
 pub mod profile;
 pub mod render;
 pub mod run;

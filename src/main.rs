@@ -1,4 +1,5 @@
-//! The `sphfsi` command line: run, check, sweep and list cases, render a run's frames.
+//! The `sphfsi` command line: run, check, sweep and list cases, render a run's frames and
+//! plot its columns.
 
 mod signals;
 mod sweep_cmd;
@@ -133,6 +134,38 @@ enum Command {
         #[arg(long, value_name = "DIR2")]
         out: Option<PathBuf>,
     },
+    /// Draw columns of a run's CSV output as a PNG line plot with labelled axes and units,
+    /// the case's reference data overlaid (the dam break's front against Martin & Moyce,
+    /// the cavities' centre lines against Ghia et al., the channel flows' exact profiles).
+    #[command(after_help = PLOT_EXIT_CODES)]
+    Plot {
+        /// The run's output folder (finished, interrupted or running).
+        dir: PathBuf,
+        /// Columns to draw, one curve each, sharing one unit (e.g. front_x, or u).
+        #[arg(required = true)]
+        columns: Vec<String>,
+        /// The column along x [default: s for a probe, time otherwise].
+        #[arg(long, value_name = "COLUMN")]
+        vs: Option<String>,
+        /// Read bodies.csv's rows of this body.
+        #[arg(long, value_name = "NAME")]
+        body: Option<String>,
+        /// Read probes/NAME.csv at one output time (with --at).
+        #[arg(long, value_name = "NAME")]
+        probe: Option<String>,
+        /// The probe's output time nearest T (s).
+        #[arg(long, value_name = "T", allow_hyphen_values = true)]
+        at: Option<f64>,
+        /// The PNG [default: DIR/plots/<name>.png]; a JSON file of the curves goes beside it.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Picture size in pixels.
+        #[arg(long, value_name = "WxH", default_value = "900x600")]
+        size: String,
+        /// Leave out the case's reference data.
+        #[arg(long)]
+        no_reference: bool,
+    },
     /// List the cases in a folder.
     List {
         /// The folder.
@@ -188,6 +221,29 @@ fn dispatch(cli: Cli) -> ExitCode {
             fps,
             out,
         } => cmd_render(&dir, &field, every, &size, range.as_deref(), gif, fps, out),
+        Command::Plot {
+            dir,
+            columns,
+            vs,
+            body,
+            probe,
+            at,
+            out,
+            size,
+            no_reference,
+        } => {
+            let opts = sphfsi::plot::parse_size(&size).map(|size| sphfsi::plot::Options {
+                columns,
+                vs,
+                body,
+                probe,
+                at,
+                out,
+                size,
+                reference: !no_reference,
+            });
+            cmd_plot(&dir, opts)
+        }
         Command::Sweep(args) => sweep_cmd::cmd_sweep(args),
         Command::Validate {
             names,
@@ -341,6 +397,44 @@ fn cmd_render(
                 r.units,
                 r.out.display()
             );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+const PLOT_EXIT_CODES: &str = "Exit codes:
+  0    the plot is written
+  2    bad input: no run's output folder (no case.toml), an unknown column, body or probe,
+       --probe without --at or an --at outside the probe's times, columns of different
+       units, a bad --size, or a target that cannot be written";
+
+fn cmd_plot(dir: &Path, opts: Result<sphfsi::plot::Options, sphfsi::plot::PlotError>) -> ExitCode {
+    match opts.and_then(|o| sphfsi::plot::plot(dir, &o)) {
+        Ok(p) => {
+            let refs: Vec<&str> = p
+                .series
+                .iter()
+                .filter(|s| s.kind == "reference")
+                .map(|s| s.label.as_str())
+                .collect();
+            let with = if refs.is_empty() {
+                String::new()
+            } else {
+                format!(" with {}", refs.join(", "))
+            };
+            println!(
+                "{} against {}{with} in {}",
+                p.y.columns.join(", "),
+                p.x.columns.join(", "),
+                p.png.display()
+            );
+            if let Some(note) = &p.reference_note {
+                eprintln!("note: no reference drawn: {note}");
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {
