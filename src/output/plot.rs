@@ -89,6 +89,41 @@ pub fn png_bytes(plot: &Plot, size: (u32, u32)) -> Result<Vec<u8>, String> {
         .map_err(|e| e.to_string())
 }
 
+/// Tick labels for an axis spanning `lo..hi`: enough decimals for a tenth of the span
+/// (trailing zeros dropped), and powers of ten when the values are below 1e-3 or from 1e5
+/// up (a channel's velocities of 2e-5 m/s would otherwise all read 0.0).
+fn tick_format(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
+    let big = lo.abs().max(hi.abs());
+    let exponent = if big > 0.0 && !(1e-3..1e5).contains(&big) {
+        big.log10().floor() as i32
+    } else {
+        0
+    };
+    let unit = 10f64.powi(exponent);
+    // Ticks fall on multiples of 1, 2 or 5 times a power of ten, about ten per axis.
+    let step = (hi - lo) / unit / 20.0;
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10()).ceil().clamp(0.0, 12.0) as usize
+    } else {
+        3
+    };
+    move |v: &f64| {
+        let m = v / unit;
+        let text = format!("{m:.decimals$}");
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        };
+        // A tick at zero may come out as -0 from rounding.
+        let text = if text == "-0" { "0".to_string() } else { text };
+        match (exponent, text.as_str()) {
+            (0, _) | (_, "0") => text,
+            (e, _) => format!("{text}e{e}"),
+        }
+    }
+}
+
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
 fn draw(plot: &Plot, (w, h): (u32, u32), pixels: &mut [u8]) -> DrawResult {
@@ -130,10 +165,13 @@ fn draw(plot: &Plot, (w, h): (u32, u32), pixels: &mut [u8]) -> DrawResult {
         .x_label_area_size(px(45.0))
         .y_label_area_size(px(70.0))
         .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
+    let (x_tick, y_tick) = (tick_format(x0, x1), tick_format(y0 - pad, y1 + pad));
     chart
         .configure_mesh()
         .x_desc(&plot.x_label)
         .y_desc(&plot.y_label)
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(&y_tick)
         .label_style(("sans-serif", px(15.0)))
         .draw()?;
     let colours = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
