@@ -295,6 +295,20 @@ fn a_body_column_is_labelled_with_its_units() {
     png(&path);
 }
 
+/// Every column the writers' headers name has units, except `bodies.csv`'s `body` (a name).
+#[test]
+fn every_written_column_has_units() {
+    use sphfsi::plot::units::units;
+    let probe = "time,s,x,y,u,v,pressure,density,temperature";
+    let bodies = sphfsi::output::files::BODIES_HEADER;
+    for header in [sphfsi::diagnostics::Diagnostics::HEADER, bodies, probe] {
+        for c in header.split(',').filter(|c| *c != "body") {
+            assert!(units(c).is_some(), "{c} has no units");
+        }
+    }
+    assert_eq!(units("speed"), None);
+}
+
 #[test]
 fn bad_input_exits_with_2_a_message_and_writes_nothing() {
     let dam = dam_break();

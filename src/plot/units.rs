@@ -32,21 +32,3 @@ pub fn units(column: &str) -> Option<&'static str> {
         _ => return None,
     })
 }
-
-#[cfg(test)]
-mod tests {
-    use super::units;
-    use crate::diagnostics::Diagnostics;
-    use crate::output::files::BODIES_HEADER;
-
-    /// Every column the writers' headers name has units, except `body` (a name).
-    #[test]
-    fn every_written_column_has_units() {
-        let probe = "time,s,x,y,u,v,pressure,density,temperature";
-        for header in [Diagnostics::HEADER, BODIES_HEADER, probe] {
-            for c in header.split(',').filter(|c| *c != "body") {
-                assert!(units(c).is_some(), "{c} has no units");
-            }
-        }
-    }
-}
