@@ -142,7 +142,7 @@ enum Command {
         /// The run's output folder (finished, interrupted or running).
         dir: PathBuf,
         /// Columns to draw, one curve each, sharing one unit (e.g. front_x, or u).
-        #[arg(required = true)]
+        #[arg(required = true, value_name = "COLUMN")]
         columns: Vec<String>,
         /// The column along x [default: s for a probe, time otherwise].
         #[arg(long, value_name = "COLUMN")]

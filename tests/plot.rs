@@ -51,6 +51,39 @@ fn cavity() -> &'static Path {
     )
 }
 
+/// The shear cavity (Re = 1) at 10 × 10, to t = 0.2 s.
+fn shear_cavity() -> &'static Path {
+    static D: OnceLock<PathBuf> = OnceLock::new();
+    run(
+        &D,
+        "shear-cavity",
+        "cases/shear_cavity.toml",
+        &[
+            "discretization.dx=1e-4",
+            "time.end=0.2",
+            "time.output_interval=0.1",
+            "output.vtk=false",
+        ],
+    )
+}
+
+/// The Re = 100 cavity with twice the viscosity (Re = 50), briefly.
+fn cavity_re50() -> &'static Path {
+    static D: OnceLock<PathBuf> = OnceLock::new();
+    run(
+        &D,
+        "cavity-re50",
+        "cases/cavity_re100.toml",
+        &[
+            "discretization.dx=1e-4",
+            "fluid.viscosity=2e-5",
+            "time.end=0.5",
+            "time.output_interval=0.5",
+            "output.vtk=false",
+        ],
+    )
+}
+
 /// Couette flow at 20 across with a probe across the channel, to Morris's second time.
 fn couette() -> &'static Path {
     static D: OnceLock<PathBuf> = OnceLock::new();
@@ -258,6 +291,49 @@ fn the_cavity_centre_lines_are_drawn_over_ghia() {
         &["u", "--probe", "v_horizontal_centreline", "--at", "0.5"],
     );
     assert!(series(&r, "reference").is_empty());
+}
+
+#[test]
+fn the_shear_cavity_is_drawn_over_the_stokes_solution() {
+    use sphfsi::validation::reference::{STOKES_U, column};
+    let (_, r) = plot_ok(
+        shear_cavity(),
+        &["u", "--probe", "u_vertical_centreline", "--at", "0.2"],
+    );
+    let reference = series(&r, "reference");
+    assert_eq!(reference.len(), 1);
+    assert_eq!(reference[0]["label"], "Stokes flow (Re = 0)");
+    assert_eq!(points(reference[0]).len(), column(STOKES_U, 1).len());
+}
+
+#[test]
+fn a_cavity_at_another_reynolds_number_plots_without_ghia_and_says_why() {
+    let dir = cavity_re50();
+    let o = sphfsi(&[
+        "plot",
+        dir.to_str().unwrap(),
+        "u",
+        "--probe",
+        "u_vertical_centreline",
+        "--at",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains(
+            "note: no reference drawn: Ghia et al. 1982 (Re = 100) is for Re = U L / ν = 100"
+        ),
+        "{err}"
+    );
+    let json = dir.join("plots/u_vertical_centreline_u_t0.5.json");
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+    assert!(series(&r, "reference").is_empty());
+    assert!(
+        r["reference_note"].as_str().unwrap().contains("give 50"),
+        "{}",
+        r["reference_note"]
+    );
 }
 
 #[test]
