@@ -450,4 +450,13 @@ fn bad_input_exits_with_2_a_message_and_writes_nothing() {
         "cannot write",
     );
     assert!(!empty.join("plots").exists());
+    // A folder where the PNG would go is not replaced, and no temporary file is left.
+    let folder = empty.join("taken.png");
+    std::fs::create_dir_all(&folder).unwrap();
+    fails_with_2(
+        &["plot", d, "front_x", "--out", folder.to_str().unwrap()],
+        "cannot write",
+    );
+    let left: Vec<_> = std::fs::read_dir(&empty).unwrap().collect();
+    assert_eq!(left.len(), 1, "{left:?}");
 }

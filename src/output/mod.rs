@@ -39,7 +39,11 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
         let _ = std::fs::remove_file(&tmp);
         return Err(RunError::io(path, &e));
     }
-    std::fs::rename(&tmp, path).map_err(|e| RunError::io(path, &e))
+    std::fs::rename(&tmp, path).map_err(|e| {
+        // A target that cannot be replaced (a folder of that name) keeps no stray temporary.
+        let _ = std::fs::remove_file(&tmp);
+        RunError::io(path, &e)
+    })
 }
 
 /// Creates `dir` (and parents).
