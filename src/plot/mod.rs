@@ -262,29 +262,9 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), PlotError> {
 /// written only once every input is checked and the picture is drawn.
 pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
     let case = read_case(dir)?;
-    let source = match (&opts.body, &opts.probe, opts.at) {
-        (Some(_), Some(_), _) => return Err(PlotError::BodyAndProbe),
-        (_, Some(p), None) => return Err(PlotError::ProbeWithoutAt(p.clone())),
-        (_, None, Some(_)) => return Err(PlotError::AtWithoutProbe),
-        (Some(b), None, None) => Source::Body(b.clone()),
-        (None, Some(p), Some(at)) => Source::Probe {
-            name: p.clone(),
-            at,
-        },
-        (None, None, None) => Source::Timeseries,
-    };
+    let source = source_of(opts)?;
     check_size(opts.size)?;
-    let png = match &opts.out {
-        Some(p) if p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) => {
-            return Err(PlotError::BadOption {
-                option: "--out",
-                value: p.display().to_string(),
-                why: "the plot is a PNG: give a file name ending in .png",
-            });
-        }
-        Some(p) => p.clone(),
-        None => PathBuf::new(),
-    };
+    check_out(opts.out.as_deref())?;
     if opts.columns.is_empty() {
         return Err(PlotError::BadOption {
             option: "COLUMN",
@@ -310,39 +290,33 @@ pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
     if opts.reference {
         match reference::references(&case, &source, table.time) {
             Ok(refs) => {
-                for r in &refs {
-                    for c in &opts.columns {
-                        if let Some(points) = r.points(&vs, c) {
-                            info.push(SeriesInfo {
-                                label: r.label.clone(),
-                                kind: "reference",
-                                column: c.clone(),
-                                points: points.clone(),
-                            });
-                            series.push(Series {
-                                label: r.label.clone(),
-                                points,
-                                markers: r.markers,
-                            });
-                        }
-                    }
-                }
+                let (s, i) = reference_series(&refs, &vs, &opts.columns);
+                series.extend(s);
+                info.extend(i);
             }
             Err(why) => note = Some(why),
         }
     }
     let stem = stem(&source, &vs, &opts.columns, table.time);
-    let png = if opts.out.is_some() {
-        png
-    } else {
-        dir.join("plots").join(format!("{stem}.png"))
+    let png = opts
+        .out
+        .clone()
+        .unwrap_or_else(|| dir.join("plots").join(format!("{stem}.png")));
+    let x = Axis {
+        columns: vec![vs.clone()],
+        units: x_units.into(),
+        label: axis_label(&vs, x_units),
     };
-    let y_label = axis_label(&opts.columns.join(", "), y_units);
+    let y = Axis {
+        columns: opts.columns.clone(),
+        units: y_units.into(),
+        label: axis_label(&opts.columns.join(", "), y_units),
+    };
     let plot = Plot {
         stem,
         title: title(&case, &source, &vs, &opts.columns, table.time),
-        x_label: axis_label(&vs, x_units),
-        y_label: y_label.clone(),
+        x_label: x.label.clone(),
+        y_label: y.label.clone(),
         series,
     };
     let bytes = png_bytes(&plot, opts.size).map_err(|e| PlotError::write(&png, e))?;
@@ -353,21 +327,69 @@ pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
         file: source.file(),
         time: table.time,
         size: opts.size,
-        x: Axis {
-            columns: vec![vs.clone()],
-            units: x_units.into(),
-            label: plot.x_label.clone(),
-        },
-        y: Axis {
-            columns: opts.columns.clone(),
-            units: y_units.into(),
-            label: y_label,
-        },
+        x,
+        y,
         series: info,
         reference_note: note,
     };
     write(&plotted, &bytes)?;
     Ok(plotted)
+}
+
+/// The rows the options select.
+fn source_of(opts: &Options) -> Result<Source, PlotError> {
+    match (&opts.body, &opts.probe, opts.at) {
+        (Some(_), Some(_), _) => Err(PlotError::BodyAndProbe),
+        (_, Some(p), None) => Err(PlotError::ProbeWithoutAt(p.clone())),
+        (_, None, Some(_)) => Err(PlotError::AtWithoutProbe),
+        (Some(b), None, None) => Ok(Source::Body(b.clone())),
+        (None, Some(p), Some(at)) => Ok(Source::Probe {
+            name: p.clone(),
+            at,
+        }),
+        (None, None, None) => Ok(Source::Timeseries),
+    }
+}
+
+/// `--out` names a PNG: the JSON file goes beside it under the same stem.
+fn check_out(out: Option<&Path>) -> Result<(), PlotError> {
+    match out {
+        Some(p) if p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) => {
+            Err(PlotError::BadOption {
+                option: "--out",
+                value: p.display().to_string(),
+                why: "the plot is a PNG: give a file name ending in .png",
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The curves of `refs` for the plotted `columns` against `vs`, those a reference has.
+fn reference_series(
+    refs: &[reference::Reference],
+    vs: &str,
+    columns: &[String],
+) -> (Vec<Series>, Vec<SeriesInfo>) {
+    let mut out = (Vec::new(), Vec::new());
+    for r in refs {
+        for c in columns {
+            if let Some(points) = r.points(vs, c) {
+                out.1.push(SeriesInfo {
+                    label: r.label.clone(),
+                    kind: "reference",
+                    column: c.clone(),
+                    points: points.clone(),
+                });
+                out.0.push(Series {
+                    label: r.label.clone(),
+                    points,
+                    markers: r.markers,
+                });
+            }
+        }
+    }
+    out
 }
 
 /// The run's resolved case.
