@@ -3,10 +3,10 @@
 
 mod common;
 
-use common::sphfsi;
+use common::cli::sphfsi;
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    common::fresh_tmp("cli", name)
+    common::cli::tmp(&format!("cli-{name}"))
 }
 
 #[test]

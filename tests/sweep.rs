@@ -10,10 +10,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-use common::sphfsi;
+use common::cli::sphfsi;
 
 fn tmp(name: &str) -> PathBuf {
-    let d = common::fresh_tmp("sweep", name);
+    let d = common::cli::tmp(&format!("sweep-{name}"));
     std::fs::create_dir_all(&d).unwrap();
     d
 }

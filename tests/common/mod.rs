@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod cli;
 pub mod vtu;
 
 use sphfsi::{Case, LoadedCase, Simulation};
@@ -9,23 +10,6 @@ use std::path::{Path, PathBuf};
 /// Path of a file in the crate.
 pub fn crate_path(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
-
-/// Runs the `sphfsi` binary with `args` in the crate's folder.
-pub fn sphfsi(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_sphfsi"))
-        .args(args)
-        .current_dir(crate_path(""))
-        .output()
-        .unwrap()
-}
-
-/// A path in the temporary folder of this test process, `sphfsi-<kind>-<name>-<pid>`,
-/// with nothing there.
-pub fn fresh_tmp(kind: &str, name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("sphfsi-{kind}-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
 }
 
 /// Loads `cases/<name>.toml` with overrides.
@@ -69,10 +53,7 @@ pub fn interp(pts: &[(f64, f64)], x: f64) -> f64 {
 
 /// Martin & Moyce (1952), n² = 2: the surge front (T, Z) of Table 2.
 pub fn martin_moyce_front() -> Vec<(f64, f64)> {
-    reference("assets/reference/martin_moyce1952_front_n2_2_table2.csv")
-        .into_iter()
-        .map(|r| (r[0], r[1]))
-        .collect()
+    sphfsi::validation::reference::martin_moyce_front()
 }
 
 /// Least-squares dZ/dT of a dam-break front over 1.5 ≤ T ≤ 3, where the front runs at a
