@@ -341,23 +341,43 @@ pub struct Report {
     pub out: PathBuf,
 }
 
-/// The field's extremes over `frames`, read in parallel (NaN left out).
+/// The share of a frame's particles left out at each end of the automatic range: a few
+/// splash droplets, much faster than the flow (or a few particles squeezed at an impact),
+/// would otherwise set the top of the scale and leave the rest of the picture in its
+/// bottom colours.
+pub const RANGE_TAIL: f64 = 0.005;
+
+/// The field's range over `frames`, read in parallel (NaN left out): the lowest and the
+/// highest over the frames of each frame's [`RANGE_TAIL`] and `1 − RANGE_TAIL` quantiles
+/// (its extremes for `id`, a label, or a frame of under 200 particles).
 fn extremes(frames: &[FrameRef], field: Field) -> Result<(f64, f64), RenderError> {
     frames
         .par_iter()
         .map(|f| {
             let mut v = Vec::new();
             FluidFile::open(&f.path)?.field(field, &mut v)?;
-            Ok(v.iter()
-                .filter(|x| x.is_finite())
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x as f64), hi.max(x as f64))
-                }))
+            v.retain(|x| x.is_finite());
+            let tail = if field == Field::Id { 0.0 } else { RANGE_TAIL };
+            Ok(quantiles(&mut v, tail))
         })
         .try_reduce(
             || (f64::INFINITY, f64::NEG_INFINITY),
             |a, b| Ok((a.0.min(b.0), a.1.max(b.1))),
         )
+}
+
+/// The `tail` and `1 − tail` quantiles of `v` (reordering it); its extremes under 200
+/// values, where a quantile would cut whole particles of a small frame.
+fn quantiles(v: &mut [f32], tail: f64) -> (f64, f64) {
+    let n = v.len();
+    if n == 0 {
+        return (f64::INFINITY, f64::NEG_INFINITY);
+    }
+    let cut = if n < 200 { 0 } else { (tail * n as f64) as usize };
+    let (lo, hi) = (cut, n - 1 - cut);
+    let lo_v = *v.select_nth_unstable_by(lo, f32::total_cmp).1;
+    let hi_v = *v.select_nth_unstable_by(hi, f32::total_cmp).1;
+    (lo_v as f64, hi_v as f64)
 }
 
 /// The automatic range: the extremes, symmetric about zero for a signed field, widened
@@ -755,6 +775,16 @@ mod tests {
             ..Options::default()
         };
         assert!(o.check().is_err());
+    }
+
+    #[test]
+    fn quantiles_leave_out_a_few_particles_at_each_end() {
+        let mut v: Vec<f32> = (0..1000).map(|k| k as f32).collect();
+        v[999] = 1e6; // a splash droplet
+        assert_eq!(quantiles(&mut v, 0.005), (5.0, 994.0));
+        let mut small = vec![3.0, -1.0, 7.0];
+        assert_eq!(quantiles(&mut small, 0.005), (-1.0, 7.0));
+        assert_eq!(quantiles(&mut [], 0.005), (f64::INFINITY, f64::NEG_INFINITY));
     }
 
     #[test]
