@@ -17,6 +17,7 @@ mod build_boundary;
 mod field;
 mod fluid;
 mod geometry;
+mod health;
 mod lengths;
 mod limits;
 mod load;
@@ -32,7 +33,8 @@ pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
 pub use build::InitialState;
 pub use field::{Field, FieldSpec};
 pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
-pub use geometry::{BodyGeometry, WallGeometry};
+pub use geometry::{BodyGeometry, WallGeometry, wall_geometry};
+pub use health::HealthSpec;
 pub(crate) use limits::check_cell_grid;
 pub use load::LoadedCase;
 pub use overrides::apply_overrides;
@@ -90,6 +92,9 @@ pub struct Case {
     /// Periodic axes: a particle leaving one end re-enters at the other.
     #[serde(default)]
     pub periodic: PeriodicSpec,
+    /// The health monitor's limits.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub health: HealthSpec,
     /// The energy equation with heat conduction (off without this table).
     #[serde(default)]
     pub energy: Option<EnergySpec>,
@@ -186,6 +191,14 @@ pub struct TimeSpec {
     /// run; none without it (a signal still writes one).
     #[serde(default)]
     pub checkpoint_interval: Option<f64>,
+    /// Stop the run at the health monitor's first warning (exit code 3), keeping the
+    /// frames written so far.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub stop_on_warning: bool,
+}
+
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
 }
 
 fn default_cfl() -> f64 {

@@ -174,6 +174,11 @@ impl Case {
         in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;
         in_range(text, o, "time.viscous_factor", t.viscous_factor, 1e-6, 1.0)?;
+        for (key, v) in self.health.positive_keys() {
+            if let Some(v) = v {
+                positive(text, o, key, v)?;
+            }
+        }
         positive(text, o, "boundary.beta_factor", self.boundary.beta_factor)?;
         let s = &self.scheme;
         if let Some(av) = &s.artificial_viscosity {

@@ -1,0 +1,40 @@
+//! The run's health limits (`[health]`): the bands the health monitor
+//! ([`crate::health`]) holds each quantity to. Every key is optional; the defaults and the
+//! reasons for them are in `docs/health.md`.
+
+use serde::{Deserialize, Serialize};
+
+/// `[health]`: overrides of the monitor's limits.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HealthSpec {
+    /// Largest `|ρ/ρ0 − 1|` before a warning; default `max(3 %, Ma + 2 Ma²)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density_spread: Option<f64>,
+    /// Closest allowed distance of two fluid particles, in dx (default 0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pair_distance: Option<f64>,
+    /// Smallest allowed time step as a fraction of the first step's (default 0.2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_step_fraction: Option<f64>,
+    /// Deepest allowed penetration of a fluid particle's centre beyond a wall or body
+    /// face, in dx (default 0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall_penetration: Option<f64>,
+    /// Fluid particles that may leave the domain before a warning (default 0: the first
+    /// one warns).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lost_particles: Option<u64>,
+}
+
+impl HealthSpec {
+    /// The keys holding a positive number, with their values (for validation).
+    pub(crate) fn positive_keys(&self) -> [(&'static str, Option<f64>); 4] {
+        [
+            ("health.density_spread", self.density_spread),
+            ("health.pair_distance", self.pair_distance),
+            ("health.time_step_fraction", self.time_step_fraction),
+            ("health.wall_penetration", self.wall_penetration),
+        ]
+    }
+}
