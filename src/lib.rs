@@ -20,6 +20,7 @@ pub mod coupling;
 pub mod diagnostics;
 pub mod equations;
 pub mod error;
+pub mod health;
 pub mod integrator;
 pub mod kernel;
 pub mod math;

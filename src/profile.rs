@@ -29,6 +29,9 @@ pub struct PhaseTimes {
     pub corrections: f64,
     /// Writing output (set by the time loop).
     pub output: f64,
+    /// The health monitor: wall penetration, density spread, closest pair.
+    #[serde(default)]
+    pub health: f64,
 }
 
 impl PhaseTimes {
@@ -43,10 +46,11 @@ impl PhaseTimes {
             + self.integration
             + self.corrections
             + self.output
+            + self.health
     }
 
     /// `(name, seconds)` of every phase, in a fixed order.
-    pub fn entries(&self) -> [(&'static str, f64); 9] {
+    pub fn entries(&self) -> [(&'static str, f64); 10] {
         [
             ("neighbour search", self.neighbour_search),
             ("density/strain pass", self.density_strain),
@@ -57,6 +61,7 @@ impl PhaseTimes {
             ("integration", self.integration),
             ("corrections", self.corrections),
             ("output", self.output),
+            ("health monitor", self.health),
         ]
     }
 }

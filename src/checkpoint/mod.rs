@@ -13,6 +13,7 @@ pub mod store;
 
 pub use file::CheckpointError;
 
+use crate::health::Health;
 use crate::math::Vec2;
 use crate::particles::{Boundary, Fluid};
 use crate::profile::PhaseTimes;
@@ -53,6 +54,8 @@ pub struct SimState<'a> {
     pub bodies: Vec<u8>,
     /// Wall time per phase so far.
     pub phases: PhaseTimes,
+    /// What the health monitor has seen so far.
+    pub health: Cow<'a, Health>,
 }
 
 /// What the output writers of a run had written at a checkpoint.

@@ -47,6 +47,9 @@ pub trait Coupling: Send {
     fn step(&mut self, dt: f64);
     /// The bodies' states.
     fn bodies(&self) -> Vec<BodyState>;
+    /// Each body's frame origin (m) and angle (rad), in case-file order, into `out` (one
+    /// slot a body): what the health monitor places the solids at, without allocating.
+    fn poses(&self, out: &mut [(Vec2, f64)]);
     /// Resets the coupling's clock (after settling).
     fn set_time(&mut self, t: f64);
     /// The bodies' whole state, encoded for a checkpoint (empty without bodies).
@@ -71,6 +74,7 @@ impl Coupling for NoBodies {
     fn bodies(&self) -> Vec<BodyState> {
         Vec::new()
     }
+    fn poses(&self, _out: &mut [(Vec2, f64)]) {}
     fn set_time(&mut self, _t: f64) {}
     fn save(&self) -> Vec<u8> {
         Vec::new()

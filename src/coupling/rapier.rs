@@ -339,6 +339,13 @@ impl Coupling for RapierCoupling {
             .collect()
     }
 
+    fn poses(&self, out: &mut [(Vec2, f64)]) {
+        for (b, slot) in self.bodies.iter().zip(out) {
+            let rb = &self.world.bodies[b.handle];
+            *slot = (from_parry(rb.translation()), rb.rotation().angle());
+        }
+    }
+
     fn set_time(&mut self, t: f64) {
         self.time = t;
     }

@@ -20,6 +20,7 @@ impl Simulation {
             dt: self.dt,
             bodies: self.coupling.save(),
             phases: self.phases,
+            health: Cow::Borrowed(&self.health),
         }
     }
 
@@ -50,6 +51,7 @@ impl Simulation {
         self.step = state.step;
         self.dt = state.dt;
         self.phases = state.phases;
+        self.health = state.health.into_owned();
         self.bodies_frozen = false;
         // The particles are in cell order already: the sorts only rebuild the indices.
         self.boundary_index = Default::default();

@@ -7,6 +7,9 @@ use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
 use crate::diagnostics::{self, StepScan, check_state};
 use crate::error::{CaseError, RunError};
+use crate::health::faces::WallFaces;
+use crate::health::solids::BodySolids;
+use crate::health::{Health, HealthPlan};
 use crate::integrator::{final_kick, kick_drift_predict};
 use crate::math::Vec2;
 use crate::neighbors::iter::Neighbours;
@@ -20,6 +23,7 @@ use std::time::Instant;
 pub use crate::passes::interpolation::Sample;
 pub use queries::ESTIMATED_RATE;
 mod checkpoint;
+mod health;
 mod queries;
 mod settling;
 
@@ -67,6 +71,14 @@ pub struct Simulation {
     buffers: PassBuffers,
     /// Wall time per phase since the start.
     pub phases: PhaseTimes,
+    /// What the health monitor has seen since t = 0.
+    pub health: Health,
+    health_plan: HealthPlan,
+    /// The walls' faces and the bodies' solids the penetration is measured against.
+    faces: WallFaces,
+    solids: BodySolids,
+    /// The bodies' poses, filled by the coupling each step.
+    poses: Vec<(Vec2, f64)>,
 }
 
 impl Simulation {
@@ -100,6 +112,11 @@ impl Simulation {
             2.0 * scheme.h,
         )?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
+        let fluid_speed = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let health_plan = HealthPlan::for_case(&case, scheme.c0, fluid_speed);
+        let faces = WallFaces::of(&walls, case.discretization.dx);
+        let solids = BodySolids::of(&bodies);
+        let poses = vec![(Vec2::zeros(), 0.0); bodies.len()];
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
             Box::new(NoBodies)
         } else {
@@ -143,6 +160,11 @@ impl Simulation {
             scratch: PermuteScratch::default(),
             buffers: PassBuffers::default(),
             phases: PhaseTimes::default(),
+            health: Health::default(),
+            health_plan,
+            faces,
+            solids,
+            poses,
         };
         sim.sort_boundary();
         sim.evaluate();
@@ -152,6 +174,7 @@ impl Simulation {
             sim.evaluate();
         }
         sim.dt = sim.next_dt();
+        sim.health = Health::starting(sim.dt);
         Ok(sim)
     }
 
@@ -345,6 +368,11 @@ impl Simulation {
                 x: f64::NAN,
                 y: f64::NAN,
             });
+        }
+        // Settling is before the run: its gate and damping are not the run's health.
+        if !self.bodies_frozen {
+            self.watch_step();
+            lap(&mut t, &mut self.phases.health);
         }
         Ok(())
     }

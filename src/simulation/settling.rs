@@ -61,6 +61,7 @@ impl Simulation {
         self.coupling.set_time(0.0);
         self.evaluate();
         self.dt = self.next_dt();
+        self.health = crate::health::Health::starting(self.dt);
         Ok(())
     }
 }
