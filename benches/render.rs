@@ -25,6 +25,7 @@ fn run_case(name: &str, overrides: &[&str], out: &Path) {
         quiet: true,
         interrupt: None,
         force: true,
+        on_warning: None,
     };
     run(&loaded, &opts).expect("the run completes");
 }

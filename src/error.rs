@@ -87,6 +87,17 @@ pub enum RunError {
         /// Last position, y (m).
         y: f64,
     },
+    /// The health monitor warned and the case asks to stop then (`time.stop_on_warning`;
+    /// exit code 3, as a divergence).
+    #[error("stopped at t = {time:.6} s (step {step}) on a health warning: {message}")]
+    Unhealthy {
+        /// Simulated time (s).
+        time: f64,
+        /// Step number.
+        step: u64,
+        /// The warning.
+        message: String,
+    },
     /// A signal stopped the run (exit code 128 + the signal: 130 for SIGINT, Ctrl-C; 143
     /// for SIGTERM, a cluster's time limit).
     #[error("interrupted by {} at t = {time:.6} s (step {step})", signal_name(*signal))]
@@ -146,7 +157,7 @@ impl RunError {
     /// the signal when interrupted.
     pub fn exit_code(&self) -> u8 {
         match self {
-            RunError::Diverged { .. } => 3,
+            RunError::Diverged { .. } | RunError::Unhealthy { .. } => 3,
             RunError::Output { .. } => 4,
             RunError::Interrupted { signal, .. } => (128 + signal.clamp(&1, &127)) as u8,
         }

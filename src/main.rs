@@ -372,6 +372,7 @@ fn cmd_run(
         quiet,
         interrupt: Some(signals::listen()),
         force,
+        on_warning: Some(print_warning()),
     };
     finish(run(&loaded, &opts), &out_dir, quiet)
 }
@@ -404,8 +405,22 @@ fn cmd_resume(dir: &Path, set: &[String], quiet: bool) -> ExitCode {
         quiet,
         interrupt: Some(signals::listen()),
         force: false,
+        on_warning: Some(print_warning()),
     };
     finish(sphfsi::run::resume(found, set, &opts), dir, quiet)
+}
+
+/// Prints a health warning as the run gives it.
+fn print_warning() -> sphfsi::run::WarningSink {
+    std::sync::Arc::new(|w: &sphfsi::health::Warning| {
+        eprintln!(
+            "warning: t = {:.6} s (step {}): {}: {}",
+            w.time,
+            w.step,
+            w.quantity.name(),
+            w.message
+        );
+    })
 }
 
 /// The message and exit code of a run's end.

@@ -10,6 +10,7 @@ use crate::case::{Case, LoadedCase};
 use crate::checkpoint::store::{self, Found};
 use crate::checkpoint::{Checkpoint, CheckpointError};
 use crate::error::{CaseError, RunError};
+use crate::health::Warning;
 use crate::output::files::RunFiles;
 use crate::output::folder;
 use crate::output::progress::Progress;
@@ -29,7 +30,7 @@ pub use crate::output::files::BODIES_HEADER;
 pub const RESUMABLE_KEYS: [&str; 3] = ["time.end", "time.max_steps", "time.checkpoint_interval"];
 
 /// How to run.
-#[derive(Debug, Clone, Default)]
+#[derive(Clone, Default)]
 pub struct RunOptions {
     /// Output folder.
     pub out_dir: PathBuf,
@@ -40,7 +41,12 @@ pub struct RunOptions {
     pub interrupt: Option<Arc<AtomicUsize>>,
     /// Write into a folder holding another case's results, or other files.
     pub force: bool,
+    /// Told of each health warning when it is first given (the CLI prints it).
+    pub on_warning: Option<WarningSink>,
 }
+
+/// Where the health monitor's warnings go as they happen.
+pub type WarningSink = Arc<dyn Fn(&Warning) + Send + Sync>;
 
 impl RunOptions {
     fn signal(&self) -> Option<i32> {
@@ -182,6 +188,8 @@ impl Loop<'_> {
         let mut next_checkpoint = every.map(|c| after(self.sim.time, c));
         let progress = Progress::new(end, opts.quiet);
         let steps_before = self.sim.step;
+        // Warnings given before a checkpoint this run resumes from were told then.
+        let mut told = self.sim.health.warnings.len();
         // Interrupted during settling, the run has no state to continue from.
         let started_run = first.is_ok();
         let mut outcome = first;
@@ -205,6 +213,20 @@ impl Loop<'_> {
                 outcome = self.files.frame(&mut self.sim);
                 self.sim.phases.output += t.elapsed().as_secs_f64();
                 self.next_output += 1;
+                self.sim.watch_output();
+            }
+            while let Some(w) = self.sim.health.warnings.get(told) {
+                told += 1;
+                if let Some(sink) = &opts.on_warning {
+                    progress.suspend(|| sink(w));
+                }
+                if self.sim.health_plan().stop_on_warning && outcome.is_ok() {
+                    outcome = Err(RunError::Unhealthy {
+                        time: self.sim.time,
+                        step: self.sim.step,
+                        message: format!("{}: {}", w.quantity.name(), w.message),
+                    });
+                }
             }
             if let (Some(at), Some(c)) = (next_checkpoint, every)
                 && outcome.is_ok()
@@ -253,6 +275,7 @@ impl Loop<'_> {
             status: match outcome {
                 Ok(()) => "completed",
                 Err(RunError::Diverged { .. }) => "diverged",
+                Err(RunError::Unhealthy { .. }) => "unhealthy",
                 Err(RunError::Interrupted { .. }) => "interrupted",
                 Err(RunError::Output { .. }) => "failed",
             }
@@ -271,6 +294,9 @@ impl Loop<'_> {
             wall_time_s: wall,
             particle_steps_per_second: sim.fluid.len() as f64 * sim.step as f64 / wall.max(1e-9),
             threads: rayon::current_num_threads(),
+            max_wall_penetration: sim.health.max_wall_penetration,
+            time_of_max_wall_penetration: sim.health.time_of_max_wall_penetration,
+            warnings: sim.health.warnings.clone(),
             phases: sim.phases,
             checkpoint: self
                 .checkpoint

@@ -9,7 +9,8 @@ pub struct Summary {
     pub version: String,
     /// Case name.
     pub case: String,
-    /// `completed`, `diverged`, `interrupted` or `failed`.
+    /// `completed`, `diverged`, `unhealthy` (stopped on a health warning), `interrupted` or
+    /// `failed`.
     pub status: String,
     /// The error message, if the run did not complete.
     pub message: Option<String>,
@@ -39,6 +40,14 @@ pub struct Summary {
     pub particle_steps_per_second: f64,
     /// Threads used.
     pub threads: usize,
+    /// Deepest any fluid particle's centre stood beyond a wall or body face over the run,
+    /// in dx (measured after every step).
+    pub max_wall_penetration: f64,
+    /// When it did (s).
+    pub time_of_max_wall_penetration: f64,
+    /// The health monitor's warnings: the first time each quantity left its band, and the
+    /// worst value after it.
+    pub warnings: Vec<crate::health::Warning>,
     /// Wall time per phase of the step (s), settling included.
     pub phases: crate::profile::PhaseTimes,
     /// The last checkpoint written or resumed from (relative to the output folder), from
