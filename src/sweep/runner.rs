@@ -113,6 +113,7 @@ pub fn folder_row(p: &Prepared, i: usize, out: &Path) -> Row {
     row.status = match s["status"].as_str() {
         Some("completed") => Status::Done,
         Some("diverged") => Status::Diverged(message),
+        Some("unhealthy") => Status::Unhealthy(message),
         Some("interrupted") => Status::Interrupted(message),
         _ => Status::Failed(message),
     };
@@ -120,6 +121,8 @@ pub fn folder_row(p: &Prepared, i: usize, out: &Path) -> Row {
     row.wall_time_s = s["wall_time_s"].as_f64();
     row.steps = s["steps"].as_u64();
     row.particles = s["fluid_particles"].as_u64();
+    row.max_wall_penetration = s["max_wall_penetration"].as_f64();
+    row.warnings = s["warnings"].as_array().map(|w| warning_cell(w));
     if row.status == Status::Done {
         row.metrics = p
             .sweep
@@ -135,6 +138,18 @@ pub fn folder_row(p: &Prepared, i: usize, out: &Path) -> Row {
             .collect();
     }
     row
+}
+
+/// The `warnings` cell: none is empty, else the count and the quantities.
+fn warning_cell(warnings: &[serde_json::Value]) -> String {
+    if warnings.is_empty() {
+        return String::new();
+    }
+    let names: Vec<&str> = warnings
+        .iter()
+        .filter_map(|w| w["quantity"].as_str())
+        .collect();
+    format!("{}: {}", warnings.len(), names.join(" "))
 }
 
 /// How to run the sweep.
@@ -253,7 +268,12 @@ pub fn run_sweep(
         for (finished, (j, status)) in rx.into_iter().enumerate() {
             let mut row = folder_row(p, sel[j], &opts.out);
             if status != Status::Done {
-                row.status = status;
+                // A run stopped on a health warning exits 3, as a divergence does: its
+                // summary says which.
+                let unhealthy = matches!(row.status, Status::Unhealthy(_));
+                if !(unhealthy && matches!(status, Status::Diverged(_))) {
+                    row.status = status;
+                }
                 row.metrics = vec![None; p.sweep.metrics.len()];
             }
             if !opts.quiet {

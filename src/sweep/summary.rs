@@ -16,6 +16,8 @@ pub enum Status {
     Done,
     /// Diverged; the message says when.
     Diverged(String),
+    /// Stopped on a health warning (`time.stop_on_warning`); the message says which.
+    Unhealthy(String),
     /// Interrupted (Ctrl-C, SIGTERM).
     Interrupted(String),
     /// Failed: bad input, unwritable output, a crash; the message says which.
@@ -29,6 +31,7 @@ impl Status {
             Status::Pending => "pending",
             Status::Done => "done",
             Status::Diverged(_) => "diverged",
+            Status::Unhealthy(_) => "unhealthy",
             Status::Interrupted(_) => "interrupted",
             Status::Failed(_) => "failed",
         }
@@ -36,7 +39,10 @@ impl Status {
 
     fn message(&self) -> &str {
         match self {
-            Status::Diverged(m) | Status::Interrupted(m) | Status::Failed(m) => m,
+            Status::Diverged(m)
+            | Status::Unhealthy(m)
+            | Status::Interrupted(m)
+            | Status::Failed(m) => m,
             _ => "",
         }
     }
@@ -55,6 +61,11 @@ pub struct Row {
     pub steps: Option<u64>,
     /// Fluid particles.
     pub particles: Option<u64>,
+    /// Deepest penetration beyond a wall or body face (dx).
+    pub max_wall_penetration: Option<f64>,
+    /// The health warnings: their count and quantities (`2: density_spread
+    /// wall_penetration`), empty for none.
+    pub warnings: Option<String>,
     /// Each metric, in the sweep's order (`None` where it could not be taken).
     pub metrics: Vec<Option<f64>>,
 }
@@ -68,6 +79,8 @@ impl Row {
             wall_time_s: None,
             steps: None,
             particles: None,
+            max_wall_penetration: None,
+            warnings: None,
             metrics: vec![None; n_metrics],
         }
     }
@@ -96,7 +109,18 @@ fn opt<T: ToString>(v: &Option<T>) -> String {
 pub fn table(sweep: &Sweep, runs: &[RunPlan], rows: &[Row]) -> String {
     let mut head = vec!["folder".to_string()];
     head.extend(sweep.axes.iter().map(|a| a.key.clone()));
-    head.extend(["status", "end_time", "wall_time_s", "steps", "particles"].map(String::from));
+    head.extend(
+        [
+            "status",
+            "end_time",
+            "wall_time_s",
+            "steps",
+            "particles",
+            "max_wall_penetration",
+            "warnings",
+        ]
+        .map(String::from),
+    );
     head.extend(sweep.metrics.iter().map(|m| m.name.clone()));
     head.push("message".into());
     let mut out = head.iter().map(|h| quote(h)).collect::<Vec<_>>().join(",");
@@ -109,6 +133,8 @@ pub fn table(sweep: &Sweep, runs: &[RunPlan], rows: &[Row]) -> String {
         cells.push(opt(&row.wall_time_s));
         cells.push(opt(&row.steps));
         cells.push(opt(&row.particles));
+        cells.push(opt(&row.max_wall_penetration));
+        cells.push(row.warnings.clone().unwrap_or_default());
         cells.extend(row.metrics.iter().map(opt));
         cells.push(row.status.message().to_string());
         out.push_str(&cells.iter().map(|c| quote(c)).collect::<Vec<_>>().join(","));
