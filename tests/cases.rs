@@ -36,6 +36,11 @@ fn every_case_parses_and_runs_a_few_steps() {
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         }
         assert_eq!(sim.step, 5);
+        // A fluid particle's centre stands dx/2 off a wall face at rest and should never
+        // cross it; at 0.5 dx beyond, its whole dx square would be inside the wall.
+        let depth = sim.health.max_wall_penetration;
+        println!("{}: max_wall_penetration {depth} dx", path.display());
+        assert!(depth < 0.5, "{}: {depth} dx beyond a wall", path.display());
         let m1: f64 = sim.fluid.mass.iter().sum();
         assert!((m1 - m0).abs() <= 1e-12 * m0);
         n += 1;

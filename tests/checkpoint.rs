@@ -155,6 +155,9 @@ fn assert_same_results(a: &Path, b: &Path) {
         "frames",
         "fluid_particles",
         "lost_particles",
+        "max_wall_penetration",
+        "time_of_max_wall_penetration",
+        "warnings",
     ] {
         assert_eq!(sa[k], sb[k], "summary.json: {k}");
     }

@@ -1,0 +1,96 @@
+//! The health monitor end to end: a healthy run has no warnings and no particle beyond a
+//! wall; a run whose time step is far too large warns, and with `time.stop_on_warning`
+//! stops with exit code 3, the warning in `summary.json` and its frames kept.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn fresh_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphfsi-health-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn run(case: &str, dir: &Path, sets: &[&str]) -> Output {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphfsi"));
+    cmd.arg("run")
+        .arg(common::crate_path(&format!("cases/{case}.toml")))
+        .arg("--out")
+        .arg(dir)
+        .arg("--quiet");
+    for s in sets {
+        cmd.args(["--set", s]);
+    }
+    cmd.output().unwrap()
+}
+
+fn summary(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+/// Plane Couette flow between two walls, started from rest: nothing leaves its band, and
+/// no particle's centre ever stands beyond a wall face (the bound is the monitor's own
+/// 0.5 dx, the depth at which a particle's whole dx square is inside the wall).
+#[test]
+fn a_healthy_run_has_no_warnings_and_no_particle_beyond_a_wall() {
+    let dir = fresh_dir("couette");
+    let out = run("couette", &dir, &["time.end=0.2"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&dir);
+    assert_eq!(s["warnings"], serde_json::json!([]), "{s}");
+    let depth = s["max_wall_penetration"].as_f64().unwrap();
+    assert!(depth < 0.5, "max_wall_penetration {depth} dx");
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The hydrostatic tank with the acoustic limit at CFL 1 (the default is 0.25): within a
+/// few steps the density overshoots the band `max(3 %, Ma + 2 Ma²)` = 12 % (Ma = 0.1),
+/// where the hydrostatic spread is `g H / c² = 0.5 %`. The run goes
+/// on and says so on stderr; with `time.stop_on_warning` it stops with exit code 3 and the
+/// warning in its summary, the frames written so far kept.
+#[test]
+fn too_large_a_time_step_warns_and_stops_the_run_when_asked() {
+    let sets = ["time.end=0.02", "time.cfl=1.0"];
+    let dir = fresh_dir("cfl-warns");
+    let out = run("hydrostatic", &dir, &sets);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("warning: t = "), "{err}");
+    let s = summary(&dir);
+    let w = s["warnings"].as_array().unwrap();
+    assert!(!w.is_empty(), "{s}");
+    let first = &w[0];
+    for k in [
+        "time", "step", "quantity", "value", "limit", "message", "worst",
+    ] {
+        assert!(!first[k].is_null(), "{k}: {first}");
+    }
+    let quantity = first["quantity"].as_str().unwrap().to_string();
+    assert_eq!(quantity, "density_spread", "{s}");
+    assert!(first["value"].as_f64() > first["limit"].as_f64(), "{first}");
+    assert!(err.contains(&quantity), "{err}");
+
+    let dir2 = fresh_dir("cfl-stops");
+    let mut sets2 = sets.to_vec();
+    sets2.push("time.stop_on_warning=true");
+    let out = run("hydrostatic", &dir2, &sets2);
+    assert_eq!(out.status.code(), Some(3));
+    let s2 = summary(&dir2);
+    assert_eq!(s2["status"], "unhealthy");
+    assert!(s2["message"].as_str().unwrap().contains(&quantity), "{s2}");
+    // The same first warning; its worst value is the worst up to the stop.
+    for k in ["time", "step", "quantity", "value", "limit", "message"] {
+        assert_eq!(s2["warnings"][0][k], first[k], "{k}");
+    }
+    assert!(s2["end_time"].as_f64().unwrap() < s["end_time"].as_f64().unwrap());
+    assert!(dir2.join("fluid.pvd").exists(), "frames are kept");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&dir2);
+}
