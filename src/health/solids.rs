@@ -134,3 +134,51 @@ impl BodySolids {
         deepest
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use parry2d_f64::math::Pose;
+
+    fn body(shape: SharedShape, at: Vec2, angle: f64) -> BodyGeometry {
+        BodyGeometry {
+            name: "b".into(),
+            shape,
+            pose: Pose::new(to_parry(at), angle),
+        }
+    }
+
+    #[test]
+    fn depths_inside_balls_turned_boxes_capsules_and_polygons() {
+        let quarter = std::f64::consts::FRAC_PI_2;
+        let tri = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]].map(|p| to_parry(Vec2::new(p[0], p[1])));
+        let s = BodySolids::of(&[
+            body(SharedShape::ball(0.5), Vec2::new(0.0, 0.0), 0.0),
+            // 0.2 wide and 1 tall once turned a quarter turn.
+            body(SharedShape::cuboid(0.5, 0.1), Vec2::new(5.0, 0.0), quarter),
+            body(SharedShape::capsule_y(0.5, 0.2), Vec2::new(10.0, 0.0), 0.0),
+            body(
+                SharedShape::convex_polyline(tri.to_vec()).unwrap(),
+                Vec2::new(20.0, 0.0),
+                0.0,
+            ),
+        ]);
+        let d = |x: f64, y: f64| s.depth(Vec2::new(x, y));
+        assert!((d(0.1, 0.0) - 0.4).abs() < 1e-12);
+        assert_eq!(d(0.6, 0.0), 0.0);
+        assert!((d(5.05, 0.3) - 0.05).abs() < 1e-12);
+        assert_eq!(d(5.3, 0.0), 0.0, "outside the turned box");
+        assert!((d(10.05, 0.3) - 0.15).abs() < 1e-12);
+        assert!((d(10.0, 0.6) - 0.1).abs() < 1e-12, "in the cap");
+        assert!((d(20.1, 0.1) - 0.1).abs() < 1e-12);
+        assert_eq!(d(20.6, 0.6), 0.0);
+    }
+
+    #[test]
+    fn a_body_moves_with_its_pose() {
+        let mut s = BodySolids::of(&[body(SharedShape::ball(0.5), Vec2::zeros(), 0.0)]);
+        s.place(0, Vec2::new(3.0, 0.0), 1.0);
+        assert_eq!(s.depth(Vec2::new(0.1, 0.0)), 0.0);
+        assert!((s.depth(Vec2::new(3.1, 0.0)) - 0.4).abs() < 1e-12);
+    }
+}
