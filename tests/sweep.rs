@@ -152,6 +152,18 @@ fn a_small_sweep_matches_its_runs_row_by_row() {
         assert_eq!(row["particles"], summary["fluid_particles"].to_string());
         let wall: f64 = row["wall_time_s"].parse().unwrap();
         assert_eq!(wall, summary["wall_time_s"].as_f64().unwrap());
+        let depth: f64 = row["max_wall_penetration"].parse().unwrap();
+        assert_eq!(depth, summary["max_wall_penetration"].as_f64().unwrap());
+        // The count and the quantities of the run's warnings, empty for none.
+        let warned = summary["warnings"].as_array().unwrap();
+        let cell = &row["warnings"];
+        assert_eq!(cell.is_empty(), warned.is_empty(), "{cell:?}");
+        for w in warned {
+            assert!(cell.contains(w["quantity"].as_str().unwrap()), "{cell:?}");
+        }
+        if !warned.is_empty() {
+            assert!(cell.starts_with(&format!("{}: ", warned.len())), "{cell:?}");
+        }
         let case = std::fs::read_to_string(run.join("case.toml")).unwrap();
         assert!(
             case.contains(&format!("dx = {}", row["discretization.dx"])),
