@@ -94,3 +94,27 @@ fn too_large_a_time_step_warns_and_stops_the_run_when_asked() {
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_dir_all(&dir2);
 }
+
+/// The bodies' solids follow the coupling's poses: a fluid particle put at the centre of
+/// the floating box (half extents 0.2 m, dx = 0.02 m) stands 10 dx inside it; one put
+/// 0.04 m outside the tank's left wall, 2 dx beyond it, and warns.
+#[test]
+fn particles_inside_a_body_or_beyond_a_wall_count_their_depth() {
+    let case = common::load("floating_box_still_water", &[]);
+    let mut sim = sphfsi::Simulation::new(&case).expect("case builds");
+    sim.fluid.pos[0] = sim.bodies()[0].position;
+    sim.advance(f64::INFINITY).unwrap();
+    let depth = sim.health.max_wall_penetration;
+    assert!((depth - 10.0).abs() < 0.1, "{depth} dx inside the box");
+
+    let mut sim = sphfsi::Simulation::new(&case).expect("case builds");
+    sim.fluid.pos[0] = sphfsi::math::Vec2::new(-0.04, 0.5);
+    sim.advance(f64::INFINITY).unwrap();
+    let w = &sim.health.warnings;
+    assert_eq!(
+        w[0].quantity,
+        sphfsi::health::Quantity::WallPenetration,
+        "{w:?}"
+    );
+    assert!((w[0].value - 2.0).abs() < 0.1, "{w:?}");
+}
