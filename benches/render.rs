@@ -26,6 +26,7 @@ fn run_case(name: &str, overrides: &[&str], out: &Path) {
         interrupt: None,
         force: true,
         render: None,
+        on_warning: None,
     };
     run(&loaded, &opts).expect("the run completes");
 }
