@@ -89,7 +89,7 @@ fn child(size: usize) {
             let t = Instant::now();
             let name = format!("fluid/fluid_{s:06}.vtu");
             writer
-                .fluid_frame(out.join(&name), name, sim.time, &sim.fluid)
+                .fluid_frame(out.join(&name), name, sim.time, &sim.fluid, Vec::new())
                 .expect("frame written");
             sim.phases.output += t.elapsed().as_secs_f64();
         }

@@ -311,9 +311,12 @@ impl Occupancy {
 mod tests {
     use super::*;
 
+    /// Positions, velocities, masses and densities of a frame.
+    type Frame = (Vec<[f32; 2]>, Vec<[f32; 2]>, Vec<f32>, Vec<f32>);
+
     /// A lattice of particles `dx` apart over the unit square moving in solid rotation
     /// about its centre, v = (−(y − ½), x − ½).
-    fn rotation(dx: f64) -> (Vec<[f32; 2]>, Vec<[f32; 2]>, Vec<f32>, Vec<f32>) {
+    fn rotation(dx: f64) -> Frame {
         let n = (1.0 / dx) as usize;
         let (mut pos, mut vel) = (Vec::new(), Vec::new());
         for j in 0..n {

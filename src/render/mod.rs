@@ -373,7 +373,11 @@ fn quantiles(v: &mut [f32], tail: f64) -> (f64, f64) {
     if n == 0 {
         return (f64::INFINITY, f64::NEG_INFINITY);
     }
-    let cut = if n < 200 { 0 } else { (tail * n as f64) as usize };
+    let cut = if n < 200 {
+        0
+    } else {
+        (tail * n as f64) as usize
+    };
     let (lo, hi) = (cut, n - 1 - cut);
     let lo_v = *v.select_nth_unstable_by(lo, f32::total_cmp).1;
     let hi_v = *v.select_nth_unstable_by(hi, f32::total_cmp).1;
@@ -784,7 +788,10 @@ mod tests {
         assert_eq!(quantiles(&mut v, 0.005), (5.0, 994.0));
         let mut small = vec![3.0, -1.0, 7.0];
         assert_eq!(quantiles(&mut small, 0.005), (-1.0, 7.0));
-        assert_eq!(quantiles(&mut [], 0.005), (f64::INFINITY, f64::NEG_INFINITY));
+        assert_eq!(
+            quantiles(&mut [], 0.005),
+            (f64::INFINITY, f64::NEG_INFINITY)
+        );
     }
 
     #[test]
