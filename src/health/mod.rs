@@ -4,8 +4,8 @@
 //!
 //! After every step: the density spread `|ρ/ρ0 − 1|`, the deepest fluid particle beyond a
 //! wall or body face ([`faces`], [`solids`], one pass: [`scan`]), the particles lost from
-//! the domain and the time step against the first one. At output times: the closest pair
-//! of fluid particles ([`pairs`], a neighbour search of its own). The limits and their
+//! the domain and the time step against the first one. At output times: the share of the
+//! fluid particles in close pairs ([`pairs`], a neighbour search of its own). The limits and their
 //! reasons are in `docs/health.md`.
 
 pub mod faces;
@@ -24,8 +24,8 @@ use serde::{Deserialize, Serialize};
 pub enum Quantity {
     /// Largest `|ρ/ρ0 − 1|` of the fluid.
     DensitySpread,
-    /// Smallest distance between two fluid particles, in dx.
-    PairDistance,
+    /// Share of the fluid particles closer than the pair distance to another.
+    ClosePairs,
     /// Fluid particles that left the domain.
     LostParticles,
     /// The time step as a fraction of the first one.
@@ -39,16 +39,16 @@ impl Quantity {
     pub fn name(self) -> &'static str {
         match self {
             Quantity::DensitySpread => "density_spread",
-            Quantity::PairDistance => "pair_distance",
+            Quantity::ClosePairs => "close_pairs",
             Quantity::LostParticles => "lost_particles",
             Quantity::TimeStep => "time_step",
             Quantity::WallPenetration => "wall_penetration",
         }
     }
 
-    /// Whether a value above the limit is the bad side (below, for distances and steps).
+    /// Whether a value above the limit is the bad side (below, for the time step).
     fn bad_above(self) -> bool {
-        !matches!(self, Quantity::PairDistance | Quantity::TimeStep)
+        !matches!(self, Quantity::TimeStep)
     }
 
     fn describe(self, value: f64, limit: f64) -> String {
@@ -58,8 +58,10 @@ impl Quantity {
                 100.0 * value,
                 100.0 * limit
             ),
-            Quantity::PairDistance => format!(
-                "two fluid particles stand {value:.2} dx apart (limit {limit:.2} dx): the particles are clustering in pairs"
+            Quantity::ClosePairs => format!(
+                "{:.1} % of the fluid particles stand closer than health.pair_distance to another (limit {:.1} %): the particles are clustering in pairs",
+                100.0 * value,
+                100.0 * limit
             ),
             Quantity::LostParticles => {
                 format!("{value} fluid particles left the domain (limit {limit})")

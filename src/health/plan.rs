@@ -3,9 +3,13 @@
 
 use crate::case::Case;
 
-/// Default pair limit (dx): below half the spacing two particles share one particle's
+/// Default pair distance (dx): below half the spacing two particles share one particle's
 /// area, which no pressure field of a resolved flow produces.
 pub const PAIR_DISTANCE: f64 = 0.5;
+/// Default share of the fluid in close pairs: the pairing instability pairs up the
+/// particles of a whole region, while an impact or a corner brings a few together for a
+/// moment without harm to the flow.
+pub const PAIR_SHARE: f64 = 0.01;
 /// Default time-step floor (fraction of the first step): the acoustic limit
 /// `cfl h / (c + |v|)` halves only when the flow reaches the sound speed.
 pub const TIME_STEP_FRACTION: f64 = 0.2;
@@ -38,8 +42,10 @@ pub struct HealthPlan {
     pub mach: f64,
     /// Largest `|ρ/ρ0 − 1|`.
     pub density_spread: f64,
-    /// Smallest fluid pair distance (dx).
+    /// The distance of a close pair (dx).
     pub pair_distance: f64,
+    /// Largest share of the fluid in close pairs.
+    pub pair_share: f64,
     /// Smallest time step (fraction of the first).
     pub time_step_fraction: f64,
     /// Deepest penetration beyond a face (dx).
@@ -62,6 +68,7 @@ impl HealthPlan {
             mach,
             density_spread: h.density_spread.unwrap_or_else(|| density_band(mach)),
             pair_distance: h.pair_distance.unwrap_or(PAIR_DISTANCE),
+            pair_share: h.pair_share.unwrap_or(PAIR_SHARE),
             time_step_fraction: h.time_step_fraction.unwrap_or(TIME_STEP_FRACTION),
             wall_penetration: h.wall_penetration.unwrap_or(WALL_PENETRATION),
             lost_particles: h.lost_particles.unwrap_or(0),

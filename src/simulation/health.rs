@@ -60,7 +60,7 @@ impl Simulation {
         );
     }
 
-    /// At an output time: the closest pair of fluid particles.
+    /// At an output time: the share of the fluid particles in close pairs.
     pub fn watch_output(&mut self) {
         let mut t = Instant::now();
         let nb = Neighbours {
@@ -69,11 +69,12 @@ impl Simulation {
             boundary: &self.boundary_index,
         };
         let dx = self.health_plan.dx;
-        let closest = pairs::closest_pair(nb, &self.fluid.pos, dx) / dx;
-        let limit = self.health_plan.pair_distance;
+        let reach = self.health_plan.pair_distance * dx;
+        let (share, _) = pairs::close_pairs(nb, &self.fluid.pos, reach);
+        let limit = self.health_plan.pair_share;
         let (time, step) = (self.time, self.step);
         self.health
-            .observe(Quantity::PairDistance, closest, limit, time, step);
+            .observe(Quantity::ClosePairs, share, limit, time, step);
         lap(&mut t, &mut self.phases.health);
     }
 }
