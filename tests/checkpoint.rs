@@ -6,7 +6,7 @@
 
 mod common;
 
-use std::collections::BTreeMap;
+use common::outputs::files;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output};
 use std::time::{Duration, Instant};
@@ -108,59 +108,10 @@ fn signal(child: &Child, sig: &str) {
     assert!(ok, "kill -{sig}");
 }
 
-/// Every file under `dir`, relative path → bytes.
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    fn walk(root: &Path, d: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
-        for e in std::fs::read_dir(d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(root, &p, out);
-            } else {
-                let rel = p.strip_prefix(root).unwrap().display().to_string();
-                out.insert(rel, std::fs::read(&p).unwrap());
-            }
-        }
-    }
-    let mut out = BTreeMap::new();
-    if dir.exists() {
-        walk(dir, dir, &mut out);
-    }
-    out
-}
-
-/// The two folders hold the same files with the same bytes, but for the summary and the
-/// checkpoints (which carry wall-clock times); the summaries agree on the run.
+/// The two folders hold the same files with the same bytes, but for the checkpoints
+/// (which carry wall-clock times), and the summaries agree but for the clock.
 fn assert_same_results(a: &Path, b: &Path) {
-    let skip = |f: &String| f == "summary.json" || f.starts_with("checkpoints/");
-    let (fa, fb) = (files(a), files(b));
-    let names = |m: &BTreeMap<String, Vec<u8>>| -> Vec<String> {
-        m.keys().filter(|f| !skip(f)).cloned().collect()
-    };
-    assert_eq!(names(&fa), names(&fb), "the same files");
-    for (f, bytes) in fa.iter().filter(|(f, _)| !skip(f)) {
-        let other = &fb[f];
-        if let Some(k) = bytes.iter().zip(other).position(|(x, y)| x != y) {
-            panic!("{f} differs at byte {k}");
-        }
-        assert_eq!(bytes.len(), other.len(), "{f}: lengths");
-    }
-    let summary = |d: &Path| -> serde_json::Value {
-        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap()
-    };
-    let (sa, sb) = (summary(a), summary(b));
-    for k in [
-        "status",
-        "steps",
-        "end_time",
-        "frames",
-        "fluid_particles",
-        "lost_particles",
-        "max_wall_penetration",
-        "time_of_max_wall_penetration",
-        "warnings",
-    ] {
-        assert_eq!(sa[k], sb[k], "summary.json: {k}");
-    }
+    common::outputs::assert_same_outputs("resumed", a, b, |f| f.starts_with("checkpoints/"));
 }
 
 /// Every frame `fluid.pvd` lists reads back as a whole grid: its header, every array's

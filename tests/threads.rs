@@ -94,92 +94,12 @@ fn run_cli(case: &Path, sets: &[String], threads: usize, tag: &str) -> PathBuf {
     out
 }
 
-/// The files under `dir`, as paths relative to it, sorted.
-fn files(dir: &Path) -> Vec<PathBuf> {
-    fn walk(root: &Path, dir: &Path, acc: &mut Vec<PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(root, &p, acc);
-            } else {
-                acc.push(p.strip_prefix(root).unwrap().to_path_buf());
-            }
-        }
-    }
-    let mut acc = Vec::new();
-    walk(dir, dir, &mut acc);
-    acc.sort();
-    acc
-}
-
-/// The fields of `summary.json` that depend on the wall clock or name the thread count.
-const SUMMARY_CLOCK: [&str; 4] = [
-    "wall_time_s",
-    "particle_steps_per_second",
-    "threads",
-    "phases",
-];
-
-/// The same files in `a` and `b`, byte for byte, except the clock fields of `summary.json`;
+/// The same files in `a` and `b`, byte for byte, and the same summary but for the clock;
 /// returns the number of frames.
 fn same_files(label: &str, a: &Path, b: &Path) -> u64 {
-    let (fa, fb) = (files(a), files(b));
-    let only = |x: &[PathBuf], y: &[PathBuf]| -> Vec<PathBuf> {
-        x.iter().filter(|f| !y.contains(f)).cloned().collect()
-    };
-    assert!(
-        fa == fb,
-        "{label}: files written on 1 thread only {:?}, on 2 threads only {:?}",
-        only(&fa, &fb),
-        only(&fb, &fa)
-    );
-    for f in fa.iter().filter(|f| *f != Path::new("summary.json")) {
-        let (x, y) = (
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-        );
-        if x != y {
-            let at = x
-                .iter()
-                .zip(&y)
-                .position(|(p, q)| p != q)
-                .unwrap_or(x.len().min(y.len()));
-            panic!(
-                "{label}: {} differs between 1 and 2 threads at byte {at} (sizes {} and {})",
-                f.display(),
-                x.len(),
-                y.len()
-            );
-        }
-    }
-    let summary = |d: &Path| -> serde_json::Map<String, serde_json::Value> {
-        let text = std::fs::read_to_string(d.join("summary.json")).unwrap();
-        serde_json::from_str(&text).unwrap()
-    };
-    let (mut sa, mut sb) = (summary(a), summary(b));
-    // The fields that must agree are there (a renamed one would drop out of the comparison).
-    for k in [
-        "status",
-        "steps",
-        "end_time",
-        "frames",
-        "fluid_particles",
-        "boundary_particles",
-        "removed_particles",
-        "lost_particles",
-    ] {
-        assert!(sa.contains_key(k), "{label}: summary.json has no {k}");
-    }
-    assert_eq!(sa["status"], "completed", "{label}");
-    for k in SUMMARY_CLOCK {
-        sa.remove(k);
-        sb.remove(k);
-    }
-    assert_eq!(
-        sa, sb,
-        "{label}: summary.json differs between 1 and 2 threads"
-    );
-    sa["frames"].as_u64().unwrap()
+    let s = common::outputs::assert_same_outputs(label, a, b, |_| false);
+    assert_eq!(s["status"], "completed", "{label}");
+    s["frames"].as_u64().unwrap()
 }
 
 /// Runs `case` on 1 and 2 threads with `sets` and compares what they wrote.
@@ -190,7 +110,7 @@ fn same_output(case: &Path, sets: &[String], min_frames: u64, tag: &str) {
     assert!(frames >= min_frames, "{label}: {frames} frames");
     println!(
         "{label}: {} files, {frames} frames, the same on 1 and 2 threads",
-        files(&one).len()
+        common::outputs::files(&one).len()
     );
     std::fs::remove_dir_all(one).unwrap();
     std::fs::remove_dir_all(two).unwrap();

@@ -24,9 +24,11 @@ pub struct Buffers {
 
 /// Encodes `pix` into `b.file`.
 pub fn png_into(pix: &Pixmap, b: &mut Buffers) -> Result<(), png::EncodingError> {
-    b.rgb.clear();
-    for px in pix.data().chunks_exact(4) {
-        b.rgb.extend_from_slice(&px[..3]);
+    // Sized once, then filled by fixed-size copies the compiler unrolls (pushing pixel by
+    // pixel checks the capacity each time and took a quarter of a picture's time).
+    b.rgb.resize(3 * (pix.width() * pix.height()) as usize, 0);
+    for (d, s) in b.rgb.chunks_exact_mut(3).zip(pix.data().chunks_exact(4)) {
+        d.copy_from_slice(&s[..3]);
     }
     b.file.clear();
     let mut encoder = png::Encoder::new(&mut b.file, pix.width(), pix.height());

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod cli;
+pub mod outputs;
 pub mod vtu;
 
 use sphfsi::{Case, LoadedCase, Simulation};
