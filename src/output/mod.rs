@@ -22,6 +22,18 @@ pub mod writer;
 use crate::error::RunError;
 use std::path::{Path, PathBuf};
 
+/// Parses a picture size `WIDTHxHEIGHT` (`x`, `X` or `×`) in whole pixels, for the
+/// pictures' and plots' `--size`; each caller checks its own bounds.
+pub fn parse_pixels(s: &str) -> Result<(u32, u32), &'static str> {
+    let (w, h) = s
+        .split_once(['x', 'X', '×'])
+        .ok_or("expected WIDTHxHEIGHT, e.g. 1280x720")?;
+    match (w.trim().parse(), h.trim().parse()) {
+        (Ok(w), Ok(h)) => Ok((w, h)),
+        _ => Err("expected WIDTHxHEIGHT in whole pixels, e.g. 1280x720"),
+    }
+}
+
 /// Writes `contents` to `path` through a temporary file and a rename, so a reader never
 /// sees half a file.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {

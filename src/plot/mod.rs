@@ -243,13 +243,7 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), PlotError> {
         value: s.to_string(),
         why,
     };
-    let (w, h) = s
-        .split_once(['x', 'X', '×'])
-        .ok_or(bad("expected WIDTHxHEIGHT, e.g. 900x600"))?;
-    let (w, h): (u32, u32) = match (w.trim().parse(), h.trim().parse()) {
-        (Ok(w), Ok(h)) => (w, h),
-        _ => return Err(bad("expected WIDTHxHEIGHT in whole pixels, e.g. 900x600")),
-    };
+    let (w, h) = crate::output::parse_pixels(s).map_err(bad)?;
     if !(MIN_SIZE.0..=MAX_SIDE).contains(&w) || !(MIN_SIZE.1..=MAX_SIDE).contains(&h) {
         return Err(bad(
             "the width must be 240 to 16384 pixels and the height 160 to 16384",

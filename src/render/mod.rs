@@ -250,13 +250,7 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), RenderError> {
         value: s.to_string(),
         why,
     };
-    let (w, h) = s
-        .split_once(['x', 'X', '×'])
-        .ok_or(bad("expected WIDTHxHEIGHT, e.g. 1280x720"))?;
-    let (w, h): (u32, u32) = match (w.trim().parse(), h.trim().parse()) {
-        (Ok(w), Ok(h)) => (w, h),
-        _ => return Err(bad("expected WIDTHxHEIGHT in whole pixels, e.g. 1280x720")),
-    };
+    let (w, h) = crate::output::parse_pixels(s).map_err(bad)?;
     if !(MIN_SIDE..=MAX_SIDE).contains(&w) || !(MIN_SIDE..=MAX_SIDE).contains(&h) {
         return Err(bad("each side must be 64 to 16384 pixels"));
     }
