@@ -37,6 +37,12 @@ const MAX_PARTICLES: u64 = 40_000;
 /// before its neighbour grid is refused as too large, a cost the limits do not yet foresee.
 const MAX_BOUNDARY: u64 = 100_000;
 
+/// Neighbour cells of a given `[domain]` above which `Simulation::new` is skipped: the
+/// limits accept a cell index of up to 40 % of the machine's memory, and a tank whose
+/// domain is mutated to 1e6 m tall (5.5e8 cells, 4.4 GB) takes 7 s to allocate it, a cost
+/// that is valid input and no bug.
+const MAX_CELLS: f64 = 5e7;
+
 fn config() -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
@@ -299,8 +305,15 @@ fn build(path: &Path, overrides: &[String]) -> Result<(), String> {
     let Ok(loaded) = Case::load(path, overrides) else {
         return Ok(());
     };
+    let cells = loaded.case.domain.as_ref().map_or(0.0, |d| {
+        let v = |p: [f64; 2]| sphfsi::math::Vec2::new(p[0], p[1]);
+        let cell = 2.0 * loaded.case.discretization.h_factor * loaded.case.discretization.dx;
+        sphfsi::neighbors::CellGrid::cells_needed(v(d.min), v(d.max), cell)
+    });
     if loaded.case.lattice_count() > MAX_PARTICLES
         || loaded.case.boundary_estimate().0 > MAX_BOUNDARY
+        || cells.is_nan()
+        || cells > MAX_CELLS
     {
         return Ok(());
     }
