@@ -3,7 +3,9 @@
 //!
 //! More cases on demand (the default is `DEFAULT_CASES` per test):
 //!
-//!     PROPTEST_CASES=100000 cargo test --release --test fuzz
+//!     PROPTEST_CASES=100000 PROPTEST_RNG_SEED=$RANDOM cargo test --release --test fuzz
+//!
+//! Without `PROPTEST_RNG_SEED` every run draws the same inputs (from `SEED`).
 //!
 //! The inputs start from the real case files in `cases/`, mutated line by line (deleted,
 //! duplicated), value by value (a number replaced by an extreme one, a value by one of
@@ -12,6 +14,7 @@
 //! starting the binary.
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use sphfsi::{Case, Simulation};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -20,6 +23,9 @@ use std::time::{Duration, Instant};
 
 /// Inputs per test when `PROPTEST_CASES` is not set: four tests, a few thousand in all.
 const DEFAULT_CASES: u32 = 750;
+
+/// The seed of the inputs when `PROPTEST_RNG_SEED` is not set.
+const SEED: u64 = 0x5eed_5f51;
 
 /// An input still loading after this long counts as a hang.
 const HANG: Duration = Duration::from_secs(20);
@@ -48,7 +54,13 @@ fn config() -> ProptestConfig {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(DEFAULT_CASES);
-    ProptestConfig::with_cases(cases)
+    let mut config = ProptestConfig::with_cases(cases);
+    // The same inputs on every run, so that CI is not red by the draw; a search for new
+    // failures gives its own seed.
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        config.rng_seed = RngSeed::Fixed(SEED);
+    }
+    config
 }
 
 /// The case files of `cases/` (name, text), read once.
@@ -305,11 +317,17 @@ fn build(path: &Path, overrides: &[String]) -> Result<(), String> {
     let Ok(loaded) = Case::load(path, overrides) else {
         return Ok(());
     };
-    let cells = loaded.case.domain.as_ref().map_or(0.0, |d| {
-        let v = |p: [f64; 2]| sphfsi::math::Vec2::new(p[0], p[1]);
-        let cell = 2.0 * loaded.case.discretization.h_factor * loaded.case.discretization.dx;
-        sphfsi::neighbors::CellGrid::cells_needed(v(d.min), v(d.max), cell)
-    });
+    // The grid of a given domain or of a periodic axis (the default domain is the walls'
+    // and the fluid's box, which the particle limits already bound).
+    let v = |p: [f64; 2]| sphfsi::math::Vec2::new(p[0], p[1]);
+    let (min, max) = loaded
+        .case
+        .domain
+        .as_ref()
+        .map_or((v([0.0; 2]), v([0.0; 2])), |d| (v(d.min), v(d.max)));
+    let cell = 2.0 * loaded.case.discretization.h_factor * loaded.case.discretization.dx;
+    let periodic = loaded.case.periodic.axes();
+    let cells = sphfsi::neighbors::CellGrid::cells_needed(min, max, cell, periodic);
     if loaded.case.lattice_count() > MAX_PARTICLES
         || loaded.case.boundary_estimate().0 > MAX_BOUNDARY
         || cells.is_nan()

@@ -209,7 +209,7 @@ pub(crate) fn check_cell_grid(
     domain_max: Vec2,
     cell: f64,
 ) -> Result<(), CaseError> {
-    let cells = CellGrid::cells_needed(domain_min, domain_max, cell);
+    let cells = CellGrid::cells_needed(domain_min, domain_max, cell, case.periodic.axes());
     let bytes = cells * CellGrid::BYTES_PER_CELL;
     let have = machine_memory() as f64;
     if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have {
@@ -220,6 +220,30 @@ pub(crate) fn check_cell_grid(
              quarter of its longest side"
         };
         let gib = |b: f64| b / (1u64 << 30) as f64;
+        // A periodic axis spans its period: when it is the grid's longer axis, the period
+        // is the key to change.
+        let periods = case.periodic.axes();
+        let extent =
+            |a: usize| periods[a].map_or(domain_max[a] - domain_min[a], |(lo, hi)| hi - lo);
+        let a = if extent(0) >= extent(1) { 0 } else { 1 };
+        if periods[a].is_some() {
+            let key = ["periodic.x", "periodic.y"][a];
+            let (lo, hi) = periods[a].unwrap_or_default();
+            return Err(invalid(
+                source,
+                origin,
+                key,
+                format!(
+                    "the period [{lo}, {hi}] m spans the neighbour grid on its axis, which \
+                     then needs {cells:.3e} cells of 2h = {cell:.4e} m, {:.1} GiB of cell \
+                     index; this machine has {:.1} GiB (and a grid at most {:.3e} cells): \
+                     give the period of the flow",
+                    gib(bytes),
+                    gib(have),
+                    CellGrid::MAX_CELLS
+                ),
+            ));
+        }
         return Err(invalid(
             source,
             origin,

@@ -101,12 +101,15 @@ impl CellGrid {
     /// boundary's.
     pub const BYTES_PER_CELL: f64 = 8.0;
 
-    /// How many cells [`CellGrid::new`] would make over `[min, max]` with cells of size
-    /// `cell` (padding included), as a float, so that a domain far too large for the
-    /// neighbour search can be refused before anything is allocated (an infinite or NaN
-    /// extent gives an infinite or NaN count).
-    pub fn cells_needed(min: Vec2, max: Vec2, cell: f64) -> f64 {
-        let axis = |a: usize| ((max[a] - min[a]) / cell).ceil().max(1.0) + 2.0;
+    /// How many cells [`CellGrid::new`] would make with the same arguments (padding
+    /// included; a periodic axis spans its period, whatever the domain), as a float, so
+    /// that a grid far too large for the neighbour search can be refused before anything
+    /// is allocated (an infinite or NaN extent gives an infinite or NaN count).
+    pub fn cells_needed(min: Vec2, max: Vec2, cell: f64, periodic: [Option<(f64, f64)>; 2]) -> f64 {
+        let axis = |a: usize| match periodic[a] {
+            Some((lo, hi)) => ((hi - lo) / cell).floor().max(3.0),
+            None => ((max[a] - min[a]) / cell).ceil().max(1.0) + 2.0,
+        };
         axis(0) * axis(1)
     }
 
