@@ -58,6 +58,7 @@ fn settle(disc: bool, density: f64, y0: f64, dx: f64) -> Rest {
             n += 1;
         }
     }
+    common::assert_walls_hold(&sim, &format!("floating body at dx = {dx}"));
     let y = y_sum / n as f64;
     let bottom = y - R;
     // The water level from the fluid's volume: W L = V_fluid + A_submerged(L - bottom).

@@ -5,10 +5,10 @@
 
 mod common;
 
-#[test]
-fn sinking_cylinder_comes_to_rest_on_the_floor() {
+/// The sinking disc to t = 2 s: the run, the lowest centre height, the most fluid
+/// particles inside it at any output time.
+fn sink() -> (sphfsi::Simulation, f64, usize) {
     let mut sim = common::settled("sinking_cylinder", &[]);
-    let r = 0.1;
     let (mut lowest, mut inside) = (f64::INFINITY, 0);
     let mut t = 0.0;
     while t < 2.0 - 1e-9 {
@@ -17,6 +17,13 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
             .expect("no divergence");
         inside = inside.max(sim.fluid_inside_solids().0);
     }
+    (sim, lowest, inside)
+}
+
+#[test]
+fn sinking_cylinder_comes_to_rest_on_the_floor() {
+    let (sim, lowest, inside) = sink();
+    let r = 0.1;
     let b = &sim.bodies()[0];
     println!(
         "disc at y = {:.4} m (radius {r}), speed {:.4} m/s, lowest y {:.4}; fluid inside: {inside}",
@@ -43,6 +50,13 @@ fn sinking_cylinder_comes_to_rest_on_the_floor() {
         b.velocity.norm()
     );
     assert_eq!(inside, 0, "fluid entered the disc");
+}
+
+/// Where the disc lands, the last fluid particles under it are pressed into the floor.
+#[test]
+#[ignore = "unmet: a fluid particle 0.79 dx beyond the floor where the disc lands (t = 0.76 s)"]
+fn sinking_cylinder_keeps_the_fluid_out_of_the_floor() {
+    common::assert_walls_hold(&sink().0, "sinking cylinder");
 }
 
 #[test]
@@ -73,6 +87,7 @@ fn flap_gate_opens_smoothly_within_its_limits() {
     );
     // Smooth: no step larger than a quarter of the opening in one output interval.
     assert!(jump < 0.25 * max, "the angle jumps by {jump} rad");
+    common::assert_walls_hold(&sim, "flap gate");
 }
 
 #[test]
@@ -105,4 +120,5 @@ fn dam_break_lifts_and_carries_the_floating_box() {
         "the surge did not carry the box"
     );
     assert!(inside.is_empty(), "fluid inside a solid at {inside:?}");
+    common::assert_walls_hold(&sim, "dam break with the floating box");
 }

@@ -23,6 +23,7 @@ fn front(dx: &str, model: &str) -> Vec<(f64, f64)> {
             .expect("the dam break does not diverge");
         out.push((t * scale, sim.diagnostics().front_x / A));
     }
+    common::assert_walls_hold(&sim, &format!("dam break, {dx}, {model}"));
     out
 }
 

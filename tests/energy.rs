@@ -61,6 +61,7 @@ fn a_time_dependent_wall_temperature_follows_its_field() {
     );
     let mut sim = Simulation::new(&loaded).expect("case builds");
     sim.advance_to(0.01, |_| {}).expect("runs");
+    common::assert_walls_hold(&sim, "heated square");
     let b = &sim.boundary;
     let mut checked = 0;
     for k in 0..b.len() {

@@ -19,6 +19,7 @@ fn run(overrides: &[&str], end: f64) -> ((f64, f64), (f64, f64)) {
     let start = measure(&sim);
     sim.advance_to(end, |_| {})
         .expect("the layer does not diverge");
+    common::assert_walls_hold(&sim, &format!("free-slip layer {overrides:?}"));
     (start, measure(&sim))
 }
 

@@ -31,6 +31,7 @@ fn hydrostatic_tank_pressure_walls_and_mass() {
     .expect("still water does not diverge");
 
     assert_eq!(sim.fluid.len(), n0, "particles are never created or lost");
+    common::assert_walls_hold(&sim, "hydrostatic tank");
     let m1: f64 = sim.fluid.mass.iter().sum();
     assert!((m1 - m0).abs() <= 1e-12 * m0, "mass {m0} -> {m1}");
     assert!(

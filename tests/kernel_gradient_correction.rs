@@ -37,6 +37,7 @@ fn runs_to_the_papers_end(model: &str) {
         sim.lost
     );
     assert!((sim.time - 6.2).abs() < 1e-9);
+    common::assert_walls_hold(&sim, &format!("dam break with the correction, {model}"));
     assert!(kept >= 0.99, "{model}: kept {kept}");
 }
 

@@ -81,6 +81,7 @@ fn check_to(model: &str, extra: &[&str], bound: f64) -> sphfsi::Simulation {
         worst_momentum < bound,
         "{model}: momentum imbalance {worst_momentum:e} M g dt"
     );
+    common::assert_walls_hold(&sim, &format!("floating box, {model}"));
     sim
 }
 

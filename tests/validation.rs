@@ -3,7 +3,7 @@
 //! meet its target (the full-resolution target scaled by the spacing ratio; see
 //! `sphfsi::validation`). The full table is in the README.
 
-use sphfsi::validation::{Level, Report, validate};
+use sphfsi::validation::{Level, Report, Row, validate};
 
 mod common;
 
@@ -24,9 +24,21 @@ fn quick(name: &str) -> Report {
     report
 }
 
-fn assert_targets(report: &Report, case_filter: impl Fn(&str) -> bool) {
+/// Whether `r` is a run's walls row (no fluid particle beyond a wall face, target 0).
+fn walls(r: &Row) -> bool {
+    r.quantity
+        .starts_with("deepest fluid particle beyond a wall face")
+}
+
+/// Whether `r` is a run's steadiness row (the change of its centre lines between the last
+/// two averaging windows).
+fn steadiness(r: &Row) -> bool {
+    r.quantity.starts_with("steadiness")
+}
+
+fn assert_targets(report: &Report, keep: impl Fn(&Row) -> bool) {
     let mut checked = 0;
-    for r in report.rows.iter().filter(|r| case_filter(&r.case)) {
+    for r in report.rows.iter().filter(|r| keep(r)) {
         if let Some(t) = r.target {
             assert!(
                 r.error <= t,
@@ -70,7 +82,9 @@ fn conduction_with_varying_wall_temperature_reaches_the_harmonic_field() {
 /// The cavity at Re = 1 with c = 0.1 m/s and the Tait EOS against the Stokes centre lines.
 #[test]
 fn shear_cavity_matches_stokes_flow() {
-    assert_targets(&quick("shear_cavity"), |c| c.contains("Tait"));
+    assert_targets(&quick("shear_cavity"), |r| {
+        r.case.contains("Tait") && !walls(r) && !steadiness(r)
+    });
 }
 
 /// The paper's own parameters (c = 0.01 m/s: Mach 0.1 at Re = 1, and P = c²ρ with its
@@ -78,7 +92,26 @@ fn shear_cavity_matches_stokes_flow() {
 #[test]
 #[ignore = "unmet: the paper's c = 0.01 m/s and P = c^2 rho give 4.2 % / 4.8 % (target 4 % at 20x20)"]
 fn shear_cavity_with_the_papers_parameters_matches_stokes_flow() {
-    assert_targets(&quick("shear_cavity"), |c| !c.contains("Tait"));
+    assert_targets(&quick("shear_cavity"), |r| {
+        !r.case.contains("Tait") && !walls(r) && !steadiness(r)
+    });
+}
+
+/// At 20 × 20 the shear cavity's centre lines still move between its last two windows
+/// (0.1–0.3 s and 0.3–0.5 s): 1.4 % of U with c = 0.1 m/s and Tait, 3.7 % with the paper's
+/// parameters, against a tenth of the 4 % target.
+#[test]
+#[ignore = "unmet: the quick shear cavity's centre lines change by 1.4 % / 3.7 % of U between its last windows (target 0.4 %)"]
+fn shear_cavity_is_steady_by_its_end() {
+    assert_targets(&quick("shear_cavity"), steadiness);
+}
+
+/// Fluid gets through the cavity's walls: 0.08 dx deep with c = 0.1 m/s and Tait, 10 dx
+/// with the paper's parameters (where the run breaks down).
+#[test]
+#[ignore = "unmet: particles beyond the shear cavity's walls, 0.08 dx (c = 0.1, Tait) and 10 dx (the paper's)"]
+fn shear_cavity_walls_hold() {
+    assert_targets(&quick("shear_cavity"), walls);
 }
 
 /// The spin-down has no target: its steady vortex must stay symmetric under a 90° turn
@@ -93,4 +126,5 @@ fn vortex_spin_down_is_symmetric_and_resolved() {
         "change on refinement {}",
         r.rows[1].error
     );
+    assert_targets(&r, walls);
 }

@@ -72,6 +72,12 @@ pub fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
     )
 }
 
+/// The steadiness tolerance as a fraction of the accuracy target: the centre lines of two
+/// successive averaging windows must differ by less than a tenth of what they are allowed
+/// to differ from the reference, so that what is left of the transient cannot account for
+/// more than a tenth of the error.
+pub const STEADY_FRACTION: f64 = 0.1;
+
 #[allow(clippy::too_many_arguments)]
 fn centrelines(
     ctx: &Context,
@@ -115,17 +121,43 @@ fn centrelines(
         .chain(fine.iter().copied())
         .map(|s| Vec2::new(s * l, 0.5 * l))
         .collect();
+    // Window after window, until the centre lines of two successive windows differ by
+    // less than the steadiness tolerance at every station, or the case's end time.
+    // The windows end at the end time, so that a run that never settles is averaged over
+    // its last window.
+    let target = ctx.target(target_full, dx, dx_full);
+    let tolerance = STEADY_FRACTION * target;
     let (mut su, mut sv) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
-    sim.advance_to(end - window, |_| {})
+    let (mut change, mut from) = (f64::NAN, 0.0);
+    let stations = u_st.len() + v_st.len();
+    let windows = (end / window + 1e-9).floor().max(1.0) as usize;
+    sim.advance_to(end - windows as f64 * window, |_| {})
         .map_err(|e| ctx.run_error(e))?;
-    for k in 1..=samples {
-        let t = end - window + window * k as f64 / samples as f64;
-        sim.advance_to(t, |_| {}).map_err(|e| ctx.run_error(e))?;
-        for (a, s) in su.iter_mut().zip(sim.interpolate(&pu)) {
-            *a += s.map_or(f64::NAN, |s| s.velocity.x) / u_lid / samples as f64;
+    for w in 0..windows {
+        let start = end - (windows - w) as f64 * window;
+        let stop = start + window;
+        let (mut au, mut av) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
+        for k in 1..=samples {
+            let t = start + (stop - start) * k as f64 / samples as f64;
+            sim.advance_to(t, |_| {}).map_err(|e| ctx.run_error(e))?;
+            for (a, s) in au.iter_mut().zip(sim.interpolate(&pu)) {
+                *a += s.map_or(f64::NAN, |s| s.velocity.x) / u_lid / samples as f64;
+            }
+            for (a, s) in av.iter_mut().zip(sim.interpolate(&pv)) {
+                *a += s.map_or(f64::NAN, |s| s.velocity.y) / u_lid / samples as f64;
+            }
         }
-        for (a, s) in sv.iter_mut().zip(sim.interpolate(&pv)) {
-            *a += s.map_or(f64::NAN, |s| s.velocity.y) / u_lid / samples as f64;
+        if w > 0 {
+            change = au[..u_st.len()]
+                .iter()
+                .zip(&su)
+                .chain(av[..v_st.len()].iter().zip(&sv))
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, nan_max);
+        }
+        (su, sv, from) = (au, av, start);
+        if change < tolerance {
+            break;
         }
     }
     let err = |st: &[(f64, f64)], s: &[f64]| {
@@ -136,22 +168,21 @@ fn centrelines(
     };
     let (eu, ev) = (err(&u_st, &su), err(&v_st, &sv));
     let label = ctx.label(&sim, variant);
-    let target = Some(ctx.target(target_full, dx, dx_full));
-    let span = format!("averaged over t = {} to {end} s", end - window);
-    let rows = vec![
+    let span = format!("averaged over t = {from} to {} s", sim.time);
+    let mut rows = vec![
         Row {
             case: label.clone(),
             quantity: format!("u on x = L/2, {span}"),
             measure: format!("max |u - u_ref| / U_lid ({} stations)", u_st.len()),
             error: eu,
-            target,
+            target: Some(target),
         },
         Row {
             case: label.clone(),
             quantity: format!("v on y = L/2, {span}"),
             measure: format!("max |v - v_ref| / U_lid ({} stations)", v_st.len()),
             error: ev,
-            target,
+            target: Some(target),
         },
     ];
     let n_side = (sim.fluid.len() as f64).sqrt().round();
@@ -203,6 +234,17 @@ fn centrelines(
             ],
         },
     ];
+    rows.push(Row {
+        case: label.clone(),
+        quantity: format!(
+            "steadiness: the centre lines of t = {from} to {} s against the window before",
+            sim.time
+        ),
+        measure: format!("max change / U_lid ({stations} stations)"),
+        error: change,
+        target: Some(tolerance),
+    });
+    rows.push(ctx.walls_row(&sim, &label));
     Ok(Report {
         rows,
         plots,

@@ -89,7 +89,7 @@ fn run(
                 target: Some(ctx.target(0.02, dx, dx_full)),
             };
             return Ok(Report {
-                rows: vec![trans, steady],
+                rows: vec![trans, steady, ctx.walls_row(&sim, &label)],
                 plots: vec![Plot {
                     stem: ctx.name.clone(),
                     title: format!("{title} flow: SPH (markers) against the series (lines)"),

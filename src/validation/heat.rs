@@ -80,13 +80,14 @@ pub fn fixed_walls(ctx: &Context) -> Result<Report, Error> {
         }
     }
     let mut rows = vec![Row {
-        case: label,
+        case: label.clone(),
         quantity: "centre temperature, Fo = 0.01 to 0.2".into(),
         measure: "max |θ - θ_exact|, θ = (T - T_w)/(T_0 - T_w)".into(),
         error: centre_err,
         target: Some(target),
     }];
     rows.extend(field_rows);
+    rows.push(ctx.walls_row(&sim, &label));
     Ok(Report {
         rows,
         plots: vec![Plot {
@@ -145,13 +146,16 @@ pub fn varying_walls(ctx: &Context) -> Result<Report, Error> {
         .collect();
     let exact: Vec<(f64, f64)> = line.iter().map(|p| (p.x / L, wall(p.x, p.y))).collect();
     Ok(Report {
-        rows: vec![Row {
-            case: ctx.label(&sim, ""),
-            quantity: format!("steady temperature field at Fo = {fo:.2}"),
-            measure: "max |T - T_exact| / (T_max - T_min) over particles".into(),
-            error: e,
-            target: Some(ctx.target(0.01, sim.scheme().dx, dx_full)),
-        }],
+        rows: vec![
+            Row {
+                case: ctx.label(&sim, ""),
+                quantity: format!("steady temperature field at Fo = {fo:.2}"),
+                measure: "max |T - T_exact| / (T_max - T_min) over particles".into(),
+                error: e,
+                target: Some(ctx.target(0.01, sim.scheme().dx, dx_full)),
+            },
+            ctx.walls_row(&sim, &ctx.label(&sim, "")),
+        ],
         plots: vec![Plot {
             stem: ctx.name.clone(),
             title: format!("Conduction, harmonic wall temperature: T on y = L/4 at Fo = {fo:.2}"),

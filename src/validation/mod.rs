@@ -224,6 +224,22 @@ impl Context {
         full * (dx / dx_full).max(1.0)
     }
 
+    /// The walls' row of a run: the deepest any fluid particle's centre stood beyond a
+    /// wall face at any step, in dx (a fraction, printed as %). The target is none at all:
+    /// a wall the fluid gets through is not a wall.
+    fn walls_row(&self, sim: &Simulation, label: &str) -> Row {
+        Row {
+            case: label.to_string(),
+            quantity: format!(
+                "deepest fluid particle beyond a wall face (at t = {:.3} s)",
+                sim.health.time_of_max_wall_penetration
+            ),
+            measure: "depth / dx, every step of the run".into(),
+            error: sim.health.max_wall_penetration,
+            target: Some(0.0),
+        }
+    }
+
     /// The row label: the case name, with the resolution.
     fn label(&self, sim: &Simulation, variant: &str) -> String {
         let n = (sim.fluid.len() as f64).sqrt().round();

@@ -84,6 +84,8 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
             error: convergence,
             target: None,
         },
+        ctx.walls_row(&sim, &label),
+        ctx.walls_row(&fine, &ctx.label(&fine, "")),
     ];
     let pts = |a: &[f64]| {
         s.iter()

@@ -67,3 +67,16 @@ pub fn front_slope(pts: &[(f64, f64)]) -> f64 {
         .collect();
     slope(&window)
 }
+
+/// No fluid particle's centre stood beyond a wall or body face at any step of the run so
+/// far (the health monitor's deepest penetration): a wall the fluid gets through is not a
+/// wall, so the target is none at all.
+pub fn assert_walls_hold(sim: &Simulation, what: &str) {
+    let h = &sim.health;
+    let (depth, t) = (h.max_wall_penetration, h.time_of_max_wall_penetration);
+    println!("{what}: deepest fluid particle beyond a wall face {depth:.3} dx (t = {t} s)");
+    assert!(
+        depth <= 0.0,
+        "{what}: a fluid particle stood {depth:.3} dx beyond a wall face at t = {t} s"
+    );
+}
