@@ -727,6 +727,12 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         s.fused(),
         s.lagged_stress
     );
+    let shifting = match (s.shifting, s.shifting_speed) {
+        (None, _) => "off".to_string(),
+        (Some(a), None) => format!("A = {a}, each particle's speed (Lind)"),
+        (Some(a), Some(u)) => format!("A = {a}, the reference speed U = {u:.4e} m/s (Sun)"),
+    };
+    println!("            shifting {shifting}");
     println!(
         "time        end {} s, output every {} s, first dt {:.3e} s, about {} steps",
         c.time.end,

@@ -40,7 +40,7 @@ pub use load::LoadedCase;
 pub use overrides::apply_overrides;
 pub use scheme_spec::{
     ArtificialViscositySpec, DensityDiffusionSpec, DensityForm, KernelGradientSpec, Precision,
-    ReinitSpec, SchemeSpec, ShiftingSpec, ViscosityModel, XsphSpec,
+    ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, ViscosityModel, XsphSpec,
 };
 pub(crate) use validate::invalid;
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};

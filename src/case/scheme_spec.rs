@@ -90,15 +90,48 @@ pub enum ViscosityModel {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShiftingSpec {
-    /// `A` of `δr = -A h |v| dt ∇C̃`. Skillen et al. (2013) use 2 without the anti-clumping
-    /// term; on the Taylor–Green vortex the particles still clump below about 10, and the
-    /// error is flat above it (README), hence 16.
-    #[serde(default = "default_shifting")]
-    pub coefficient: f64,
+    /// Which speed scales the shift: each particle's own (Lind) or the flow's reference
+    /// speed (Sun).
+    #[serde(default)]
+    pub model: ShiftingModel,
+    /// `A` of `δr = -A h U dt ∇C̃`; by default the model's own (see
+    /// [`ShiftingModel::coefficient`]).
+    #[serde(default)]
+    pub coefficient: Option<f64>,
 }
 
-fn default_shifting() -> f64 {
-    16.0
+impl ShiftingSpec {
+    /// The coefficient `A`, given or the model's.
+    pub fn coefficient(&self) -> f64 {
+        self.coefficient.unwrap_or(self.model.coefficient())
+    }
+}
+
+/// The speed `U` of the shift `δr = -A h U dt ∇C̃`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShiftingModel {
+    /// Lind et al. (2012): each particle's own speed `|v_i|`, so that still fluid is not
+    /// shifted.
+    #[default]
+    Lind,
+    /// δ⁺-SPH (Sun, Colagrossi, Marrone & Zhang 2017): `δr = -CFL Ma (2h)² ∇C̃` with the
+    /// flow's reference speed in `Ma`. With `dt = CFL h / c0` that is `A = 4` and `U` the
+    /// reference speed: every particle of the flow is shifted alike, the slow core of a
+    /// vortex as much as the jet along a lid.
+    Sun,
+}
+
+impl ShiftingModel {
+    /// The default `A`. Lind: Skillen et al. (2013) use 2 without the anti-clumping term;
+    /// on the Taylor–Green vortex the particles still clump below about 10, and the error
+    /// is flat above it (README), hence 16. Sun: 4, from the paper's `CFL Ma (2h)²`.
+    pub fn coefficient(self) -> f64 {
+        match self {
+            ShiftingModel::Lind => 16.0,
+            ShiftingModel::Sun => 4.0,
+        }
+    }
 }
 
 /// Artificial viscosity coefficients.

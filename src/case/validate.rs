@@ -227,7 +227,7 @@ impl Case {
                 text,
                 o,
                 "scheme.shifting.coefficient",
-                sh.coefficient,
+                sh.coefficient(),
                 0.0,
                 100.0,
             )?;

@@ -2,11 +2,12 @@
 //! coefficient): after each step a particle moves down the gradient of the particle
 //! concentration `C_i = Σ_j V_j W_ij`,
 //!
-//! `δr_i = -A h |v_i| dt ∇C_i`, `∇C_i = Σ_j V_j ∇_i W_ij`,
+//! `δr_i = -A h U dt ∇C_i`, `∇C_i = Σ_j V_j ∇_i W_ij`,
 //!
-//! which keeps the distribution regular where the flow stretches it (the stagnation points
+//! with `U` the particle's own speed `|v_i|` (Lind's) or the flow's reference speed (δ⁺-SPH,
+//! Sun et al. 2017, whose `CFL Ma (2h)²` is `4 h U dt` when `dt = CFL h / c0`), which keeps the distribution regular where the flow stretches it (the stagnation points
 //! of the Taylor–Green vortex, the corners of a cavity) without changing the flow: the shift
-//! is of order `h |v| dt`, below the truncation error of the step. Not part of the seed
+//! is of order `h U dt`, below the truncation error of the step. Not part of the seed
 //! paper; off unless `[scheme.shifting]` is given. Particles with `∇·r < 1.5` (the bulk
 //! has 2 in 2D) are at a free surface and are not shifted, because there `∇C` points out of
 //! the fluid and shifting would pull the surface apart. Each shift is capped at `0.2 h`.

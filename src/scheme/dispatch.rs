@@ -318,6 +318,8 @@ pub fn shift(
     out: &mut Vec<Vec2>,
 ) {
     let (h, vel) = (s.h, &fluid.vel);
+    // U = own · |v_i| + fixed: the particle's speed (Lind) or the reference speed (Sun).
+    let (own, fixed) = s.shifting_speed.map_or((1.0, 0.0), |u| (0.0, u));
     with_kernel_and_wall!(s, K, W, {
         let k = K::new(h);
         match kind {
@@ -328,7 +330,10 @@ pub fn shift(
                 fluid,
                 boundary,
                 out,
-                |i, g, d| shifting::shift(coefficient, h, vel[i].norm(), dt, g, d),
+                |i, g, d| {
+                    let u = own * vel[i].norm() + fixed;
+                    shifting::shift(coefficient, h, u, dt, g, d)
+                },
             ),
             Shift::Packing => passes::shifting::shifting_pass::<K, W>(
                 k,

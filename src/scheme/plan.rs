@@ -74,6 +74,9 @@ pub struct Scheme {
     pub energy: Option<EnergyParams>,
     /// Particle shifting coefficient `A`, when on.
     pub shifting: Option<f64>,
+    /// The speed `U` of every particle's shift when it is the flow's reference speed
+    /// (Sun's shifting); `None`: each particle's own speed (Lind's).
+    pub shifting_speed: Option<f64>,
     /// The full stress tensor's viscous part `τ` enters the momentum equation from the
     /// previous evaluation, so that one neighbour pass computes the rates and the forces
     /// (as DualSPHysics does with its SPS stress). Chosen once, by [`Scheme::from_case`]:
@@ -164,7 +167,8 @@ impl Scheme {
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
-            shifting: s.shifting.as_ref().map(|sh| sh.coefficient),
+            shifting: s.shifting.as_ref().map(|sh| sh.coefficient()),
+            shifting_speed: None,
             energy: case.energy.as_ref().map(|e| EnergyParams {
                 cv: e.heat_capacity,
                 k_pair: harmonic_conductivity(e.conductivity, e.conductivity),

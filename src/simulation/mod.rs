@@ -2,12 +2,13 @@
 
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, Field, LoadedCase};
+use crate::case::{Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
 use crate::diagnostics::{self, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::health::faces::WallFaces;
+use crate::health::plan::reference_speed;
 use crate::health::solids::BodySolids;
 use crate::health::{Health, HealthPlan};
 use crate::integrator::{final_kick, kick_drift_predict};
@@ -85,7 +86,7 @@ impl Simulation {
     /// Builds the initial state of a loaded case and evaluates the first rates.
     pub fn new(loaded: &LoadedCase) -> Result<Self, CaseError> {
         let case = loaded.case.clone();
-        let scheme = Scheme::for_run(loaded)?;
+        let mut scheme = Scheme::for_run(loaded)?;
         let InitialState {
             fluid,
             boundary,
@@ -114,6 +115,13 @@ impl Simulation {
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let fluid_speed = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let health_plan = HealthPlan::for_case(&case, scheme.c0, fluid_speed);
+        if let Some(ShiftingSpec {
+            model: ShiftingModel::Sun,
+            ..
+        }) = case.scheme.shifting
+        {
+            scheme.shifting_speed = Some(reference_speed(&case, fluid_speed));
+        }
         let faces = WallFaces::of(&walls, case.discretization.dx);
         let solids = BodySolids::of(&bodies);
         let poses = vec![(Vec2::zeros(), 0.0); bodies.len()];
