@@ -732,7 +732,10 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         (Some(a), None) => format!("A = {a}, each particle's speed (Lind)"),
         (Some(a), Some(u)) => format!("A = {a}, the reference speed U = {u:.4e} m/s (Sun)"),
     };
-    println!("            shifting {shifting}");
+    println!(
+        "            shifting {shifting}, tensile instability control {}",
+        s.tensile_control
+    );
     println!(
         "time        end {} s, output every {} s, first dt {:.3e} s, about {} steps",
         c.time.end,

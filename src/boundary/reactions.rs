@@ -13,8 +13,9 @@ use rayon::prelude::*;
 /// The fluid's force on every boundary particle, `R_k = -Σ_i m_i B_ik n_k` (Newton's third
 /// law for Eqs. 40–42), gathered from the fluid neighbours of each boundary particle.
 /// For dummy-particle walls the same pair term as in the force pass is used, so the
-/// reaction is exact whichever wall model is chosen. `sigma` and `lagged_tau` as in
-/// [`crate::passes::energy::energy_pass`]. With `bodies_only`, the particles of the walls (`OwnerKind::Wall`)
+/// reaction is exact whichever wall model is chosen. `sigma` is each fluid particle's own
+/// `σ_i/ρ_i²` (with tensile instability control, [`crate::passes::density::own_stress`]);
+/// `lagged_tau` as in [`crate::passes::energy::energy_pass`]. With `bodies_only`, the particles of the walls (`OwnerKind::Wall`)
 /// get zero: the coupling reads only the bodies' reactions (every body's, fixed, driven
 /// or free), and the walls' particles are most of the boundary (the main job's tank).
 #[allow(clippy::too_many_arguments)]

@@ -40,6 +40,11 @@ pub struct SchemeSpec {
     /// limit), which lets one pass compute the rates and the forces.
     #[serde(default)]
     pub exact_viscous_stress: bool,
+    /// Tensile instability control (Sun et al. 2018): a particle under tension (`p_i < 0`)
+    /// feels `p_j - p_i` of its neighbours instead of `p_j + p_i`, so that tension no longer
+    /// pulls particles into pairs (see [`crate::passes::density::own_stress`]).
+    #[serde(default)]
+    pub tensile_instability_control: bool,
     /// `auto` (the default): `mixed` where the scheme allows it, else `double`.
     /// `double`: every term in `f64`. `mixed`: the fluid pair terms of the one-pass scheme
     /// in `f32`, eight particles at a time (see [`crate::passes::mixed`]); the state, the walls

@@ -84,6 +84,28 @@ fn pressure_volume_and_stress(
         });
 }
 
+/// Tensile instability control (Sun, Colagrossi, Marrone, Antuono & Zhang 2018): the
+/// `σ_i/ρ_i²` particle `i` uses for itself in its own pair terms, with `|p_i|` for `p_i`.
+/// Under tension (`p_i < 0`) the pressure term `-(p_i/ρ_i² + p_j/ρ_j²)` becomes
+/// `-(p_j/ρ_j² - p_i/ρ_i²)`: a uniform tension exerts no force, so it can no longer draw
+/// particles together into the pairs of the tensile instability (nor into a wall whose
+/// dummy particles carry the same tension). As a neighbour, `i` keeps its signed stress
+/// (`sigma`). The pair forces are then not antisymmetric where `p < 0`: momentum is
+/// conserved only where the pressure is positive.
+pub fn own_stress(fluid: &Fluid, sigma: &[[f64; 3]], own: &mut Vec<[f64; 3]>) {
+    own.resize(sigma.len(), [0.0; 3]);
+    let (p, rho) = (&fluid.pressure, &fluid.rho);
+    own.par_iter_mut()
+        .enumerate()
+        .with_min_len(cheap_part(rho.len()))
+        .for_each(|(i, o)| {
+            let s = sigma[i];
+            // (τ - |p|)/ρ² = (τ - p)/ρ² - (|p| - p)/ρ².
+            let d = (p[i].abs() - p[i]) / (rho[i] * rho[i]);
+            *o = [s[0] - d, s[1] - d, s[2]];
+        });
+}
+
 /// `σ_i/ρ_i²` of every particle, from its pressure and viscous stress (Eq. 35).
 pub fn update_stress(fluid: &Fluid, sigma: &mut Vec<[f64; 3]>) {
     sigma.resize(fluid.len(), [0.0; 3]);

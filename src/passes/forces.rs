@@ -71,12 +71,14 @@ pub(crate) fn momentum_acceleration<V: ViscousForm>(
 /// walls (Eqs. 40–42) and gravity. `sigma` holds `σ_i/ρ_i²` of every particle (see
 /// [`crate::equations::momentum::stress_over_rho2`]); `KGC` as in
 /// [`crate::passes::rates::rate_pass`].
+#[allow(clippy::too_many_arguments)]
 pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &mut Fluid,
     sigma: &[[f64; 3]],
+    sigma_own: &[[f64; 3]],
     boundary: &Boundary,
     masks: Option<&[RowMasks]>,
 ) {
@@ -96,8 +98,13 @@ pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
     acc.par_iter_mut()
         .enumerate()
         .for_each_init(PairScratch::new, |sc, (i, acc_i)| {
-            let (xi, vi, rhoi, li, si) =
-                (pos[i], vel[i], rho[i], correction(grad_corr, i), sigma[i]);
+            let (xi, vi, rhoi, li, si) = (
+                pos[i],
+                vel[i],
+                rho[i],
+                correction(grad_corr, i),
+                sigma_own[i],
+            );
             let mut a = s.gravity;
             let PairScratch { block, a: arrays } = sc;
             let [vx, vy, rho_j, m, s0, s1, s2_j, ax, ay, ..] = arrays;

@@ -43,6 +43,7 @@ use rayon::prelude::*;
 /// walls of model `W`) with the fluid pair terms in `f32` lanes; the walls' terms are the
 /// `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows. It is
 /// always fused: it records no neighbour masks.
+#[allow(clippy::too_many_arguments)]
 pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bool>(
     k: K,
     s: &Scheme,
@@ -50,6 +51,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     fluid: &mut Fluid,
     volume: &[f64],
     sigma: &[[f64; 3]],
+    sigma_own: &[[f64; 3]],
     boundary: &Boundary,
 ) {
     // Bounded grids only: the merged ranges would leave a periodic one. The plan allows
@@ -71,7 +73,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     } = fluid;
     let n = pos.len();
     let (pos, vel, rho, mass) = (&pos[..], &vel[..n], &rho[..n], &mass[..n]);
-    let (volume, sigma) = (&volume[..n], &sigma[..n]);
+    let (volume, sigma, sigma_own) = (&volume[..n], &sigma[..n], &sigma_own[..n]);
     let rho0 = s.rho0;
     let s2 = F8::splat((k.support() * k.support()) as f32);
     let half = F8::splat(0.5);
@@ -85,7 +87,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
         };
         let rhoi = gather(i0, len, |i| rho[i] as f32);
         let dri = gather(i0, len, |i| (rho[i] - rho0) as f32);
-        let si: [F8; 3] = std::array::from_fn(|q| gather(i0, len, |i| sigma[i][q] as f32));
+        let si: [F8; 3] = std::array::from_fn(|q| gather(i0, len, |i| sigma_own[i][q] as f32));
         let mut div = F8::ZERO;
         let mut diff = F8::ZERO;
         let mut g = [F8::ZERO; 4];
@@ -167,7 +169,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     v: vi,
                     rho: rho[i],
                     l: Mat2::identity(),
-                    sigma: sigma[i],
+                    sigma: sigma_own[i],
                     // The lagged τ_i (zero without the stress tensor), read before it is
                     // replaced.
                     tau: if STRAIN { t[l] } else { [0.0; 3] },

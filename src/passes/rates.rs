@@ -46,6 +46,7 @@ pub fn rate_pass<
     fluid: &mut Fluid,
     volume: &[f64],
     sigma: &[[f64; 3]],
+    sigma_own: &[[f64; 3]],
     boundary: &Boundary,
     masks: &mut Vec<RowMasks>,
 ) -> bool {
@@ -75,7 +76,11 @@ pub fn rate_pass<
     let n = pos.len();
     let (pos, vel, rho, mass) = (&pos[..], &vel[..n], &rho[..n], &mass[..n]);
     let (volume, grad_corr) = (&volume[..n], &*grad_corr);
-    let sigma = if fused { &sigma[..n] } else { &[] };
+    let (sigma, sigma_own) = if fused {
+        (&sigma[..n], &sigma_own[..n])
+    } else {
+        (&[][..], &[][..])
+    };
     // The rates of particle i: dρ/dt, the XSPH correction, τ and (fused) the acceleration.
     // `tau_i` is its τ from the last evaluation, read before it is overwritten.
     let rates = |i: usize, tau_i: [f64; 3], mask: &mut RowMasks| {
@@ -86,7 +91,7 @@ pub fn rate_pass<
         let mut g = [0.0; 4];
         let mut xs = Vec2::zeros();
         let mut a = s.gravity;
-        let si = if fused { sigma[i] } else { [0.0; 3] };
+        let si = if fused { sigma_own[i] } else { [0.0; 3] };
         // A closure per pair, not the block form of the force pass: the block form
         // takes more instructions here, as its gathers outweigh what the compiler
         // vectorises of this pass's few terms a pair.

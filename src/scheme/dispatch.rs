@@ -89,6 +89,9 @@ macro_rules! with_viscous {
 pub struct PassBuffers {
     /// `σ_i/ρ_i²` of every particle.
     pub sigma: Vec<[f64; 3]>,
+    /// With tensile instability control, the `σ_i/ρ_i²` each particle uses for itself
+    /// ([`passes::density::own_stress`]); empty otherwise.
+    pub sigma_own: Vec<[f64; 3]>,
     /// `m_i/ρ_i` of every particle.
     pub volume: Vec<f64>,
     /// The rate pass's neighbours as bit masks, replayed by the force pass (see
@@ -166,6 +169,9 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
         &mut bf.volume,
         &mut bf.sigma,
     );
+    if s.tensile_control {
+        passes::density::own_stress(fluid, &bf.sigma, &mut bf.sigma_own);
+    }
     lap(&mut t, &mut phases.density_strain);
     if W::DUMMY {
         if s.mixed {
@@ -184,6 +190,12 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     } else {
         bf.tau_used.clear();
     }
+    // Each particle's own stress: the same as its neighbours' without tensile control.
+    let own = if s.tensile_control {
+        &bf.sigma_own
+    } else {
+        &bf.sigma
+    };
     let (vol, sg, b, m) = (&bf.volume, &bf.sigma, &*boundary, &mut bf.masks);
     // The rate pass for viscous form `$v`, `$strain` and `$fused`, with the XSPH and
     // kernel-gradient correction flags made constants: only the combinations that occur.
@@ -192,7 +204,7 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
             with_flag!(xsph, XSPH, {
                 with_flag!(kgc, KGC, {
                     passes::rates::rate_pass::<K, $v, W, KGC, $strain, XSPH, $fused>(
-                        k, s, nb, fluid, vol, sg, b, m,
+                        k, s, nb, fluid, vol, sg, own, b, m,
                     )
                 })
             })
@@ -202,16 +214,16 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
         // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
         match (strain, visc_form) {
             (true, _) => passes::mixed::rate_pass_mixed::<K, StressTensor, W, true>(
-                k, s, nb, fluid, vol, sg, b,
+                k, s, nb, fluid, vol, sg, own, b,
             ),
             (false, Viscous::StressTensor) => {
                 passes::mixed::rate_pass_mixed::<K, StressTensor, W, false>(
-                    k, s, nb, fluid, vol, sg, b,
+                    k, s, nb, fluid, vol, sg, own, b,
                 )
             }
-            _ => {
-                passes::mixed::rate_pass_mixed::<K, Inviscid, W, false>(k, s, nb, fluid, vol, sg, b)
-            }
+            _ => passes::mixed::rate_pass_mixed::<K, Inviscid, W, false>(
+                k, s, nb, fluid, vol, sg, own, b,
+            ),
         }
         false
     } else {
@@ -226,6 +238,9 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     bf.masks_valid = !fused && masks_valid;
     if !fused {
         passes::density::update_stress(fluid, &mut bf.sigma);
+        if s.tensile_control {
+            passes::density::own_stress(fluid, &bf.sigma, &mut bf.sigma_own);
+        }
     }
     lap(&mut t, &mut phases.density_strain);
     with_viscous!(visc_form, V, {
@@ -248,13 +263,18 @@ fn forces<K: Kernel, V: ViscousForm, W: WallModel>(
     phases: &mut PhaseTimes,
 ) {
     let sg = &bf.sigma;
+    let own = if s.tensile_control {
+        &bf.sigma_own
+    } else {
+        &bf.sigma
+    };
     // The rate pass's hits, when they all fitted their masks.
     let masks = bf.masks_valid.then_some(&bf.masks[..]);
     let kgc = !fluid.grad_corr.is_empty();
     let mut t = Instant::now();
     if !s.fused() {
         with_flag!(kgc, KGC, {
-            passes::forces::force_pass::<K, V, W, KGC>(k, s, nb, fluid, sg, boundary, masks)
+            passes::forces::force_pass::<K, V, W, KGC>(k, s, nb, fluid, sg, own, boundary, masks)
         });
         lap(&mut t, &mut phases.forces);
     }
@@ -273,7 +293,7 @@ fn forces<K: Kernel, V: ViscousForm, W: WallModel>(
                 s,
                 nb,
                 fluid,
-                sg,
+                own,
                 lagged_tau,
                 boundary,
                 bodies_only,

@@ -87,6 +87,9 @@ pub struct Scheme {
     /// no-slip shear uses the same lagged `τ_i`. The lagged term is first order in `dt`
     /// (the rest of the scheme second).
     pub lagged_stress: bool,
+    /// Tensile instability control: the particle's own `σ_i/ρ_i²` in its pair terms takes
+    /// `|p_i|` ([`crate::passes::density::own_stress`]).
+    pub tensile_control: bool,
     /// The fluid pair terms run in `f32` lanes ([`crate::passes::mixed`]): `scheme.precision` is
     /// `auto` or `mixed` and [`Scheme::mixed_obstacle`] finds nothing against it.
     pub mixed: bool,
@@ -163,6 +166,7 @@ impl Scheme {
                 spacing: 0.5 * case.discretization.dx,
             },
             lagged_stress: false,
+            tensile_control: s.tensile_instability_control,
             mixed: false,
             cfl: case.time.cfl,
             force_factor: case.time.force_factor,
