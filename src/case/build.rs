@@ -27,8 +27,6 @@ pub struct InitialState {
     pub domain_min: Vec2,
     /// Upper-right corner of the domain (m).
     pub domain_max: Vec2,
-    /// x of the leftmost wall (m), for the column-height diagnostic.
-    pub left_wall_x: f64,
 }
 
 impl Case {
@@ -195,7 +193,6 @@ impl Case {
                 }
             }
         }
-        let left_wall_x = if walls.is_empty() { dmin.x } else { wmin.x };
         Ok(InitialState {
             fluid,
             boundary,
@@ -204,7 +201,6 @@ impl Case {
             removed,
             domain_min,
             domain_max,
-            left_wall_x,
         })
     }
 }

@@ -50,8 +50,6 @@ pub struct Simulation {
     pub dt: f64,
     /// Domain corners (m): a particle outside stops the run.
     pub domain: (Vec2, Vec2),
-    /// x of the leftmost wall (m).
-    pub left_wall_x: f64,
     /// The fluid's force on each boundary particle (N/m), when computed: on every one with
     /// `compute_reactions` set; otherwise, with bodies present, on the bodies' particles
     /// only (zero on the fixed walls').
@@ -95,7 +93,6 @@ impl Simulation {
             removed,
             domain_min,
             domain_max,
-            left_wall_x,
         } = case.build(&loaded.source, &loaded.origin, &scheme.eos)?;
         let mut fluid = fluid;
         if scheme.kgc_every.is_some() {
@@ -154,7 +151,6 @@ impl Simulation {
             step: 0,
             dt: 0.0,
             domain: (domain_min, domain_max),
-            left_wall_x,
             lost: 0,
             reactions: Vec::new(),
             compute_reactions: false,
