@@ -110,6 +110,12 @@ pub struct PassBuffers {
     pub shift: Vec<Vec2>,
 }
 
+/// The `σ_i/ρ_i²` each particle uses for itself: its neighbours' `sigma` unless the plan
+/// has tensile instability control.
+fn own_stress<'a>(s: &Scheme, sigma: &'a [[f64; 3]], own: &'a [[f64; 3]]) -> &'a [[f64; 3]] {
+    if s.tensile_control { own } else { sigma }
+}
+
 /// What one evaluation of the rates reads and writes.
 pub struct Evaluation<'a> {
     /// The neighbour search of the current positions.
@@ -190,12 +196,7 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     } else {
         bf.tau_used.clear();
     }
-    // Each particle's own stress: the same as its neighbours' without tensile control.
-    let own = if s.tensile_control {
-        &bf.sigma_own
-    } else {
-        &bf.sigma
-    };
+    let own = own_stress(s, &bf.sigma, &bf.sigma_own);
     let (vol, sg, b, m) = (&bf.volume, &bf.sigma, &*boundary, &mut bf.masks);
     // The rate pass for viscous form `$v`, `$strain` and `$fused`, with the XSPH and
     // kernel-gradient correction flags made constants: only the combinations that occur.
@@ -262,12 +263,7 @@ fn forces<K: Kernel, V: ViscousForm, W: WallModel>(
     reactions: Option<(&mut Vec<Vec2>, bool)>,
     phases: &mut PhaseTimes,
 ) {
-    let sg = &bf.sigma;
-    let own = if s.tensile_control {
-        &bf.sigma_own
-    } else {
-        &bf.sigma
-    };
+    let (sg, own) = (&bf.sigma, own_stress(s, &bf.sigma, &bf.sigma_own));
     // The rate pass's hits, when they all fitted their masks.
     let masks = bf.masks_valid.then_some(&bf.masks[..]);
     let kgc = !fluid.grad_corr.is_empty();

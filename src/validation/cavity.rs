@@ -1,6 +1,7 @@
 //! Lid-driven cavities: the centre lines `u(y)` on `x = L/2` and `v(x)` on `y = L/2`,
-//! averaged over the last stretch of the run (the flow is steady; averaging removes the
-//! acoustic noise of a weakly compressible fluid), against the Stokes solution (Re = 1)
+//! averaged over windows of the run (averaging removes the acoustic noise of a weakly
+//! compressible fluid) until two successive windows agree (the flow is steady by measure)
+//! or the case's end time, against the Stokes solution (Re = 1)
 //! or Ghia et al. (1982). Stations closer than one particle spacing to a wall are left out:
 //! there the kernel support is mostly wall.
 
@@ -127,7 +128,7 @@ fn centrelines(
     // its last window.
     let target = ctx.target(target_full, dx, dx_full);
     let tolerance = STEADY_FRACTION * target;
-    let (mut su, mut sv) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
+    let (mut su, mut sv): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
     let (mut change, mut from) = (f64::NAN, 0.0);
     let stations = u_st.len() + v_st.len();
     let windows = (end / window + 1e-9).floor().max(1.0) as usize;
