@@ -13,6 +13,8 @@
 mod common;
 
 use sphfsi::math::Vec2;
+use sphfsi::validation::cavity::window_average;
+use sphfsi::validation::nan_max;
 use sphfsi::validation::reference::{GHIA_U, GHIA_V, column};
 
 const L: f64 = 1e-3;
@@ -59,29 +61,16 @@ fn long_run(re: f64) -> Long {
         .collect();
     let pu: Vec<Vec2> = u_ref.iter().map(|r| Vec2::new(0.5 * L, r.0 * L)).collect();
     let pv: Vec<Vec2> = v_ref.iter().map(|r| Vec2::new(r.0 * L, 0.5 * L)).collect();
-    let (mut su, mut sv) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
-    let (window, samples) = (10.0, 20);
-    sim.advance_to(TRANSITS - window, &mut watch)
+    let window = (TRANSITS - 10.0, TRANSITS);
+    sim.advance_to(window.0, &mut watch)
         .unwrap_or_else(|e| panic!("Re = {re}: {e}"));
-    for k in 1..=samples {
-        let t = TRANSITS - window + window * k as f64 / samples as f64;
-        sim.advance_to(t, &mut watch)
-            .unwrap_or_else(|e| panic!("Re = {re}: {e}"));
-        for (a, s) in su.iter_mut().zip(sim.interpolate(&pu)) {
-            *a += s.map_or(f64::NAN, |s| s.velocity.x) / U / samples as f64;
-        }
-        for (a, s) in sv.iter_mut().zip(sim.interpolate(&pv)) {
-            *a += s.map_or(f64::NAN, |s| s.velocity.y) / U / samples as f64;
-        }
-    }
+    let (su, sv) = window_average(&mut sim, (&pu, &pv), U, window, 20, &mut watch)
+        .unwrap_or_else(|e| panic!("Re = {re}: {e}"));
     let err = |r: &[(f64, f64)], s: &[f64]| {
         r.iter()
             .zip(s)
             .map(|(r, v)| (v - r.1).abs())
-            .fold(
-                0.0,
-                |a: f64, b| if b.is_nan() { f64::NAN } else { a.max(b) },
-            )
+            .fold(0.0, nan_max)
     };
     let long = Long {
         spread,

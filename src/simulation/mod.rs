@@ -112,6 +112,8 @@ impl Simulation {
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let fluid_speed = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let health_plan = HealthPlan::for_case(&case, scheme.c0, fluid_speed);
+        // Sun's shift takes the flow's reference speed, which needs the initial state
+        // (a vortex's own velocity field): resolved here, once, into the plan.
         if let Some(ShiftingSpec {
             model: ShiftingModel::Sun,
             ..

@@ -7,13 +7,14 @@
 
 use super::reference::{GHIA_U, GHIA_V, STOKES_U, STOKES_V, column};
 use super::{Context, Error, Report, Row, nan_max};
+use crate::error::RunError;
 use crate::math::Vec2;
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
 
 /// The paper's shear cavity as written, and the same at c = 0.1 m/s with the Tait EOS
 /// (no background pressure), which separates the model from the paper's parameters.
-pub fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
+pub(crate) fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
     let (u_ref, v_ref) = (column(STOKES_U, 1), column(STOKES_V, 1));
     let quick = ["discretization.dx=5e-5"];
     let mut report = Report::default();
@@ -49,7 +50,7 @@ pub fn shear_cavity(ctx: &Context) -> Result<Report, Error> {
 }
 
 /// Re = 100 or 1000 against Ghia et al.
-pub fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
+pub(crate) fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
     let col = if re == 100 { 1 } else { 2 };
     let (u_ref, v_ref) = (column(GHIA_U, col), column(GHIA_V, col));
     let target = if re == 100 { 0.02 } else { 0.05 };
@@ -78,6 +79,32 @@ pub fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
 /// to differ from the reference, so that what is left of the transient cannot account for
 /// more than a tenth of the error.
 pub const STEADY_FRACTION: f64 = 0.1;
+
+/// Runs `sim` on through the window `(start, stop)`, sampling `u` at the points `pu` and
+/// `v` at `pv` at `samples` evenly spaced times after `start`, and returns their means over the window in units of
+/// `u_ref` (NaN at a point with no fluid around it); `each_step` as in
+/// [`Simulation::advance_to`].
+pub fn window_average(
+    sim: &mut Simulation,
+    (pu, pv): (&[Vec2], &[Vec2]),
+    u_ref: f64,
+    (start, stop): (f64, f64),
+    samples: usize,
+    mut each_step: impl FnMut(&Simulation),
+) -> Result<(Vec<f64>, Vec<f64>), RunError> {
+    let (mut au, mut av) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
+    for k in 1..=samples {
+        let t = start + (stop - start) * k as f64 / samples as f64;
+        sim.advance_to(t, &mut each_step)?;
+        for (a, s) in au.iter_mut().zip(sim.interpolate(pu)) {
+            *a += s.map_or(f64::NAN, |s| s.velocity.x) / u_ref / samples as f64;
+        }
+        for (a, s) in av.iter_mut().zip(sim.interpolate(pv)) {
+            *a += s.map_or(f64::NAN, |s| s.velocity.y) / u_ref / samples as f64;
+        }
+    }
+    Ok((au, av))
+}
 
 #[allow(clippy::too_many_arguments)]
 fn centrelines(
@@ -137,17 +164,8 @@ fn centrelines(
     for w in 0..windows {
         let start = end - (windows - w) as f64 * window;
         let stop = start + window;
-        let (mut au, mut av) = (vec![0.0; pu.len()], vec![0.0; pv.len()]);
-        for k in 1..=samples {
-            let t = start + (stop - start) * k as f64 / samples as f64;
-            sim.advance_to(t, |_| {}).map_err(|e| ctx.run_error(e))?;
-            for (a, s) in au.iter_mut().zip(sim.interpolate(&pu)) {
-                *a += s.map_or(f64::NAN, |s| s.velocity.x) / u_lid / samples as f64;
-            }
-            for (a, s) in av.iter_mut().zip(sim.interpolate(&pv)) {
-                *a += s.map_or(f64::NAN, |s| s.velocity.y) / u_lid / samples as f64;
-            }
-        }
+        let (au, av) = window_average(&mut sim, (&pu, &pv), u_lid, (start, stop), samples, |_| {})
+            .map_err(|e| ctx.run_error(e))?;
         if w > 0 {
             change = au[..u_st.len()]
                 .iter()

@@ -9,7 +9,7 @@
 //! `h ∝ dx` delivers; the measure itself is the same.
 
 pub mod analytic;
-mod cavity;
+pub mod cavity;
 mod channel;
 mod heat;
 pub mod reference;
