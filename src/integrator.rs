@@ -63,8 +63,30 @@ pub fn kick_drift_predict(fluid: &mut Fluid, dt: f64, kick_density: bool) {
             .with_min_len(part)
             .for_each(|((((x, v), r), a), xs)| step(x, v, r, a, *xs));
     }
+    // The transport velocity's push (empty when it is off): `ṽ½ = v½ + dt/2 ã`.
+    transport_drift(fluid, dt);
     // Temperature (empty without the energy equation) is kicked like density.
     first_kick_scalar(&mut fluid.temp, &mut fluid.temp_half, &fluid.dtemp, half);
+}
+
+/// The drift of the transport-velocity formulation beyond `v½`
+/// ([`crate::equations::transport_velocity`]): `δv = dt/2 ã`, kept for the evaluation's
+/// `A` term, and `x += dt δv`.
+fn transport_drift(fluid: &mut Fluid, dt: f64) {
+    let half = 0.5 * dt;
+    let Fluid {
+        pos,
+        transport_acc,
+        transport_vel,
+        ..
+    } = fluid;
+    pos.par_iter_mut()
+        .zip(transport_vel.par_iter_mut().zip(transport_acc.par_iter()))
+        .with_min_len(cheap_part(transport_acc.len()))
+        .for_each(|(x, (dv, a))| {
+            *dv = half * a;
+            *x += dt * *dv;
+        });
 }
 
 /// `q½ = q + half·dq`, then the prediction `q = q½ + half·dq`.

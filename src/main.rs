@@ -732,8 +732,12 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         (Some(a), None) => format!("A = {a}, each particle's speed (Lind)"),
         (Some(a), Some(u)) => format!("A = {a}, the reference speed U = {u:.4e} m/s (Sun)"),
     };
+    let transport = match s.transport {
+        None => "off".to_string(),
+        Some(p_b) => format!("background pressure {p_b:.4e} Pa"),
+    };
     println!(
-        "            shifting {shifting}, tensile instability control {}",
+        "            shifting {shifting}, tensile instability control {}, transport velocity {transport}",
         s.tensile_control
     );
     println!(

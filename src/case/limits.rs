@@ -152,6 +152,7 @@ impl Case {
             self.energy.is_some(),
             self.scheme.kernel_gradient_correction.is_some(),
             self.scheme.xsph.is_some(),
+            self.scheme.transport_velocity.is_some(),
         );
         let need = n.saturating_mul(per_particle as u64);
         let (nb, longest) = self.boundary_estimate();

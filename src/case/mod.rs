@@ -40,7 +40,8 @@ pub use load::LoadedCase;
 pub use overrides::apply_overrides;
 pub use scheme_spec::{
     ArtificialViscositySpec, DensityDiffusionSpec, DensityForm, KernelGradientSpec, Precision,
-    ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, ViscosityModel, XsphSpec,
+    ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, TransportVelocitySpec, ViscosityModel,
+    XsphSpec,
 };
 pub(crate) use validate::invalid;
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};

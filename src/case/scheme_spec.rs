@@ -34,6 +34,10 @@ pub struct SchemeSpec {
     /// distribution.
     #[serde(default)]
     pub shifting: Option<ShiftingSpec>,
+    /// The transport-velocity formulation (Adami, Hu & Adams 2013), for confined flows:
+    /// the particles move with the velocity plus the push of a background pressure.
+    #[serde(default)]
+    pub transport_velocity: Option<TransportVelocitySpec>,
     /// `true`: the viscous stress of the momentum equation is always the one of the same
     /// evaluation (two neighbour passes). By default (`false`) it is lagged by one step
     /// where that is safe (an acoustic time step at least ten times below the viscous
@@ -110,6 +114,16 @@ impl ShiftingSpec {
     pub fn coefficient(&self) -> f64 {
         self.coefficient.unwrap_or(self.model.coefficient())
     }
+}
+
+/// The transport-velocity formulation (see [`crate::equations::transport_velocity`]).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransportVelocitySpec {
+    /// The background pressure `p_b` (Pa); by default `ρ0 c0²`, Adami et al.'s `p0` with
+    /// their `γ = 1`.
+    #[serde(default)]
+    pub background_pressure: Option<f64>,
 }
 
 /// The speed `U` of the shift `δr = -A h U dt ∇C̃`.

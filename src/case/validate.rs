@@ -53,6 +53,44 @@ fn in_range(
 }
 
 impl Case {
+    /// The transport velocity moves the particles off the flow itself: a second shift
+    /// (particle shifting, XSPH) would count the same push twice. Its background pressure
+    /// holds the fluid off the walls through their dummy particles, which a line of
+    /// repulsive particles is not.
+    fn validate_transport_velocity(&self, text: &str, o: &str) -> Result<(), CaseError> {
+        let Some(t) = &self.scheme.transport_velocity else {
+            return Ok(());
+        };
+        let key = "scheme.transport_velocity";
+        if let Some(p_b) = t.background_pressure {
+            positive(
+                text,
+                o,
+                "scheme.transport_velocity.background_pressure",
+                p_b,
+            )?;
+        }
+        let clash = if self.scheme.shifting.is_some() {
+            Some("scheme.shifting: the transport velocity is a shift of its own; use one of them")
+        } else if self.scheme.xsph.is_some() {
+            Some(
+                "scheme.xsph: the transport velocity replaces the drift XSPH corrects; use one of them",
+            )
+        } else if self.boundary.model == crate::boundary::BoundaryModel::MonaghanKos
+            && !(self.walls.is_empty() && self.bodies.is_empty())
+        {
+            Some(
+                "boundary.model = \"monaghan_kos\": the background pressure needs the walls' dummy particles; use boundary.model = \"adami\"",
+            )
+        } else {
+            None
+        };
+        match clash {
+            Some(why) => Err(invalid(text, o, key, format!("cannot be used with {why}"))),
+            None => Ok(()),
+        }
+    }
+
     /// The settling phase needs a positive duration and damping time; packing needs
     /// dummy-particle walls, whose lattice continues the fluid's (a line of repulsive
     /// particles is no volume: packing would pull the fluid into it).
@@ -232,6 +270,7 @@ impl Case {
                 100.0,
             )?;
         }
+        self.validate_transport_velocity(text, o)?;
         if let Some(dd) = &s.density_diffusion {
             in_range(
                 text,

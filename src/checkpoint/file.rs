@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 
 const MAGIC: &[u8; 12] = b"SPHFSI-CKPT\n";
 /// The layout of [`Checkpoint`].
-pub const FORMAT: u32 = 2;
+pub const FORMAT: u32 = 3;
 /// The program's version, which must match to resume.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 

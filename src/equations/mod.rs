@@ -15,6 +15,7 @@ pub mod momentum;
 pub mod morris_viscosity;
 pub mod strain_rate;
 pub mod summation;
+pub mod transport_velocity;
 
 #[cfg(test)]
 mod lanes_tests;

@@ -28,6 +28,12 @@ pub struct Fluid {
     pub drho: Vec<f64>,
     /// XSPH velocity correction `ṽ - v` (m/s), Eq. 39; empty when XSPH is off.
     pub xsph: Vec<Vec2>,
+    /// The background-pressure acceleration `ã` of the transport-velocity formulation
+    /// (m/s²), from the last evaluation; empty when it is off.
+    pub transport_acc: Vec<Vec2>,
+    /// `δv = ṽ - v = (dt/2) ã` of the current step's drift (m/s), which the momentum
+    /// equation's `A` term reads; empty when the formulation is off.
+    pub transport_vel: Vec<Vec2>,
     /// Viscous (deviatoric) stress `τ = μ ε̇` as (xx, yy, xy) (Pa), Eq. 36.
     pub tau: Vec<[f64; 3]>,
     /// Randles–Libersky kernel-gradient correction matrix `L_i`; empty when the correction
@@ -75,6 +81,12 @@ impl Fluid {
         self.xsph = vec![Vec2::zeros(); self.len()];
     }
 
+    /// Switches the transport-velocity formulation on (no push until the first evaluation).
+    pub fn enable_transport_velocity(&mut self) {
+        self.transport_acc = vec![Vec2::zeros(); self.len()];
+        self.transport_vel = vec![Vec2::zeros(); self.len()];
+    }
+
     /// Switches the kernel-gradient correction on (`L_i = 1` until the first refresh).
     pub fn enable_gradient_correction(&mut self) {
         self.grad_corr = vec![Mat2::identity(); self.len()];
@@ -92,8 +104,14 @@ impl Fluid {
     /// scratch), used to refuse runs that cannot fit in memory: the fields always stored,
     /// the stress and volume scratch, the cell and permutation indices and the reorder
     /// scratch, plus the fields of the options that are on (energy: three f64; the
-    /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector).
-    pub fn bytes_per_particle(energy: bool, gradient_correction: bool, xsph: bool) -> usize {
+    /// kernel-gradient correction: its matrix and reorder scratch; XSPH: a vector; the
+    /// transport velocity: two).
+    pub fn bytes_per_particle(
+        energy: bool,
+        gradient_correction: bool,
+        xsph: bool,
+        transport: bool,
+    ) -> usize {
         // Fields, stress and volume buffers, the cell and permutation indices, the reorder's
         // own vector scratch (u32s, scalars and tensors are lent), and at most one of the
         // neighbour masks (12 B, two-pass schemes) and the lagged stress kept for dummy
@@ -103,5 +121,6 @@ impl Fluid {
             + usize::from(energy) * 24
             + usize::from(gradient_correction) * 64
             + usize::from(xsph) * 16
+            + usize::from(transport) * 32
     }
 }

@@ -48,9 +48,12 @@ impl Fluid {
         permute_field(&mut self.grad_corr, perm, &mut scratch.mats);
         permute_field(&mut self.temp, perm, scalars);
         permute_field(&mut self.temp_half, perm, scalars);
+        // The drift's `δv` is read by the evaluation after it; `ã` is rewritten by it.
+        permute_field(&mut self.transport_vel, perm, &mut scratch.vecs);
         if rates == Rates::Reorder {
             permute_field(&mut self.acc, perm, &mut scratch.vecs);
             permute_field(&mut self.xsph, perm, &mut scratch.vecs);
+            permute_field(&mut self.transport_acc, perm, &mut scratch.vecs);
             permute_field(&mut self.pressure, perm, scalars);
             permute_field(&mut self.drho, perm, scalars);
             permute_field(&mut self.dtemp, perm, scalars);

@@ -2,7 +2,8 @@
 //! neighbours, in the order an evaluation runs them: the density and the state that follows
 //! from it ([`density`]), the corrections due this step ([`corrections`]), the rates with
 //! the forces fused in ([`rates`], or [`mixed`] in `f32` lanes), the forces on their own
-//! ([`forces`]), the energy ([`energy`]) and, after the step, particle shifting
+//! ([`forces`]), the energy ([`energy`]), the transport velocity's push ([`transport`])
+//! and, after the step, particle shifting
 //! ([`shifting`]); and, outside the step, the fields at arbitrary points
 //! ([`interpolation`]). The walls' terms in these passes live in [`crate::boundary`].
 //!
@@ -20,3 +21,4 @@ pub mod interpolation;
 pub mod mixed;
 pub mod rates;
 pub mod shifting;
+pub mod transport;

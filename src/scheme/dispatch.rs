@@ -246,7 +246,12 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     lap(&mut t, &mut phases.density_strain);
     with_viscous!(visc_form, V, {
         forces::<K, V, W>(s, k, nb, fluid, boundary, bf, reactions, phases)
-    })
+    });
+    if let Some(p_b) = s.transport {
+        let mut t = Instant::now();
+        passes::transport::transport_pass::<K, W>(k, p_b, nb, fluid, &bf.volume, boundary);
+        lap(&mut t, &mut phases.corrections);
+    }
 }
 
 /// The force pass (unless [`Scheme::fused`] into the rate pass), the energy pass and the

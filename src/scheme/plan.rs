@@ -77,6 +77,9 @@ pub struct Scheme {
     /// The speed `U` of every particle's shift when it is the flow's reference speed
     /// (Sun's shifting); `None`: each particle's own speed (Lind's).
     pub shifting_speed: Option<f64>,
+    /// The transport-velocity formulation's background pressure `p_b` (Pa), when on
+    /// ([`crate::equations::transport_velocity`]).
+    pub transport: Option<f64>,
     /// The full stress tensor's viscous part `τ` enters the momentum equation from the
     /// previous evaluation, so that one neighbour pass computes the rates and the forces
     /// (as DualSPHysics does with its SPS stress). Chosen once, by [`Scheme::from_case`]:
@@ -173,6 +176,10 @@ impl Scheme {
             viscous_factor: case.time.viscous_factor,
             shifting: s.shifting.as_ref().map(|sh| sh.coefficient()),
             shifting_speed: None,
+            transport: s
+                .transport_velocity
+                .as_ref()
+                .map(|t| t.background_pressure.unwrap_or(rho0 * c0 * c0)),
             energy: case.energy.as_ref().map(|e| EnergyParams {
                 cv: e.heat_capacity,
                 k_pair: harmonic_conductivity(e.conductivity, e.conductivity),

@@ -101,6 +101,9 @@ impl Simulation {
         if scheme.xsph_epsilon > 0.0 {
             fluid.enable_xsph();
         }
+        if scheme.transport.is_some() {
+            fluid.enable_transport_velocity();
+        }
         crate::case::check_cell_grid(
             &case,
             &loaded.source,
