@@ -157,7 +157,9 @@ fn interrupted_and_resumed(name: &str, sets: &[&str], reference: &Path, sig: &st
 /// A run killed outright (no chance to write anything) after a checkpoint and a few frames
 /// past it, then resumed from that checkpoint, against the run never stopped.
 fn killed_and_resumed(name: &str, sets: &[&str], reference: &Path) {
-    let dir = fresh_dir(&format!("{name}-kill"));
+    // Named after the reference, which is the test's own.
+    let of = reference.file_name().unwrap().to_string_lossy();
+    let dir = fresh_dir(&format!("{name}-kill-of-{of}"));
     let mut child = spawn(&case(name), &dir, sets);
     wait_until(&mut child, "a checkpoint", || !checkpoints(&dir).is_empty());
     let at = listed(&dir).len();
@@ -205,6 +207,23 @@ fn a_fixed_wall_case_with_probes_and_energy_resumes_to_the_same_bytes() {
     assert_eq!(code(&r), Some(0), "{}", stderr(&r));
     assert!(reference.join("probes/u_vertical_centreline.csv").exists());
     interrupted_and_resumed(name, &sets, &reference, "TERM", 143);
+    killed_and_resumed(name, &sets, &reference);
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
+/// The transport velocity's push is part of the state a checkpoint holds: without it the
+/// first step after a resume would drift without it, and the bytes would differ.
+#[test]
+fn a_case_with_the_transport_velocity_resumes_to_the_same_bytes() {
+    let sets = [
+        "time.end=0.3",
+        "time.checkpoint_interval=0.05",
+        "scheme.transport_velocity.background_pressure=0.1",
+    ];
+    let name = "shear_cavity";
+    let reference = fresh_dir("transport-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
     killed_and_resumed(name, &sets, &reference);
     std::fs::remove_dir_all(&reference).unwrap();
 }

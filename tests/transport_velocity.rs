@@ -95,6 +95,29 @@ fn the_push_is_the_force_of_the_background_pressure() {
     assert!(total[0].abs() + total[1].abs() <= 1e-12 * scale);
 }
 
+/// The start lattice of a walled case continues into the walls' dummy layers, corners
+/// included (a lid on a tank), so its concentration is uniform and nothing is pushed: a push
+/// there would drive the fluid off the faces, or into a corner, from the first step.
+#[test]
+fn nothing_is_pushed_on_the_start_lattice_of_a_cavity() {
+    let loaded = common::load(
+        "cavity_re100",
+        &["scheme.transport_velocity.background_pressure=0.1"],
+    );
+    let sim = Simulation::new(&loaded).expect("case builds");
+    let s = sim.scheme();
+    // One neighbour's push at one spacing: (p_b / m) 2 V² |∇W| ~ 2 p_b / (ρ0 h).
+    let one = 2.0 * 0.1 / (s.rho0 * s.h);
+    let worst = sim
+        .fluid
+        .transport_acc
+        .iter()
+        .map(|a| a.norm())
+        .fold(0.0, f64::max);
+    println!("largest push {worst:.3e} m/s², one neighbour's {one:.3e}");
+    assert!(worst <= 1e-9 * one, "the start lattice is pushed");
+}
+
 #[test]
 fn the_momentum_equation_gains_the_divergence_of_a() {
     let mut sim = periodic_square(["0.3*sin(2*PI*y)", "0.2*cos(2*PI*x)"], 2.0e4);

@@ -51,7 +51,14 @@ pub fn transport_pass<K: Kernel, W: WallModel>(
             });
             if W::DUMMY {
                 for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
-                    let vol_w = boundary.mass[w] / boundary.rho[w];
+                    // A massless surface particle (the face's own, for the reactions) is
+                    // no volume of the wall: in `V_i² + V_j²` it would still count `V_i²`.
+                    let m_w = boundary.mass[w];
+                    let (vol_i, vol_w) = if m_w > 0.0 {
+                        (vol_i, m_w / boundary.rho[w])
+                    } else {
+                        (0.0, 0.0)
+                    };
                     let grad = x_iw * k.grad_factor(r, inv_r);
                     b += background_term(p_b * inv_m, vol_i, vol_w, grad);
                 });
