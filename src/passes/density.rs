@@ -6,12 +6,25 @@ use crate::equations::eos::{Eos, tait7};
 use crate::equations::momentum::stress_over_rho2;
 use crate::equations::summation::summation_term;
 use crate::kernel::Kernel;
-use crate::neighbors::iter::{Neighbours, for_each_fluid_neighbour};
+use crate::neighbors::iter::{Neighbours, for_each_fluid_neighbour, for_each_wall_neighbour};
+use crate::particles::Boundary;
 use crate::particles::{Fluid, cheap_part};
+use crate::scheme::forms::WallModel;
 use rayon::prelude::*;
 
-/// Summation density (Eq. 27), self included.
-pub fn summation_density<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid) {
+/// Summation density (Eq. 27), self included. On dummy walls (`W::DUMMY`) the wall's
+/// particles fill the support the fluid lacks at a face, as they do in every other sum:
+/// without them a particle at a face has about half its neighbours, its density reads low,
+/// and its pressure draws it into the wall. Each counts with the fluid particle's own mass
+/// (`ρ_i = m_i Σ_j W_ij` there, Adami, Hu & Adams 2012), so a wall lattice of another
+/// spacing or density does not change the fluid's; a massless surface particle (the
+/// face's own, for the reactions) is no part of the wall's volume and is left out.
+pub fn summation_density<K: Kernel, W: WallModel>(
+    k: K,
+    nb: Neighbours<'_>,
+    fluid: &mut Fluid,
+    boundary: &Boundary,
+) {
     let s2 = k.support() * k.support();
     let (pos, mass) = (&fluid.pos, &fluid.mass);
     fluid.rho.par_iter_mut().enumerate().for_each(|(i, rho)| {
@@ -19,6 +32,13 @@ pub fn summation_density<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid)
         for_each_fluid_neighbour(nb, pos, i, s2, |j, _, _, r, _| {
             sum += summation_term(mass[j], k.w(r))
         });
+        if W::DUMMY {
+            let m_i = mass[i];
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, _, _, r, _| {
+                let m = if boundary.mass[w] > 0.0 { m_i } else { 0.0 };
+                sum += summation_term(m, k.w(r));
+            });
+        }
         *rho = sum;
     });
 }

@@ -161,7 +161,7 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
         lap(&mut t, &mut phases.corrections);
     }
     if s.density == DensityForm::Summation {
-        passes::density::summation_density(k, nb, fluid);
+        passes::density::summation_density::<K, W>(k, nb, fluid, boundary);
     }
     let (strain, fused) = (s.strain(), s.fused());
     // Pressure first: the dummy particles' pressure, density and no-slip velocity are
