@@ -2,7 +2,8 @@
 //!
 //! Each configuration runs a shipped case with options that select one of the compiled
 //! pass combinations (kernel, wall model, precision, density form, viscosity form, fused or
-//! two-pass stress, kernel-gradient correction, XSPH, re-initialisation, shifting, packing,
+//! two-pass stress, kernel-gradient correction, XSPH, re-initialisation, shifting, the
+//! transport velocity (the Re = 1000 cavity), packing,
 //! energy, bodies, joints, periodic axes) for a few hundred steps, and hashes every state
 //! and rate array, the boundary's extrapolated state, the bodies, the reactions and an
 //! interpolation. A change of code that is meant to move no result (a restructuring, a
