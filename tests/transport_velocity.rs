@@ -55,6 +55,23 @@ fn nearest_image(d: f64) -> f64 {
     d - d.round()
 }
 
+/// Calls `f(j, ∇_iW_ij)` for every other particle `j` within the kernel's support of
+/// particle `i`, at its nearest periodic image: the brute-force pair sum the passes'
+/// neighbour search must reproduce.
+fn for_each_pair(sim: &Simulation, i: usize, mut f: impl FnMut(usize, [f64; 2])) {
+    let kernel = CubicSpline::new(sim.scheme().h);
+    let pos = &sim.fluid.pos;
+    for j in (0..pos.len()).filter(|&j| j != i) {
+        let x = nearest_image(pos[i].x - pos[j].x);
+        let y = nearest_image(pos[i].y - pos[j].y);
+        let r = x.hypot(y);
+        if r < kernel.support() {
+            let g = kernel.dw_dr(r) / r;
+            f(j, [g * x, g * y]);
+        }
+    }
+}
+
 #[test]
 fn the_push_is_the_force_of_the_background_pressure() {
     let p_b = 2.0e4;
@@ -62,24 +79,15 @@ fn the_push_is_the_force_of_the_background_pressure() {
     let k = sim.fluid.id.iter().position(|&id| id == 0).unwrap();
     sim.fluid.pos[k].x += 0.25 * DX;
     sim.refresh_rates();
-    let kernel = CubicSpline::new(sim.scheme().h);
     let f = &sim.fluid;
     // Eq. 13 summed over every other particle and its nearest periodic image.
     let vol = |j: usize| f.mass[j] / f.rho[j];
     let mut exact = [0.0f64; 2];
-    for j in (0..f.len()).filter(|&j| j != k) {
-        let (x, y) = (
-            nearest_image(f.pos[k].x - f.pos[j].x),
-            nearest_image(f.pos[k].y - f.pos[j].y),
-        );
-        let r = x.hypot(y);
-        if r >= kernel.support() {
-            continue;
-        }
-        let c = -p_b / f.mass[k] * (vol(k).powi(2) + vol(j).powi(2)) * kernel.dw_dr(r) / r;
-        exact[0] += c * x;
-        exact[1] += c * y;
-    }
+    for_each_pair(&sim, k, |j, g| {
+        let c = -p_b / f.mass[k] * (vol(k).powi(2) + vol(j).powi(2));
+        exact[0] += c * g[0];
+        exact[1] += c * g[1];
+    });
     let push = f.transport_acc[k];
     println!("push {push:?}, Eq. 13 {exact:?}");
     let scale = exact[0].hypot(exact[1]);
@@ -142,7 +150,6 @@ fn the_momentum_equation_gains_the_divergence_of_a() {
     let without: Vec<_> = sim.fluid.acc.clone();
     set_drift(&mut sim, true);
     sim.refresh_rates();
-    let kernel = CubicSpline::new(sim.scheme().h);
     let f = &sim.fluid;
     let vol = |j: usize| f.mass[j] / f.rho[j];
     // Eq. 8's A term, (1/m_i) Σ_j (V_i² + V_j²) ½ (A_i + A_j)·∇W, A = ρ v ⊗ (ṽ - v), over
@@ -151,17 +158,7 @@ fn the_momentum_equation_gains_the_divergence_of_a() {
     let mut scale: f64 = 0.0;
     for (i, before) in without.iter().enumerate() {
         let mut exact = [0.0f64; 2];
-        for j in (0..f.len()).filter(|&j| j != i) {
-            let (x, y) = (
-                nearest_image(f.pos[i].x - f.pos[j].x),
-                nearest_image(f.pos[i].y - f.pos[j].y),
-            );
-            let r = x.hypot(y);
-            if r >= kernel.support() {
-                continue;
-            }
-            let g = kernel.dw_dr(r) / r;
-            let (gx, gy) = (g * x, g * y);
+        for_each_pair(&sim, i, |j, [gx, gy]| {
             let a = |n: usize| {
                 let (v, d) = (f.vel[n], f.transport_vel[n]);
                 let dot = f.rho[n] * (d.x * gx + d.y * gy);
@@ -171,7 +168,7 @@ fn the_momentum_equation_gains_the_divergence_of_a() {
             let c = 0.5 / f.mass[i] * (vol(i).powi(2) + vol(j).powi(2));
             exact[0] += c * (ai[0] + aj[0]);
             exact[1] += c * (ai[1] + aj[1]);
-        }
+        });
         let got = f.acc[i] - before;
         worst = worst
             .max((got.x - exact[0]).abs())
