@@ -121,7 +121,7 @@ fn cavity_at_re_100_stays_healthy_for_200_transits() {
 }
 
 #[test]
-#[ignore = "9 minutes or more; unmet with continuity density and δ-SPH (density ±4.1 %, 0.57 dx beyond a wall, centre lines 19.0 % / 23.5 %, target 10 %), not yet run with the transport velocity the case now has"]
+#[ignore = "unmet, and 9 minutes: density ±4.33 %, 0 dx beyond a wall, 0 lost, centre lines 13.3 % / 12.3 % (target ±3 %, 10 %)"]
 fn cavity_at_re_1000_stays_healthy_for_200_transits() {
     check(1000.0, 0.05, 1.25e-5);
 }
