@@ -209,6 +209,9 @@ fn the_transport_terms_conserve_momentum() {
     }
     let end = momentum(&sim);
     println!("momentum {start:?} -> {end:?}");
+    // This checks that every pair term cancels with its partner's. It would not see a
+    // one-sided A term, whose total is of second order in the lattice's disorder: that is
+    // `the_momentum_equation_gains_the_divergence_of_a`'s to catch.
     // Pair terms that cancel in every pair leave the total at its rounding: 100 steps of
     // 400 particles' sums, each exact to 1e-16 of the momentum's scale.
     for c in 0..2 {

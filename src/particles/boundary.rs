@@ -101,6 +101,16 @@ impl Boundary {
         self.pos.is_empty()
     }
 
+    /// Whether particle `k` is part of its wall's volume: a dummy particle, not a massless
+    /// surface particle (a face's own, there for the reactions). A sum weighted by the
+    /// neighbour's mass leaves the surface particles out by itself; one that weights a wall
+    /// particle by the fluid particle's own mass or volume (summation density's `m_i W`,
+    /// the transport velocity's `V_i² + V_j²`) must ask.
+    #[inline(always)]
+    pub fn has_volume(&self, k: usize) -> bool {
+        self.mass[k] > 0.0
+    }
+
     /// Keeps only the particles whose owner satisfies `keep`.
     pub fn retain_owners(&mut self, keep: impl Fn(u32) -> bool) {
         let perm: Vec<u32> = (0..self.len() as u32)

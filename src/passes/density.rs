@@ -17,8 +17,8 @@ use rayon::prelude::*;
 /// without them a particle at a face has about half its neighbours, its density reads low,
 /// and its pressure draws it into the wall. Each counts with the fluid particle's own mass
 /// (`ρ_i = m_i Σ_j W_ij` there, Adami, Hu & Adams 2012), so a wall lattice of another
-/// spacing or density does not change the fluid's; a massless surface particle (the
-/// face's own, for the reactions) is no part of the wall's volume and is left out.
+/// spacing or density does not change the fluid's; a massless surface particle is left
+/// out ([`Boundary::has_volume`]).
 pub fn summation_density<K: Kernel, W: WallModel>(
     k: K,
     nb: Neighbours<'_>,
@@ -35,7 +35,7 @@ pub fn summation_density<K: Kernel, W: WallModel>(
         if W::DUMMY {
             let m_i = mass[i];
             for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, _, _, r, _| {
-                let m = if boundary.mass[w] > 0.0 { m_i } else { 0.0 };
+                let m = if boundary.has_volume(w) { m_i } else { 0.0 };
                 sum += summation_term(m, k.w(r));
             });
         }

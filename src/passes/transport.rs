@@ -51,11 +51,9 @@ pub fn transport_pass<K: Kernel, W: WallModel>(
             });
             if W::DUMMY {
                 for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, x_iw, _, r, inv_r| {
-                    // A massless surface particle (the face's own, for the reactions) is
-                    // no volume of the wall: in `V_i² + V_j²` it would still count `V_i²`.
-                    let m_w = boundary.mass[w];
-                    let (vol_i, vol_w) = if m_w > 0.0 {
-                        (vol_i, m_w / boundary.rho[w])
+                    // A massless surface particle would still count `V_i²` of `V_i² + V_j²`.
+                    let (vol_i, vol_w) = if boundary.has_volume(w) {
+                        (vol_i, boundary.mass[w] / boundary.rho[w])
                     } else {
                         (0.0, 0.0)
                     };
