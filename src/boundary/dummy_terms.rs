@@ -20,6 +20,8 @@ pub(crate) struct FluidPoint {
     pub(crate) x: Vec2,
     pub(crate) v: Vec2,
     pub(crate) rho: f64,
+    /// The repulsive walls' strength ([`crate::passes::wall_strength`]).
+    pub(crate) wall: f64,
     /// Kernel-gradient correction.
     pub(crate) l: Mat2,
     /// `σ/ρ²`.

@@ -14,7 +14,7 @@ pub mod sampling;
 pub mod wall_acceleration;
 
 pub use dummy::{Adami2012Sums, Adami2012SumsLanes};
-pub use repulsive::MonaghanKos1999;
+pub use repulsive::{RepulsiveForce, RepulsiveWall};
 
 use serde::{Deserialize, Serialize};
 

@@ -66,13 +66,18 @@ pub fn boundary_reactions<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bo
                             x: xi,
                             v: fluid.vel[i],
                             rho: fluid.rho[i],
+                            wall: 0.0,
                             l: correction(&fluid.grad_corr, i),
                             sigma: sigma[i],
                             tau: tau[i],
                         };
                         dummy_pair_acceleration::<K, V, KGC>(k, s, boundary, kb, &fi)
                     } else {
-                        s.wall.acceleration(x_ik, nk)
+                        s.wall.acceleration(
+                            x_ik,
+                            nk,
+                            fluid.wall_strength.get(i).copied().unwrap_or(0.0),
+                        )
                     };
                     sum -= fluid.mass[i] * a;
                 }

@@ -22,7 +22,7 @@ pub(crate) fn add_wall_acceleration<K: Kernel, V: ViscousForm, W: WallModel, con
     mut a: Vec2,
 ) -> Vec2 {
     if !W::DUMMY {
-        return add_repulsive_acceleration(s, nb, boundary, fi.x, a);
+        return add_repulsive_acceleration(s, nb, boundary, fi.x, fi.wall, a);
     }
     for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, fi.x) {
         let fi = FluidPoint {
@@ -36,15 +36,17 @@ pub(crate) fn add_wall_acceleration<K: Kernel, V: ViscousForm, W: WallModel, con
     a
 }
 
-/// `a` plus the acceleration of a fluid particle at `x` due to every repulsive boundary
-/// particle near it (Eqs. 40–42), added one by one: the repulsive-wall sum of
-/// [`add_wall_acceleration`] (so of the scalar and the mixed-precision passes alike).
+/// `a` plus the acceleration of a fluid particle at `x` with wall strength `strength`
+/// ([`crate::passes::wall_strength`]) due to every repulsive boundary particle
+/// near it, added one by one: the repulsive-wall sum of [`add_wall_acceleration`] (so of
+/// the scalar and the mixed-precision passes alike).
 #[inline(always)]
 fn add_repulsive_acceleration(
     s: &Scheme,
     nb: Neighbours<'_>,
     boundary: &Boundary,
     x: Vec2,
+    strength: f64,
     mut a: Vec2,
 ) -> Vec2 {
     for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, x) {
@@ -52,8 +54,36 @@ fn add_repulsive_acceleration(
         for kb in range {
             a += s
                 .wall
-                .acceleration(x - boundary.pos[kb], boundary.normal[kb]);
+                .acceleration(x - boundary.pos[kb], boundary.normal[kb], strength);
         }
     }
     a
+}
+
+/// The repulsive walls' share of a fluid particle's continuity sum with the missing
+/// support's pressure: the fluid that would stand beyond the wall, moving with it,
+/// `-Σ_k (v_i - v_k)·χ(ψ_k) F(ξ_k) n_k`, so that a particle leaving the wall expands and
+/// one pressed against it compresses, as next to fluid. Without it the density does not
+/// see the wall, and the wall's push, which follows the particle's pressure, drives a
+/// particle whose pressure rises into the fluid without its density falling. Zero with
+/// the Monaghan–Kos force (its profile is zero).
+#[inline(always)]
+pub(crate) fn repulsive_divergence(
+    s: &Scheme,
+    nb: Neighbours<'_>,
+    boundary: &Boundary,
+    x: Vec2,
+    v: Vec2,
+) -> f64 {
+    let mut div = 0.0;
+    for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, x) {
+        let x = x + shift;
+        for kb in range {
+            let n = s
+                .wall
+                .profile_vector(x - boundary.pos[kb], boundary.normal[kb]);
+            div -= (v - boundary.vel[kb]).dot(&n);
+        }
+    }
+    div
 }

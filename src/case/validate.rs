@@ -218,6 +218,16 @@ impl Case {
             }
         }
         positive(text, o, "boundary.beta_factor", self.boundary.beta_factor)?;
+        if self.boundary.model == crate::boundary::BoundaryModel::Adami
+            && self.boundary.repulsive_force == crate::boundary::RepulsiveForce::Pressure
+        {
+            return Err(invalid(
+                text,
+                o,
+                "boundary.repulsive_force",
+                "is the force of repulsive particles and cannot be used with boundary.model = \"adami\"; use boundary.model = \"monaghan_kos\"",
+            ));
+        }
         let s = &self.scheme;
         if let Some(av) = &s.artificial_viscosity {
             in_range(

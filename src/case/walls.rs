@@ -132,9 +132,14 @@ pub struct BoundarySpec {
     /// Dummy-particle layers (Adami); default: enough to cover the kernel support.
     #[serde(default)]
     pub layers: Option<u32>,
-    /// Repulsive strength `β = beta_factor · c²` (Monaghan & Kos 1999: 0.02).
+    /// Repulsive strength `β = beta_factor · c²` (Monaghan & Kos 1999: 0.02): the
+    /// Monaghan–Kos force's, or the backstop's of the missing support's pressure.
     #[serde(default = "default_beta_factor")]
     pub beta_factor: f64,
+    /// The repulsive particles' force: `monaghan_kos` (the paper's, the default) or
+    /// `pressure` (the missing kernel support's).
+    #[serde(default)]
+    pub repulsive_force: crate::boundary::RepulsiveForce,
 }
 
 impl Default for BoundarySpec {
@@ -143,6 +148,7 @@ impl Default for BoundarySpec {
             model: Default::default(),
             layers: None,
             beta_factor: default_beta_factor(),
+            repulsive_force: Default::default(),
         }
     }
 }

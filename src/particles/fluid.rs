@@ -34,6 +34,11 @@ pub struct Fluid {
     /// `δv = ṽ - v = (dt/2) ã` of the current step's drift (m/s), which the momentum
     /// equation's `A` term reads; empty when the formulation is off.
     pub transport_vel: Vec<Vec2>,
+    /// The repulsive walls' strength of each particle (m²/s²), written by every
+    /// evaluation before it is read ([`crate::passes::wall_strength`]); zero with the
+    /// Monaghan–Kos force. Scratch: neither reordered nor kept in a checkpoint.
+    #[serde(skip)]
+    pub wall_strength: Vec<f64>,
     /// Viscous (deviatoric) stress `τ = μ ε̇` as (xx, yy, xy) (Pa), Eq. 36.
     pub tau: Vec<[f64; 3]>,
     /// Randles–Libersky kernel-gradient correction matrix `L_i`; empty when the correction

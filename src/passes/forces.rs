@@ -89,12 +89,14 @@ pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
         vel,
         rho,
         mass,
+        wall_strength,
         grad_corr,
         acc,
         tau,
         ..
     } = fluid;
     let (pos, vel, rho, mass, grad_corr, tau) = (&*pos, &*vel, &*rho, &*mass, &*grad_corr, &*tau);
+    let wall_strength = &*wall_strength;
     acc.par_iter_mut()
         .enumerate()
         .for_each_init(PairScratch::new, |sc, (i, acc_i)| {
@@ -146,6 +148,7 @@ pub fn force_pass<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bool>(
                 x: xi,
                 v: vi,
                 rho: rhoi,
+                wall: wall_strength.get(i).copied().unwrap_or(0.0),
                 l: li,
                 sigma: si,
                 tau: tau[i],

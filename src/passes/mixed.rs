@@ -24,7 +24,7 @@
 //! order: the result is independent of the thread count, like every other pass.
 
 use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
-use crate::boundary::wall_acceleration::add_wall_acceleration;
+use crate::boundary::wall_acceleration::{add_wall_acceleration, repulsive_divergence};
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term};
 use crate::equations::momentum::momentum_pair;
 use crate::equations::strain_rate::{add_velocity_gradient_term, viscous_stress};
@@ -66,11 +66,13 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
         vel,
         rho,
         mass,
+        wall_strength,
         drho,
         tau,
         acc,
         ..
     } = fluid;
+    let wall_strength = &*wall_strength;
     let n = pos.len();
     let (pos, vel, rho, mass) = (&pos[..], &vel[..n], &rho[..n], &mass[..n]);
     let (volume, sigma, sigma_own) = (&volume[..n], &sigma[..n], &sigma_own[..n]);
@@ -168,6 +170,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     x: xi,
                     v: vi,
                     rho: rho[i],
+                    wall: wall_strength.get(i).copied().unwrap_or(0.0),
                     l: Mat2::identity(),
                     sigma: sigma_own[i],
                     // The lagged τ_i (zero without the stress tensor), read before it is
@@ -179,6 +182,9 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                         k, s, nb, boundary, &fi, &mut div, &mut g, pairs,
                     )
                 } else {
+                    if s.wall.restores_missing_support() {
+                        div += repulsive_divergence(s, nb, boundary, xi, vi);
+                    }
                     add_wall_acceleration::<K, V, W, false>(k, s, nb, boundary, &fi, pairs)
                 }
             } else {

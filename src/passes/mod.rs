@@ -22,3 +22,4 @@ pub mod mixed;
 pub mod rates;
 pub mod shifting;
 pub mod transport;
+pub mod wall_strength;

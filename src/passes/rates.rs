@@ -4,6 +4,7 @@
 
 use crate::boundary::dummy_terms::{FluidPoint, add_dummy_rates};
 use crate::boundary::wall_acceleration::add_wall_acceleration;
+use crate::boundary::wall_acceleration::repulsive_divergence;
 use crate::case::DensityForm;
 use crate::corrections::xsph::xsph_term;
 use crate::equations::continuity::continuity_term;
@@ -53,6 +54,7 @@ pub fn rate_pass<
     let s2 = k.support() * k.support();
     let fused = FUSED;
     let continuity = s.density == DensityForm::Continuity;
+    let restores = s.wall.restores_missing_support();
     // Set when a particle's hits do not fit its masks (rare; none on a bounded grid at
     // normal compression): the force pass then screens again.
     let overflow = AtomicBool::new(false);
@@ -64,6 +66,7 @@ pub fn rate_pass<
         vel,
         rho,
         mass,
+        wall_strength,
         grad_corr,
         drho,
         xsph,
@@ -71,6 +74,7 @@ pub fn rate_pass<
         acc,
         ..
     } = fluid;
+    let wall_strength = &*wall_strength;
     // Every per-particle slice of the pair loop has the length of `pos`: the bounds check
     // of `pos[j]` then covers the others (the compiler drops theirs).
     let n = pos.len();
@@ -140,12 +144,15 @@ pub fn rate_pass<
         );
         if W::DUMMY {
             add_dummy_rates::<K, KGC, STRAIN>(k, nb, boundary, xi, vi, li, &mut div, &mut g);
+        } else if restores {
+            div += repulsive_divergence(s, nb, boundary, xi, vi);
         }
         if fused {
             let fi = FluidPoint {
                 x: xi,
                 v: vi,
                 rho: rhoi,
+                wall: wall_strength.get(i).copied().unwrap_or(0.0),
                 l: li,
                 sigma: si,
                 // Without the stress tensor τ is zero (and not reordered).

@@ -179,6 +179,11 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
         passes::density::own_stress(fluid, &bf.sigma, &mut bf.sigma_own);
     }
     lap(&mut t, &mut phases.density_strain);
+    // The passes read a missing strength as zero (dummy walls, the Monaghan–Kos force).
+    if !W::DUMMY && s.wall.restores_missing_support() {
+        passes::wall_strength::wall_strength(k, s, nb, fluid, boundary);
+        lap(&mut t, &mut phases.boundaries);
+    }
     if W::DUMMY {
         if s.mixed {
             boundary::extrapolation::extrapolate_wall_state_mixed(k, s, nb, fluid, boundary);

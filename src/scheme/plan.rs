@@ -2,7 +2,7 @@
 //! [`Scheme`] (constants, the equation of state, which terms are on), and the time step it
 //! allows. [`super::dispatch`] maps it to the compiled passes.
 
-use crate::boundary::{BoundaryModel, MonaghanKos1999};
+use crate::boundary::{BoundaryModel, RepulsiveWall};
 use crate::case::{Case, DensityForm, LoadedCase, Precision, ViscosityModel};
 use crate::corrections::ReinitMethod;
 use crate::equations::artificial_viscosity::{ArtificialViscosity, Monaghan1992Viscosity};
@@ -63,7 +63,7 @@ pub struct Scheme {
     /// The wall model.
     pub wall_model: BoundaryModel,
     /// Repulsive walls.
-    pub wall: MonaghanKos1999,
+    pub wall: RepulsiveWall,
     /// Acoustic time-step constant.
     pub cfl: f64,
     /// Force time-step constant.
@@ -163,11 +163,7 @@ impl Scheme {
             reinit: s.density_reinit.as_ref().map(|r| (r.method, r.every)),
             kgc_every: s.kernel_gradient_correction.as_ref().map(|k| k.every),
             wall_model: case.boundary.model,
-            wall: MonaghanKos1999 {
-                beta: case.boundary.beta_factor * c0 * c0,
-                h,
-                spacing: 0.5 * case.discretization.dx,
-            },
+            wall: repulsive_wall(case, h, case.boundary.beta_factor * c0 * c0),
             lagged_stress: false,
             tensile_control: s.tensile_instability_control,
             mixed: false,
@@ -291,4 +287,14 @@ pub struct EnergyParams {
     pub work: f64,
     /// Thermal diffusivity `K/(ρ0 C_v)` (m²/s), for the time step.
     pub diffusivity: f64,
+}
+
+/// The repulsive walls' force of `case`, for its kernel at smoothing length `h`.
+fn repulsive_wall(case: &Case, h: f64, beta: f64) -> RepulsiveWall {
+    use crate::kernel::{CubicSpline, Kernel, WendlandC2};
+    let (kind, dx) = (case.boundary.repulsive_force, case.discretization.dx);
+    match case.discretization.kernel {
+        KernelKind::CubicSpline => RepulsiveWall::new(kind, CubicSpline::new(h), dx, beta),
+        KernelKind::WendlandC2 => RepulsiveWall::new(kind, WendlandC2::new(h), dx, beta),
+    }
 }
