@@ -110,9 +110,7 @@ fn level(sim: &Simulation, dx: f64) -> f64 {
 /// The targets, set before any run: the level within 0.5 % of the depth; the pressure,
 /// time-averaged, within 2 % of `ρ0 g H` of `ρ0 g (H − y)` over the whole depth and width
 /// (bins 2 dx deep); the first row `0.5 ± 0.15 dx` from every wall at every height and
-/// along the whole floor. The side walls' gap is **not met** and only reported (0.50–0.74
-/// dx at dx = 0.02: the column beside a wall slides down it, its pressure gradient being
-/// half the interior's, and leaves gaps at mid-depth; docs/validation.md).
+/// along the whole floor.
 fn assert_rests_as_placed(what: &str, sim: &Simulation, p_avg: &[f64]) {
     let (rho0, dx) = (sim.scheme().rho0, sim.scheme().dx);
     let surface = level(sim, dx);
@@ -152,7 +150,7 @@ fn assert_rests_as_placed(what: &str, sim: &Simulation, p_avg: &[f64]) {
     common::assert_walls_hold(sim, what);
     assert!(level_err.abs() <= 0.005, "{what}: level {surface}");
     assert!(worst.0.abs() <= 0.02, "{what}: pressure off by {worst:?}");
-    for (wall, lo, hi) in gaps.into_iter().filter(|g| g.0 == "floor") {
+    for (wall, lo, hi) in gaps {
         assert!(
             lo >= 0.35 && hi <= 0.65,
             "{what}: the first row stands {lo:.3}–{hi:.3} dx from the {wall}"
@@ -164,4 +162,36 @@ fn assert_rests_as_placed(what: &str, sim: &Simulation, p_avg: &[f64]) {
 fn still_water_rests_on_repulsive_walls_as_placed_without_settling() {
     let (sim, p) = still_water(&["boundary.repulsive_force=\"pressure\""], 1.0, 0.5);
     assert_rests_as_placed("hydrostatic tank, repulsive walls", &sim, &p);
+}
+
+/// A user's variations: the Wendland kernel with a wider support, and a coarser and a
+/// finer lattice, against the same targets.
+#[test]
+fn still_water_rests_as_placed_with_another_kernel_and_resolution() {
+    for (what, extra) in [
+        (
+            "Wendland C2, h = 1.5 dx",
+            [
+                "discretization.kernel=\"wendland_c2\"",
+                "discretization.h_factor=1.5",
+            ],
+        ),
+        (
+            "dx = 0.04 m",
+            ["discretization.dx=0.04", "discretization.h_factor=1.3"],
+        ),
+        (
+            "dx = 0.0125 m",
+            ["discretization.dx=0.0125", "discretization.h_factor=1.3"],
+        ),
+    ] {
+        let mut o = vec!["boundary.repulsive_force=\"pressure\""];
+        o.extend(extra);
+        let (sim, p) = still_water(&o, 1.0, 0.5);
+        assert_rests_as_placed(
+            &format!("hydrostatic tank, repulsive walls, {what}"),
+            &sim,
+            &p,
+        );
+    }
 }

@@ -77,6 +77,7 @@ pub fn boundary_reactions<K: Kernel, V: ViscousForm, W: WallModel, const KGC: bo
                             x_ik,
                             nk,
                             fluid.wall_strength.get(i).copied().unwrap_or(0.0),
+                            s.gravity - boundary.acc[kb],
                         )
                     };
                     sum -= fluid.mass[i] * a;

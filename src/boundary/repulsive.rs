@@ -68,6 +68,11 @@ pub struct RepulsiveWall {
     /// `F(ξ)` at `ξ = k · 2h/(PROFILE_SAMPLES - 1)` (1/m); all zero with the Monaghan–Kos
     /// force.
     profile: [f64; PROFILE_SAMPLES],
+    /// The continued fluid's moments `A_nn(ξ)`, `A_tt(ξ)` at the same `ξ`: `A = Σ V_m
+    /// ∇_iW_im ⊗ (x_m - x_i)` over it, `A_nn n⊗n + A_tt t⊗t` by its symmetry along the
+    /// wall (the part of the kernel-gradient moment `Σ_j V_j ∇_iW_ij ⊗ x_ji = 1` the cut
+    /// support lacks); zero with the Monaghan–Kos force.
+    moments: [[f64; 2]; PROFILE_SAMPLES],
 }
 
 impl RepulsiveWall {
@@ -84,14 +89,17 @@ impl RepulsiveWall {
             rest,
             rest_gamma: 0.0,
             profile: [0.0; PROFILE_SAMPLES],
+            moments: [[0.0; 2]; PROFILE_SAMPLES],
         };
         wall.rest_gamma = wall.f(rest) / rest;
         if kind == RepulsiveForce::Pressure {
             wall.beta = 0.0;
             wall.backstop = beta;
             let step = k.support() / (PROFILE_SAMPLES - 1) as f64;
-            for (i, f) in wall.profile.iter_mut().enumerate() {
-                *f = mirror_rows_push(k, dx, i as f64 * step);
+            for i in 0..PROFILE_SAMPLES {
+                let (f, nn, tt) = mirror_rows(k, dx, i as f64 * step);
+                wall.profile[i] = f;
+                wall.moments[i] = [nn, tt];
             }
         }
         wall
@@ -112,16 +120,34 @@ impl RepulsiveWall {
         }
     }
 
+    /// The sample below `ξ` and the fraction of the way to the next; `None` beyond the
+    /// support.
+    #[inline(always)]
+    fn sample(&self, xi: f64) -> Option<(usize, f64)> {
+        let s = xi / (2.0 * self.h) * (PROFILE_SAMPLES - 1) as f64;
+        let i = s as usize;
+        (i < PROFILE_SAMPLES - 1).then(|| (i, s - i as f64))
+    }
+
     /// `F(ξ)` by linear interpolation of the samples (1/m); zero beyond the support.
     #[inline(always)]
     pub fn profile(&self, xi: f64) -> f64 {
-        let s = xi / (2.0 * self.h) * (PROFILE_SAMPLES - 1) as f64;
-        let i = s as usize;
-        if i >= PROFILE_SAMPLES - 1 {
-            return 0.0;
+        match self.sample(xi) {
+            Some((i, t)) => self.profile[i] + t * (self.profile[i + 1] - self.profile[i]),
+            None => 0.0,
         }
-        let t = s - i as f64;
-        self.profile[i] + t * (self.profile[i + 1] - self.profile[i])
+    }
+
+    /// `(A_nn, A_tt)` at `ξ` by linear interpolation; zero beyond the support.
+    #[inline(always)]
+    pub fn moments(&self, xi: f64) -> [f64; 2] {
+        match self.sample(xi) {
+            Some((i, t)) => {
+                let (a, b) = (self.moments[i], self.moments[i + 1]);
+                [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+            }
+            None => [0.0; 2],
+        }
     }
 
     /// Whether the fluid particles' wall strength is needed
@@ -147,9 +173,15 @@ impl RepulsiveWall {
 
     /// Acceleration of a fluid particle at `x_ik = x_i - x_k` with wall strength
     /// `strength` ([`crate::passes::wall_strength`]; m²/s²) from boundary particle `k`
-    /// with normal `n_k`.
+    /// with normal `n_k`, in the wall's frame with body force `g_k = g - a_k` (m/s²).
+    ///
+    /// Besides the push, the continued fluid carries the hydrostatic pressure of the
+    /// wall's frame, `p_m = p_i + ρ_i g_k·(x_m - x_i)`, whose share of the pressure term is
+    /// `-A g_k`: the part of the pressure gradient the cut support misses, both normal to
+    /// the wall (a floor's first row would otherwise lean on the backstop) and along it (a
+    /// side wall's column would slide down it).
     #[inline(always)]
-    pub fn acceleration(&self, x_ik: Vec2, n_k: Vec2, strength: f64) -> Vec2 {
+    pub fn acceleration(&self, x_ik: Vec2, n_k: Vec2, strength: f64, g_k: Vec2) -> Vec2 {
         let xi = x_ik.dot(&n_k);
         if xi <= 0.0 || xi >= 2.0 * self.h {
             return Vec2::zeros();
@@ -164,33 +196,38 @@ impl RepulsiveWall {
         // for it, so it is the same to the bit whatever they are.
         let backstop = self.backstop * (f / xi - self.rest_gamma).max(0.0);
         let missing = strength * self.profile(xi);
-        ((self.beta / xi * f + backstop + missing) * chi) * n_k
+        let [a_nn, a_tt] = self.moments(xi);
+        let t_k = Vec2::new(-n_k.y, n_k.x);
+        let gradient = (a_nn * g_k.dot(&n_k)) * n_k + (a_tt * g_k.dot(&t_k)) * t_k;
+        ((self.beta / xi * f + backstop + missing) * chi) * n_k - chi * gradient
     }
 }
 
-/// `F(ξ)` of the missing support's pressure: the normal kernel gradient of fluid rows at
-/// `ξ + dx/2, ξ + 3dx/2, …` from a particle at `ξ` from the wall, each row's gradient
-/// integrated along it (midpoint rule over the support, a hundredth of `h` a step) and the
-/// rows `dx` apart (1/m).
-fn mirror_rows_push<K: Kernel>(k: K, dx: f64, xi: f64) -> f64 {
+/// `(F, A_nn, A_tt)` of the missing support at `ξ` from the wall: the fluid rows at
+/// `ξ + dx/2, ξ + 3dx/2, …` from the particle, each integrated along the wall (midpoint
+/// rule over the support, a hundredth of `h` a step) and the rows `dx` apart. `F` (1/m) is
+/// their normal kernel gradient `Σ V |∂W/∂y|`, `A_nn` and `A_tt` their moments
+/// `Σ V |W'| η²/r` and `Σ V |W'| x²/r`.
+fn mirror_rows<K: Kernel>(k: K, dx: f64, xi: f64) -> (f64, f64, f64) {
     let support = k.support();
     let steps = (200.0 * support / k.h()).ceil() as usize;
     let dxs = 2.0 * support / steps as f64;
-    let mut sum = 0.0;
+    let (mut f, mut nn, mut tt) = (0.0, 0.0, 0.0);
     let mut eta = xi + 0.5 * dx;
     while eta < support {
-        let mut row = 0.0;
         for s in 0..steps {
             let x = -support + (s as f64 + 0.5) * dxs;
             let r = (x * x + eta * eta).sqrt();
             if r < support {
-                row -= k.dw_dr(r) * eta / r * dxs;
+                let g = -k.dw_dr(r) / r * dxs * dx;
+                f += g * eta;
+                nn += g * eta * eta;
+                tt += g * x * x;
             }
         }
-        sum += row * dx;
         eta += dx;
     }
-    sum
+    (f, nn, tt)
 }
 
 #[cfg(test)]
@@ -257,15 +294,31 @@ mod tests {
         let wall = RepulsiveWall::new(RepulsiveForce::Pressure, k, dx, 40.0);
         let n = Vec2::new(0.0, 1.0);
         // No pressure: nothing outside dx/2, a push inside it.
-        assert_eq!(wall.acceleration(Vec2::new(0.0, 0.5 * dx), n, 0.0).y, 0.0);
-        assert_eq!(wall.acceleration(Vec2::new(0.0, 0.8 * dx), n, 0.0).y, 0.0);
-        assert!(wall.acceleration(Vec2::new(0.0, 0.3 * dx), n, 0.0).y > 0.0);
+        assert_eq!(
+            wall.acceleration(Vec2::new(0.0, 0.5 * dx), n, 0.0, Vec2::zeros())
+                .y,
+            0.0
+        );
+        assert_eq!(
+            wall.acceleration(Vec2::new(0.0, 0.8 * dx), n, 0.0, Vec2::zeros())
+                .y,
+            0.0
+        );
+        assert!(
+            wall.acceleration(Vec2::new(0.0, 0.3 * dx), n, 0.0, Vec2::zeros())
+                .y
+                > 0.0
+        );
         // The Monaghan–Kos force pushes at every distance up to 2h.
         let mk = RepulsiveWall::new(RepulsiveForce::MonaghanKos, k, dx, 40.0);
-        assert!(mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 1e9).y > 0.0);
+        assert!(
+            mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 1e9, Vec2::new(3.0, -9.81))
+                .y
+                > 0.0
+        );
         assert_eq!(
-            mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 1e9),
-            mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 0.0)
+            mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 1e9, Vec2::new(3.0, -9.81)),
+            mk.acceleration(Vec2::new(0.0, 0.8 * dx), n, 0.0, Vec2::zeros())
         );
     }
 }

@@ -52,9 +52,12 @@ fn add_repulsive_acceleration(
     for (range, shift) in nb.grid.neighbour_ranges(nb.boundary, x) {
         let x = x + shift;
         for kb in range {
-            a += s
-                .wall
-                .acceleration(x - boundary.pos[kb], boundary.normal[kb], strength);
+            a += s.wall.acceleration(
+                x - boundary.pos[kb],
+                boundary.normal[kb],
+                strength,
+                s.gravity - boundary.acc[kb],
+            );
         }
     }
     a
