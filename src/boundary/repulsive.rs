@@ -126,7 +126,7 @@ impl RepulsiveWall {
     fn sample(&self, xi: f64) -> Option<(usize, f64)> {
         let s = xi / (2.0 * self.h) * (PROFILE_SAMPLES - 1) as f64;
         let i = s as usize;
-        (i < PROFILE_SAMPLES - 1).then(|| (i, s - i as f64))
+        (i < PROFILE_SAMPLES - 1).then_some((i, s - i as f64))
     }
 
     /// `F(ξ)` by linear interpolation of the samples (1/m); zero beyond the support.
