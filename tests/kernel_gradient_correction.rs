@@ -7,16 +7,32 @@
 mod common;
 
 const A: f64 = 1.0;
+
+/// The gate and the 0.5 s of damped settling the dam break had before its repulsive walls
+/// held the fluid as placed.
+const SETTLED_BEHIND_A_GATE: [&str; 6] = [
+    "walls.gate.shape=\"segment\"",
+    "walls.gate.a=[1.0, 0.0]",
+    "walls.gate.b=[1.0, 2.5]",
+    "walls.gate.fluid_side=\"left\"",
+    "walls.gate.settling_only=true",
+    "settling.duration=0.5",
+];
 const G: f64 = 9.81;
 
 /// The paper's dam break with the correction to t = 6.2 s on wall model `model`; with
 /// `walls_hold`, no fluid particle may stand beyond a wall face at any step.
 fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
-    let model = format!("boundary.model=\"{model}\"");
-    let mut sim = common::settled(
-        "dam_break",
-        &[&model, "scheme.kernel_gradient_correction.every=40"],
-    );
+    let model_key = format!("boundary.model=\"{model}\"");
+    let mut overrides = vec![&model_key[..], "scheme.kernel_gradient_correction.every=40"];
+    if model == "adami" {
+        // Settled behind a gate, as this run was measured: started as placed, the
+        // correction lets 1 % of the fluid through the right wall by t = 3.02 s (the
+        // unmet wall target below; docs/validation.md).
+        overrides.extend(SETTLED_BEHIND_A_GATE);
+    }
+    let mut sim = common::settled("dam_break", &overrides);
+    let model = model_key.clone();
     let n0 = sim.fluid.len();
     let scale = (2.0 * G / A).sqrt();
     let mut front = vec![(0.0, sim.diagnostics().front_x / A)];

@@ -219,7 +219,7 @@ impl Case {
         }
         positive(text, o, "boundary.beta_factor", self.boundary.beta_factor)?;
         if self.boundary.model == crate::boundary::BoundaryModel::Adami
-            && self.boundary.repulsive_force == crate::boundary::RepulsiveForce::Pressure
+            && self.boundary.repulsive_force.is_some()
         {
             return Err(invalid(
                 text,

@@ -136,10 +136,11 @@ pub struct BoundarySpec {
     /// Monaghan–Kos force's, or the backstop's of the missing support's pressure.
     #[serde(default = "default_beta_factor")]
     pub beta_factor: f64,
-    /// The repulsive particles' force: `monaghan_kos` (the paper's, the default) or
-    /// `pressure` (the missing kernel support's).
+    /// The repulsive particles' force: `pressure` (the missing kernel support's, the
+    /// default) or `monaghan_kos` (the paper's).
+    /// (`None`: not given, the default.)
     #[serde(default)]
-    pub repulsive_force: crate::boundary::RepulsiveForce,
+    pub repulsive_force: Option<crate::boundary::RepulsiveForce>,
 }
 
 impl Default for BoundarySpec {
@@ -148,7 +149,7 @@ impl Default for BoundarySpec {
             model: Default::default(),
             layers: None,
             beta_factor: default_beta_factor(),
-            repulsive_force: Default::default(),
+            repulsive_force: None,
         }
     }
 }

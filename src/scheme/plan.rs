@@ -292,7 +292,8 @@ pub struct EnergyParams {
 /// The repulsive walls' force of `case`, for its kernel at smoothing length `h`.
 fn repulsive_wall(case: &Case, h: f64, beta: f64) -> RepulsiveWall {
     use crate::kernel::{CubicSpline, Kernel, WendlandC2};
-    let (kind, dx) = (case.boundary.repulsive_force, case.discretization.dx);
+    let kind = case.boundary.repulsive_force.unwrap_or_default();
+    let dx = case.discretization.dx;
     match case.discretization.kernel {
         KernelKind::CubicSpline => RepulsiveWall::new(kind, CubicSpline::new(h), dx, beta),
         KernelKind::WendlandC2 => RepulsiveWall::new(kind, WendlandC2::new(h), dx, beta),
