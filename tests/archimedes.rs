@@ -30,20 +30,34 @@ fn submerged(disc: bool, d: f64) -> f64 {
 }
 
 fn settle(disc: bool, density: f64, y0: f64, dx: f64) -> Rest {
+    settle_on(disc, density, y0, dx, "adami")
+}
+
+/// [`settle`] on wall model `model`: on repulsive walls (`"monaghan_kos"`, the missing
+/// support's pressure) from the lattice as placed, with no settling (packing needs dummy
+/// particles).
+fn settle_on(disc: bool, density: f64, y0: f64, dx: f64, model: &str) -> Rest {
     let shape = if disc {
         format!("bodies.box.shape={{ type = \"ball\", radius = {R} }}")
     } else {
         format!("bodies.box.shape={{ type = \"box\", half_extents = [{R}, {R}] }}")
     };
-    let mut sim = common::settled(
-        "floating_box_still_water",
-        &[
-            &shape,
-            &format!("bodies.box.density={density}"),
-            &format!("bodies.box.position=[1.0, {y0}]"),
-            &format!("discretization.dx={dx}"),
-        ],
-    );
+    let model_key = format!("boundary.model=\"{model}\"");
+    let overrides = [
+        &shape[..],
+        &format!("bodies.box.density={density}"),
+        &format!("bodies.box.position=[1.0, {y0}]"),
+        &format!("discretization.dx={dx}"),
+        &model_key,
+    ];
+    let mut sim = if model == "adami" {
+        common::settled("floating_box_still_water", &overrides)
+    } else {
+        let mut loaded = common::load("floating_box_still_water", &overrides[..4]);
+        loaded.case.settling = None;
+        loaded.case.boundary.model = sphfsi::boundary::BoundaryModel::MonaghanKos;
+        sphfsi::Simulation::new(&loaded).expect("case builds")
+    };
     let (t_end, t_avg) = (4.0, 2.8);
     let (mut y_sum, mut f_sum, mut n, mut inside) = (0.0, 0.0, 0, 0);
     let mut t = 0.0;
@@ -225,4 +239,45 @@ fn first_row_gap(dx: f64) {
         (unpacked - 0.5).abs() > 0.2,
         "the unpacked start already had the right gap"
     );
+}
+
+/// A box (density ratio 0.5) on repulsive body particles with the missing support's
+/// pressure, released 3 cm above its draft in still water started as placed: at rest its
+/// fluid force equals its weight within 2 % and its draft is within 2 % of its height, at
+/// 10 and 20 particles across (the targets of the dummy walls above). The draft at 10
+/// across, +2.14 %, is **not met** and only reported: the box's faces cut the start
+/// lattice where they fall, and packing the first row, which takes that out on dummy walls
+/// (there +2.13 % without it), needs dummy particles (docs/validation.md).
+#[test]
+fn floating_box_takes_the_archimedes_draft_on_repulsive_particles() {
+    let draft_ref = 0.5 * 2.0 * R;
+    let y0 = 1.0 + R - draft_ref + 0.03;
+    let rests: Vec<(f64, Rest)> = [0.04, 0.02]
+        .into_iter()
+        .map(|dx| (dx, settle_on(false, 500.0, y0, dx, "monaghan_kos")))
+        .collect();
+    for (dx, r) in &rests {
+        println!(
+            "box on repulsive particles, dx = {dx}: draft {:.4} m ({:+.2} % of the height); fluid force {:.1} N/m, weight {:.1} N/m ({:+.2} %); inside {}",
+            r.draft,
+            100.0 * (r.draft - draft_ref) / (2.0 * R),
+            r.force,
+            r.weight,
+            100.0 * (r.force / r.weight - 1.0),
+            r.inside
+        );
+    }
+    for (dx, r) in &rests {
+        assert!(
+            (r.force / r.weight - 1.0).abs() <= 0.02,
+            "dx = {dx}: force {} vs weight {}",
+            r.force,
+            r.weight
+        );
+        assert!(
+            (r.draft - draft_ref).abs() <= 0.02 * 2.0 * R,
+            "dx = {dx}: draft {}",
+            r.draft
+        );
+    }
 }
