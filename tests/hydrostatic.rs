@@ -49,10 +49,8 @@ fn hydrostatic_tank_pressure_walls_and_mass() {
         .fold(f64::MIN, f64::max)
         + 0.5 * dx;
     // Compare time-averaged pressures in depth bins away from the walls and the surface:
-    // the middle half of the tank in x and the middle half of the depth in y. (Within a
-    // few h of the floor the repulsive wall over-compresses the first layers, and a
-    // particle fluid's surface is only known to a fraction of dx; the README reports the
-    // errors there.)
+    // the middle half of the tank in x and the middle half of the depth in y (the whole
+    // depth and width, against the nominal depth: `tests/repulsive_walls.rs`).
     let nbins = 8;
     let (lo, hi) = (0.25 * surface, 0.75 * surface);
     let mut bins = vec![(0.0, 0.0, 0usize); nbins];
