@@ -160,15 +160,22 @@ impl RepulsiveWall {
     /// fluid particle at `x_ik = x_i - x_k` (1/m).
     #[inline(always)]
     pub fn profile_vector(&self, x_ik: Vec2, n_k: Vec2) -> Vec2 {
+        match self.reach(x_ik, n_k) {
+            Some((xi, chi)) => (chi * self.profile(xi)) * n_k,
+            None => Vec2::zeros(),
+        }
+    }
+
+    /// `(ξ, χ(ψ))` of a fluid particle at `x_ik = x_i - x_k` from boundary particle `k`
+    /// with normal `n_k`; `None` out of its reach (behind it, beyond `2h` or `Δp` along it).
+    #[inline(always)]
+    fn reach(&self, x_ik: Vec2, n_k: Vec2) -> Option<(f64, f64)> {
         let xi = x_ik.dot(&n_k);
         if xi <= 0.0 || xi >= 2.0 * self.h {
-            return Vec2::zeros();
+            return None;
         }
         let psi = (x_ik - xi * n_k).norm();
-        if psi >= self.spacing {
-            return Vec2::zeros();
-        }
-        ((1.0 - psi / self.spacing) * self.profile(xi)) * n_k
+        (psi < self.spacing).then_some((xi, 1.0 - psi / self.spacing))
     }
 
     /// Acceleration of a fluid particle at `x_ik = x_i - x_k` with wall strength
@@ -182,15 +189,9 @@ impl RepulsiveWall {
     /// side wall's column would slide down it).
     #[inline(always)]
     pub fn acceleration(&self, x_ik: Vec2, n_k: Vec2, strength: f64, g_k: Vec2) -> Vec2 {
-        let xi = x_ik.dot(&n_k);
-        if xi <= 0.0 || xi >= 2.0 * self.h {
+        let Some((xi, chi)) = self.reach(x_ik, n_k) else {
             return Vec2::zeros();
-        }
-        let psi = (x_ik - xi * n_k).norm();
-        if psi >= self.spacing {
-            return Vec2::zeros();
-        }
-        let chi = 1.0 - psi / self.spacing;
+        };
         let f = self.f(xi);
         // The Monaghan–Kos force alone is `β/ξ f χ`: the other two terms are exactly 0
         // for it, so it is the same to the bit whatever they are.
