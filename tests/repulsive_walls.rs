@@ -37,57 +37,53 @@ fn still_water(overrides: &[&str], t_end: f64, window: f64) -> (Simulation, Vec<
     (sim, p_sum)
 }
 
+use sphfsi::math::Vec2;
+
+/// For each of `bands` bands `width` wide along a wall (band `k` holds the particles with
+/// `along(p)` in `[k width, (k + 1) width)`), the smallest `gap(p)` of its particles: the
+/// distance of the band's first row from the wall.
+fn band_gaps(
+    pos: &[Vec2],
+    bands: usize,
+    width: f64,
+    along: fn(&Vec2) -> f64,
+    gap: fn(&Vec2) -> f64,
+) -> Vec<f64> {
+    (0..bands)
+        .map(|k| {
+            let (lo, hi) = (k as f64 * width, (k + 1) as f64 * width);
+            pos.iter()
+                .filter(|p| (lo..hi).contains(&along(p)))
+                .map(gap)
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect()
+}
+
 /// The first row's gap to each wall (in dx), band by band of height (side walls) and of
 /// width (floor), each band 2 dx wide: the smallest over the bands and the largest. (A band
 /// one row wide measures the lattice's drift along the wall as well: a row that slid by
 /// half a spacing leaves its band to the second row.)
 fn first_row_gaps(sim: &Simulation, dx: f64, surface: f64) -> Vec<(&'static str, f64, f64)> {
     let pos = &sim.fluid.pos;
-    let band_width = 2.0 * dx;
-    let rows = ((surface - dx) / band_width).floor() as usize;
-    let cols = (WIDTH / band_width).round() as usize;
-    let mut out = Vec::new();
-    let mut span = |name, gaps: Vec<f64>| {
+    let width = 2.0 * dx;
+    let rows = ((surface - dx) / width).floor() as usize;
+    let cols = (WIDTH / width).round() as usize;
+    [
+        ("left wall", band_gaps(pos, rows, width, |p| p.y, |p| p.x)),
+        (
+            "right wall",
+            band_gaps(pos, rows, width, |p| p.y, |p| WIDTH - p.x),
+        ),
+        ("floor", band_gaps(pos, cols, width, |p| p.x, |p| p.y)),
+    ]
+    .into_iter()
+    .map(|(name, gaps)| {
         let lo = gaps.iter().cloned().fold(f64::INFINITY, f64::min);
         let hi = gaps.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        out.push((name, lo / dx, hi / dx));
-    };
-    let band = |lo: f64, hi: f64, along: fn(&sphfsi::math::Vec2) -> f64| {
-        move |p: &&sphfsi::math::Vec2| {
-            let s = along(p);
-            s >= lo && s < hi
-        }
-    };
-    let by_row = |r: usize| band(r as f64 * band_width, (r + 1) as f64 * band_width, |p| p.y);
-    let by_col = |c: usize| band(c as f64 * band_width, (c + 1) as f64 * band_width, |p| p.x);
-    let left: Vec<f64> = (0..rows)
-        .map(|r| {
-            pos.iter()
-                .filter(by_row(r))
-                .map(|p| p.x)
-                .fold(f64::INFINITY, f64::min)
-        })
-        .collect();
-    let right: Vec<f64> = (0..rows)
-        .map(|r| {
-            pos.iter()
-                .filter(by_row(r))
-                .map(|p| WIDTH - p.x)
-                .fold(f64::INFINITY, f64::min)
-        })
-        .collect();
-    let floor: Vec<f64> = (0..cols)
-        .map(|c| {
-            pos.iter()
-                .filter(by_col(c))
-                .map(|p| p.y)
-                .fold(f64::INFINITY, f64::min)
-        })
-        .collect();
-    span("left wall", left);
-    span("right wall", right);
-    span("floor", floor);
-    out
+        (name, lo / dx, hi / dx)
+    })
+    .collect()
 }
 
 /// The water level: each column's top particle plus dx/2, averaged over the columns.
@@ -217,14 +213,8 @@ fn back_wall_gap(sim: &Simulation, dx: f64) -> f64 {
         .map(|p| p.y)
         .fold(0.0, f64::max);
     let bands = ((top - 2.0 * dx) / (2.0 * dx)).floor().max(0.0) as usize;
-    (0..bands)
-        .map(|b| {
-            let (lo, hi) = (b as f64 * 2.0 * dx, (b + 1) as f64 * 2.0 * dx);
-            pos.iter()
-                .filter(|p| p.y >= lo && p.y < hi)
-                .map(|p| p.x)
-                .fold(f64::INFINITY, f64::min)
-        })
+    band_gaps(pos, bands, 2.0 * dx, |p| p.y, |p| p.x)
+        .into_iter()
         .fold(0.0, f64::max)
         / dx
 }

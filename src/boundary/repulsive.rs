@@ -53,6 +53,8 @@ const PROFILE_SAMPLES: usize = 128;
 /// The resolved repulsive force.
 #[derive(Debug, Clone, Copy)]
 pub struct RepulsiveWall {
+    /// Which force.
+    pub kind: RepulsiveForce,
     /// `β` of the Monaghan–Kos force (m²/s²); 0 with the missing support's pressure.
     pub beta: f64,
     /// The backstop's `β` (m²/s²); 0 with the Monaghan–Kos force, which is its own.
@@ -82,6 +84,7 @@ impl RepulsiveWall {
         let h = k.h();
         let rest = 0.5 * dx;
         let mut wall = Self {
+            kind,
             beta,
             backstop: 0.0,
             h,
@@ -153,7 +156,7 @@ impl RepulsiveWall {
     /// Whether the fluid particles' wall strength is needed
     /// ([`crate::passes::wall_strength`]): with the missing support's pressure.
     pub fn restores_missing_support(&self) -> bool {
-        self.backstop > 0.0
+        self.kind == RepulsiveForce::Pressure
     }
 
     /// `χ(ψ) F(ξ) n_k`: boundary particle `k`'s share of the profile vector `N_i` of a
