@@ -8,6 +8,12 @@
 //! point whose nearest face point is an open end of a wall went round the wall, not
 //! through it, and is not beyond. Walls with fluid on both sides (thin plates) have no
 //! solid side; settling-only walls are gone when the run starts.
+//!
+//! Where the walls have an open end (a tank open at the top), the space behind them is
+//! outside the tank, where water that went over the rim falls: a point deeper behind a
+//! face than the wall's thickness (its dummy layers, or the repulsive particles' reach)
+//! stands there and is not beyond either. A particle that went through the wall was
+//! within that thickness while it crossed, and is counted then.
 
 use crate::boundary::sampling::Side;
 use crate::case::WallGeometry;
@@ -25,11 +31,14 @@ pub struct WallFaces {
     joined: Vec<(bool, bool)>,
     /// Squared distances closer than this are the same distance (a shared vertex).
     tie2: f64,
+    /// The walls' thickness where some wall has an open end (the space behind them is
+    /// reachable round it); `None` for walls that close on themselves.
+    outside_beyond: Option<f64>,
 }
 
 impl WallFaces {
-    /// The faces of `walls` (their solid sides), at spacing `dx`.
-    pub fn of(walls: &[WallGeometry], dx: f64) -> Self {
+    /// The faces of `walls` (their solid sides), at spacing `dx`, `thickness` thick.
+    pub fn of(walls: &[WallGeometry], dx: f64, thickness: f64) -> Self {
         let mut faces = WallFaces {
             tie2: (1e-6 * dx).powi(2),
             ..Default::default()
@@ -72,6 +81,8 @@ impl WallFaces {
             let (ja, jb) = faces.joined[k];
             faces.joined[k] = (ja || meets(a), jb || meets(b));
         }
+        let open = faces.joined.iter().any(|&(ja, jb)| !(ja && jb));
+        faces.outside_beyond = open.then_some(thickness);
         faces
     }
 
@@ -113,7 +124,12 @@ impl WallFaces {
                 side += vote;
             }
         }
-        if side < 0.0 { best2.sqrt() } else { 0.0 }
+        let depth = best2.sqrt();
+        match self.outside_beyond {
+            _ if side >= 0.0 => 0.0,
+            Some(thickness) if depth > thickness => 0.0,
+            _ => depth,
+        }
     }
 }
 
@@ -127,13 +143,14 @@ mod tests {
             "name = \"t\"\n[fluid]\nsound_speed = 1.0\n[[fluid.blocks]]\nmin = [0.1, 0.1]\nmax = [0.5, 0.5]\n[discretization]\ndx = 0.1\n[time]\nend = 1.0\noutput_interval = 1.0\n{walls}"
         );
         let case = Case::from_text(&text, "t.toml", &[]).unwrap().case;
-        WallFaces::of(&crate::case::wall_geometry(&case), 0.1)
+        WallFaces::of(&crate::case::wall_geometry(&case), 0.1, 0.3)
     }
 
     const TANK_AND_LID: &str = "[walls.tank]\nshape = \"polyline\"\npoints = [[0.0, 1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]\n[walls.lid]\nshape = \"segment\"\na = [0.0, 1.0]\nb = [1.0, 1.0]\nfluid_side = \"right\"\n";
 
     #[test]
     fn a_closed_cavity_is_beyond_everywhere_outside() {
+        // Deeper than the walls' 0.3 too: nothing gets there but through them.
         let f = faces(TANK_AND_LID);
         let d = |x: f64, y: f64| f.depth(Vec2::new(x, y));
         assert_eq!(d(0.5, 0.5), 0.0);
@@ -154,6 +171,10 @@ mod tests {
         assert_eq!(f.depth(Vec2::new(-0.1, 1.2)), 0.0);
         assert_eq!(f.depth(Vec2::new(0.5, 1.2)), 0.0);
         assert!((f.depth(Vec2::new(-0.1, 0.9)) - 0.1).abs() < 1e-12);
+        // Deeper than the wall is thick: outside the tank, fallen there over the rim.
+        assert_eq!(f.depth(Vec2::new(-0.5, 0.5)), 0.0);
+        assert_eq!(f.depth(Vec2::new(0.5, -0.31)), 0.0);
+        assert!((f.depth(Vec2::new(0.5, -0.29)) - 0.29).abs() < 1e-12);
     }
 
     #[test]

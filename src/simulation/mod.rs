@@ -1,5 +1,6 @@
 //! A running simulation: the state, the neighbour search, and one time step.
 
+use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
@@ -124,7 +125,13 @@ impl Simulation {
         {
             scheme.shifting_speed = Some(reference_speed(&case, fluid_speed));
         }
-        let faces = WallFaces::of(&walls, case.discretization.dx);
+        // The wall's thickness: its dummy layers, or the repulsive particles' reach.
+        let dx = case.discretization.dx;
+        let thickness = match case.boundary.model {
+            BoundaryModel::Adami => f64::from(case.dummy_layers()) * dx,
+            BoundaryModel::MonaghanKos => 2.0 * scheme.h,
+        };
+        let faces = WallFaces::of(&walls, dx, thickness);
         let solids = BodySolids::of(&bodies);
         let poses = vec![(Vec2::zeros(), 0.0); bodies.len()];
         let coupling: Box<dyn Coupling> = if bodies.is_empty() {
