@@ -1,4 +1,4 @@
-//! Every case in `cases/` parses, builds and runs a few steps without diverging, with at
+//! Every case in `cases/` and `cases/paper/` parses, builds and runs a few steps without diverging, with at
 //! most the boundary particles the validation's estimate allows for.
 
 mod common;
@@ -7,10 +7,14 @@ use sphfsi::{Case, Simulation};
 
 #[test]
 fn every_case_parses_and_runs_a_few_steps() {
-    let dir = common::crate_path("cases");
+    let mut paths = Vec::new();
+    for dir in ["cases", "cases/paper"] {
+        for e in std::fs::read_dir(common::crate_path(dir)).unwrap() {
+            paths.push(e.unwrap().path());
+        }
+    }
     let mut n = 0;
-    for e in std::fs::read_dir(dir).unwrap() {
-        let path = e.unwrap().path();
+    for path in paths {
         if path.extension().is_none_or(|x| x != "toml") {
             continue;
         }
@@ -45,7 +49,7 @@ fn every_case_parses_and_runs_a_few_steps() {
         assert!((m1 - m0).abs() <= 1e-12 * m0);
         n += 1;
     }
-    assert!(n >= 2);
+    assert!(n >= 7);
 }
 
 /// The estimate bounds the count from above for outlines that are mostly vertices: a
