@@ -26,9 +26,9 @@ fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
     let model_key = format!("boundary.model=\"{model}\"");
     let mut overrides = vec![&model_key[..], "scheme.kernel_gradient_correction.every=40"];
     if model == "adami" {
-        // Settled behind a gate, as this run was measured: started as placed, the
-        // correction lets 1 % of the fluid through the right wall by t = 3.02 s (the
-        // unmet wall target below; docs/validation.md).
+        // Settled behind a gate, as this run was measured: started as placed, the water
+        // that goes over the right wall's rim (lost) is 3 particles in one step sequence
+        // and above the 1 % that stops a run in another (docs/validation.md).
         overrides.extend(SETTLED_BEHIND_A_GATE);
     }
     let mut sim = common::settled("dam_break", &overrides);
@@ -75,10 +75,10 @@ fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_dummy_walls() {
     runs_to_the_papers_end("adami", false);
 }
 
-/// Where the surge hits the right wall (t ≈ 2.7 s) fluid goes through the dummy walls,
-/// with the correction as without it (the uncorrected run at dx/2 stops the same way).
+/// The walls' target is none beyond a face at any step; on dummy walls with the
+/// correction a particle's centre stands 0.30 dx beyond one at t = 2.99 s.
 #[test]
-#[ignore = "unmet: fluid 15.8 dx beyond the right wall at t = 2.66 s, 14 of 1682 particles through it"]
+#[ignore = "unmet: a fluid particle 0.30 dx beyond a dummy wall's face at t = 2.99 s"]
 fn dam_break_with_the_correction_keeps_the_fluid_inside_dummy_walls() {
     runs_to_the_papers_end("adami", true);
 }

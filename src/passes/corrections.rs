@@ -12,6 +12,12 @@ use crate::particles::Fluid;
 use rayon::prelude::*;
 
 /// Refreshes the Randles–Libersky matrices `L_i` (uncorrected gradients).
+///
+/// Over the fluid only, on either wall model: a particle near a wall reads its support as
+/// truncated there and keeps (a blend towards) the uncorrected gradient. With the dummy
+/// particles in `M_i` the correction is full up to the wall, and in a tank's corner
+/// block under the surge's impact it drove the paper's dam break through the floor
+/// (docs/validation.md).
 pub fn refresh_gradient_correction<K: Kernel>(k: K, nb: Neighbours<'_>, fluid: &mut Fluid) {
     let s2 = k.support() * k.support();
     let (pos, mass, rho) = (&fluid.pos, &fluid.mass, &fluid.rho);
