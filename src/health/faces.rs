@@ -10,10 +10,11 @@
 //! solid side; settling-only walls are gone when the run starts.
 //!
 //! Where the walls have an open end (a tank open at the top), the space behind them is
-//! outside the tank, where water that went over the rim falls: a point deeper behind a
-//! face than the wall's thickness (its dummy layers, or the repulsive particles' reach)
-//! stands there and is not beyond either. A particle that went through the wall was
-//! within that thickness while it crossed, and is counted then.
+//! outside the tank, where water that went over the rim falls and runs down the wall's
+//! outer side: a point deeper behind a face than the middle of the wall (half its dummy
+//! layers, or half the repulsive particles' reach) is nearer that outer side and is not
+//! beyond either. A particle that goes through the wall stands less deep than that while
+//! it crosses, and is counted then.
 
 use crate::boundary::sampling::Side;
 use crate::case::WallGeometry;
@@ -31,8 +32,8 @@ pub struct WallFaces {
     joined: Vec<(bool, bool)>,
     /// Squared distances closer than this are the same distance (a shared vertex).
     tie2: f64,
-    /// The walls' thickness where some wall has an open end (the space behind them is
-    /// reachable round it); `None` for walls that close on themselves.
+    /// Half the walls' thickness where some wall has an open end (the space behind them
+    /// is reachable round it); `None` for walls that close on themselves.
     outside_beyond: Option<f64>,
 }
 
@@ -82,7 +83,7 @@ impl WallFaces {
             faces.joined[k] = (ja || meets(a), jb || meets(b));
         }
         let open = faces.joined.iter().any(|&(ja, jb)| !(ja && jb));
-        faces.outside_beyond = open.then_some(thickness);
+        faces.outside_beyond = open.then_some(0.5 * thickness);
         faces
     }
 
@@ -127,7 +128,7 @@ impl WallFaces {
         let depth = best2.sqrt();
         match self.outside_beyond {
             _ if side >= 0.0 => 0.0,
-            Some(thickness) if depth > thickness => 0.0,
+            Some(middle) if depth > middle => 0.0,
             _ => depth,
         }
     }
@@ -150,7 +151,7 @@ mod tests {
 
     #[test]
     fn a_closed_cavity_is_beyond_everywhere_outside() {
-        // Deeper than the walls' 0.3 too: nothing gets there but through them.
+        // Deeper than the middle of the walls too: nothing gets there but through them.
         let f = faces(TANK_AND_LID);
         let d = |x: f64, y: f64| f.depth(Vec2::new(x, y));
         assert_eq!(d(0.5, 0.5), 0.0);
@@ -171,10 +172,12 @@ mod tests {
         assert_eq!(f.depth(Vec2::new(-0.1, 1.2)), 0.0);
         assert_eq!(f.depth(Vec2::new(0.5, 1.2)), 0.0);
         assert!((f.depth(Vec2::new(-0.1, 0.9)) - 0.1).abs() < 1e-12);
-        // Deeper than the wall is thick: outside the tank, fallen there over the rim.
+        // Beyond the middle of the 0.3 thick wall: outside the tank, fallen there over
+        // the rim, or running down the wall's outer side.
         assert_eq!(f.depth(Vec2::new(-0.5, 0.5)), 0.0);
-        assert_eq!(f.depth(Vec2::new(0.5, -0.31)), 0.0);
-        assert!((f.depth(Vec2::new(0.5, -0.29)) - 0.29).abs() < 1e-12);
+        assert_eq!(f.depth(Vec2::new(1.3, 0.5)), 0.0);
+        assert_eq!(f.depth(Vec2::new(0.5, -0.16)), 0.0);
+        assert!((f.depth(Vec2::new(0.5, -0.14)) - 0.14).abs() < 1e-12);
     }
 
     #[test]
