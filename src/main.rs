@@ -734,7 +734,10 @@ fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
     };
     let transport = match s.transport {
         None => "off".to_string(),
-        Some(p_b) => format!("background pressure {p_b:.4e} Pa"),
+        Some(t) => format!(
+            "background pressure {:.4e} Pa, anti-clumping R = {}",
+            t.background_pressure, t.anti_clumping
+        ),
     };
     println!(
         "            shifting {shifting}, tensile instability control {}, transport velocity {transport}",

@@ -1,9 +1,9 @@
 //! The transport-velocity formulation (`[scheme.transport_velocity]`, Adami, Hu & Adams
-//! 2013): its push is the SPH force of the background pressure (Eq. 13 of the paper,
-//! evaluated here pair by pair over every particle), it pushes a displaced particle back
-//! towards its lattice site, and its terms move momentum between particles without adding
-//! any. Its Taylor–Green decay with the paper's background pressure is an ignored test: the
-//! target is not met.
+//! 2013): its push is the SPH force of the background pressure (Eq. 13 of the paper with
+//! Monaghan's anti-clumping factor, evaluated here pair by pair over every particle), it
+//! pushes a displaced particle back towards its lattice site, and its terms move momentum
+//! between particles without adding any. The Taylor–Green vortex decays as it should at
+//! 100 × 100; at 50 × 50 (an ignored test) it does not yet.
 
 mod common;
 
@@ -16,7 +16,8 @@ use std::f64::consts::PI;
 const DX: f64 = 0.05;
 
 /// A doubly periodic unit square of water, 20 × 20 particles, with the initial velocity
-/// `velocity` (two expressions) and the transport velocity of background pressure `p_b`.
+/// `velocity` (two expressions) and the transport velocity of background pressure `p_b`
+/// with Monaghan's anti-clumping factor on its push.
 fn periodic_square(velocity: [&str; 2], p_b: f64) -> Simulation {
     let [u, v] = velocity;
     let text = format!(
@@ -44,6 +45,7 @@ output_interval = 1.0
 viscosity = "morris"
 [scheme.transport_velocity]
 background_pressure = {p_b}
+anti_clumping = 0.2
 "#
     );
     let loaded = Case::from_text(&text, "transport.toml", &[]).expect("case loads");
@@ -58,8 +60,9 @@ fn nearest_image(d: f64) -> f64 {
 /// Calls `f(j, ∇_iW_ij)` for every other particle `j` within the kernel's support of
 /// particle `i`, at its nearest periodic image: the brute-force pair sum the passes'
 /// neighbour search must reproduce.
-fn for_each_pair(sim: &Simulation, i: usize, mut f: impl FnMut(usize, [f64; 2])) {
+fn for_each_pair(sim: &Simulation, i: usize, mut f: impl FnMut(usize, [f64; 2], f64)) {
     let kernel = CubicSpline::new(sim.scheme().h);
+    let w_dx = kernel.w(DX);
     let pos = &sim.fluid.pos;
     for j in (0..pos.len()).filter(|&j| j != i) {
         let x = nearest_image(pos[i].x - pos[j].x);
@@ -67,7 +70,7 @@ fn for_each_pair(sim: &Simulation, i: usize, mut f: impl FnMut(usize, [f64; 2]))
         let r = x.hypot(y);
         if r < kernel.support() {
             let g = kernel.dw_dr(r) / r;
-            f(j, [g * x, g * y]);
+            f(j, [g * x, g * y], kernel.w(r) / w_dx);
         }
     }
 }
@@ -80,11 +83,13 @@ fn the_push_is_the_force_of_the_background_pressure() {
     sim.fluid.pos[k].x += 0.25 * DX;
     sim.refresh_rates();
     let f = &sim.fluid;
-    // Eq. 13 summed over every other particle and its nearest periodic image.
+    // Eq. 13 with Monaghan's anti-clumping factor (R = 0.2, as the case sets), summed over
+    // every other particle and its nearest periodic image.
     let vol = |j: usize| f.mass[j] / f.rho[j];
     let mut exact = [0.0f64; 2];
-    for_each_pair(&sim, k, |j, g| {
-        let c = -p_b / f.mass[k] * (vol(k).powi(2) + vol(j).powi(2));
+    for_each_pair(&sim, k, |j, g, w_ratio| {
+        let clumping = 1.0 + 0.2 * w_ratio.powi(4);
+        let c = -p_b / f.mass[k] * (vol(k).powi(2) + vol(j).powi(2)) * clumping;
         exact[0] += c * g[0];
         exact[1] += c * g[1];
     });
@@ -158,7 +163,7 @@ fn the_momentum_equation_gains_the_divergence_of_a() {
     let mut scale: f64 = 0.0;
     for (i, before) in without.iter().enumerate() {
         let mut exact = [0.0f64; 2];
-        for_each_pair(&sim, i, |j, [gx, gy]| {
+        for_each_pair(&sim, i, |j, [gx, gy], _| {
             let a = |n: usize| {
                 let (v, d) = (f.vel[n], f.transport_vel[n]);
                 let dot = f.rho[n] * (d.x * gx + d.y * gy);
@@ -222,29 +227,48 @@ fn the_transport_terms_conserve_momentum() {
     }
 }
 
-/// Taylor–Green at Re = 100 with the paper's scheme: summation density and the background
-/// pressure `ρ0 c0²`, in place of the case's shifting, at the quick resolution.
-#[test]
-#[ignore = "unmet: with the paper's background pressure the energy at t = 1 is 58.6 % off (target 6 %)"]
-fn taylor_green_with_the_transport_velocity_decays_as_exp_2bt() {
+/// Taylor–Green at Re = 100 with the transport velocity in place of the case's shifting:
+/// summation density, the paper's background pressure `ρ0 c0²` and Monaghan's
+/// anti-clumping factor on its push (`R = 0.2`, his value), at validation level `level`;
+/// returns the energy's error at t = 1 and its target.
+fn taylor_green_with_the_transport_velocity(level: Level) -> (f64, f64) {
     let text = std::fs::read_to_string(common::crate_path("cases/taylor_green.toml")).unwrap();
     let shifting = "[scheme.shifting]\ncoefficient = 16.0\n";
     assert!(text.contains(shifting), "the case's shifting table");
     let text = text
-        .replace(shifting, "[scheme.transport_velocity]\n")
+        .replace(
+            shifting,
+            "[scheme.transport_velocity]\nanti_clumping = 0.2\n",
+        )
         .replace("[scheme]\n", "[scheme]\ndensity = \"summation\"\n");
-    let dir = std::env::temp_dir().join(format!("sphfsi-tvf-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("sphfsi-tvf-{level:?}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("taylor_green.toml"), text).unwrap();
-    let report = validate("taylor_green", Level::Quick, &dir).expect("validation runs");
+    let report = validate("taylor_green", level, &dir).expect("validation runs");
     std::fs::remove_dir_all(&dir).ok();
     let row = &report.rows[0];
     let target = row.target.expect("a target");
     println!(
-        "{}: {:.2} % (target {:.2} %)",
+        "{level:?}: {}: {:.2} % (target {:.2} %)",
         row.quantity,
         100.0 * row.error,
         100.0 * target
     );
-    assert!(row.error <= target);
+    (row.error, target)
+}
+
+/// At the validation's 100 × 100 the energy at t = 1 is within the shifting scheme's 3 %
+/// target. With the paper's push alone (`anti_clumping = 0`, the default) it is 24 % off:
+/// the particles pair up (docs/validation.md).
+#[test]
+fn taylor_green_with_the_transport_velocity_decays_as_exp_2bt() {
+    let (error, target) = taylor_green_with_the_transport_velocity(Level::Full);
+    assert!(error <= target);
+}
+
+#[test]
+#[ignore = "unmet: at the quick 50 × 50 the energy at t = 1 is 10.1 % off (target 6 %)"]
+fn taylor_green_with_the_transport_velocity_decays_as_exp_2bt_at_50x50() {
+    let (error, target) = taylor_green_with_the_transport_velocity(Level::Quick);
+    assert!(error <= target);
 }

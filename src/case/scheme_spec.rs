@@ -124,6 +124,11 @@ pub struct TransportVelocitySpec {
     /// their `γ = 1`.
     #[serde(default)]
     pub background_pressure: Option<f64>,
+    /// Monaghan's anti-clumping coefficient `R` on the push (`1 + R (W/W(Δx))⁴`, see
+    /// [`crate::equations::anti_clumping`]; his value is 0.2); by default 0, the paper's
+    /// push.
+    #[serde(default)]
+    pub anti_clumping: Option<f64>,
 }
 
 /// The speed `U` of the shift `δr = -A h U dt ∇C̃`.

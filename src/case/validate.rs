@@ -70,6 +70,18 @@ impl Case {
                 p_b,
             )?;
         }
+        if let Some(r) = t.anti_clumping {
+            // 0 is the paper's push; Monaghan's R is 0.2, and above 1 the factor would
+            // outweigh the push it corrects.
+            in_range(
+                text,
+                o,
+                "scheme.transport_velocity.anti_clumping",
+                r,
+                0.0,
+                1.0,
+            )?;
+        }
         let clash = if self.scheme.shifting.is_some() {
             Some("scheme.shifting: the transport velocity is a shift of its own; use one of them")
         } else if self.scheme.xsph.is_some() {

@@ -12,6 +12,7 @@
 //! has 2 in 2D) are at a free surface and are not shifted, because there `∇C` points out of
 //! the fluid and shifting would pull the surface apart. Each shift is capped at `0.2 h`.
 
+use crate::equations::anti_clumping::{MONAGHAN_R, anti_clumping_factor};
 use crate::math::Vec2;
 
 /// The bulk-versus-surface threshold on `∇·r = -Σ_j V_j x_ij·∇_iW_ij`.
@@ -24,9 +25,8 @@ pub const SURFACE_DIVERGENCE: f64 = 1.5;
 /// (a stagnation point) has no concentration gradient, only close pairs.
 #[inline(always)]
 pub fn concentration_terms(volume_j: f64, x_ij: Vec2, grad_w: Vec2, w_ratio: f64) -> (Vec2, f64) {
-    let q2 = w_ratio * w_ratio;
     (
-        (volume_j * (1.0 + 0.2 * q2 * q2)) * grad_w,
+        (volume_j * anti_clumping_factor(MONAGHAN_R, w_ratio)) * grad_w,
         -volume_j * x_ij.dot(&grad_w),
     )
 }

@@ -5,6 +5,7 @@
 //! ([`crate::passes`], and the walls' in [`crate::boundary`]). A formula that both the `f64`
 //! and the mixed-precision passes use is written once, generic over [`crate::math::Real`].
 
+pub mod anti_clumping;
 pub mod artificial_viscosity;
 pub mod continuity;
 pub mod density_diffusion;

@@ -13,17 +13,33 @@
 //! with `(A·∇W)_α = A_αβ ∂_βW`. The fluid's own pressure keeps its form (Eq. 29): the
 //! background pressure acts on the particles' motion only, not on the flow. Walls' dummy
 //! particles count in `ã` (with `A = 0`: they move with their wall), so the background
-//! pressure holds the fluid off the faces as it holds particles off each other. Not part of
+//! pressure holds the fluid off the faces as it holds particles off each other.
+//!
+//! The push is of `∇C`, the concentration's gradient, so it does not see a lattice squeezed
+//! in one direction and stretched in the other (a stagnation point), and its repulsion
+//! weakens inside the kernel gradient's peak: there particles pair up, and the Taylor–Green
+//! vortex loses far too much energy. Monaghan's anti-clumping factor on each pair
+//! (`anti_clumping = 0.2`, his value and the shifting's) keeps them apart; it is off by
+//! default (the paper's push), as it moves the Re = 1000 cavity further from Ghia
+//! (docs/validation.md). Not part of
 //! the seed paper; off unless `[scheme.transport_velocity]` is given. A free surface has no
 //! neighbours outside, so there the background pressure pulls the fluid apart: the
 //! formulation is for flows without one (Adami et al. 2013, Sect. 2.4).
 
 use crate::math::Vec2;
 
-/// One neighbour's term of `ã_i`: `-(p_b/m_i) (V_i² + V_j²) ∇_iW_ij`.
+/// One neighbour's term of `ã_i`: `-(p_b/m_i) (V_i² + V_j²) f_ij ∇_iW_ij`, with
+/// `f_ij` Monaghan's anti-clumping factor ([`crate::equations::anti_clumping`]; 1 in the
+/// paper's Eq. 13).
 #[inline(always)]
-pub fn background_term(p_b_over_m_i: f64, vol_i: f64, vol_j: f64, grad_w: Vec2) -> Vec2 {
-    (-p_b_over_m_i * (vol_i * vol_i + vol_j * vol_j)) * grad_w
+pub fn background_term(
+    p_b_over_m_i: f64,
+    vol_i: f64,
+    vol_j: f64,
+    clumping: f64,
+    grad_w: Vec2,
+) -> Vec2 {
+    (-p_b_over_m_i * (vol_i * vol_i + vol_j * vol_j) * clumping) * grad_w
 }
 
 /// `A/ρ = v ⊗ δv` of one particle is held as its velocity `v` and `δv = ṽ - v`; this is
@@ -54,8 +70,9 @@ mod tests {
     fn pair_terms_conserve_momentum() {
         let (m, vi, vj) = (2.0e-3, 2.1e-6, 1.9e-6);
         let g = Vec2::new(0.3, -1.7);
-        let b = background_term(1e3 / m, vi, vj, g) + background_term(1e3 / m, vj, vi, -g);
-        assert!(b.norm() < 1e-15 * background_term(1e3 / m, vi, vj, g).norm());
+        let b =
+            background_term(1e3 / m, vi, vj, 1.1, g) + background_term(1e3 / m, vj, vi, 1.1, -g);
+        assert!(b.norm() < 1e-15 * background_term(1e3 / m, vi, vj, 1.1, g).norm());
         let si = (1001.0, Vec2::new(0.2, -0.1), Vec2::new(1e-3, 2e-3));
         let sj = (998.0, Vec2::new(-0.4, 0.3), Vec2::new(-3e-3, 1e-3));
         let a = artificial_stress_term(1.0 / m, vi, vj, si, sj, g)

@@ -252,9 +252,9 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     with_viscous!(visc_form, V, {
         forces::<K, V, W>(s, k, nb, fluid, boundary, bf, reactions, phases)
     });
-    if let Some(p_b) = s.transport {
+    if let Some(tp) = s.transport {
         let mut t = Instant::now();
-        passes::transport::transport_pass::<K, W>(k, p_b, nb, fluid, &bf.volume, boundary);
+        passes::transport::transport_pass::<K, W>(k, tp, s.dx, nb, fluid, &bf.volume, boundary);
         lap(&mut t, &mut phases.corrections);
     }
 }

@@ -5,4 +5,4 @@ pub mod dispatch;
 pub mod forms;
 pub mod plan;
 
-pub use plan::{EnergyParams, LAG_SAFE_RATIO, Scheme};
+pub use plan::{EnergyParams, LAG_SAFE_RATIO, Scheme, TransportPlan};

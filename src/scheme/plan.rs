@@ -77,9 +77,9 @@ pub struct Scheme {
     /// The speed `U` of every particle's shift when it is the flow's reference speed
     /// (Sun's shifting); `None`: each particle's own speed (Lind's).
     pub shifting_speed: Option<f64>,
-    /// The transport-velocity formulation's background pressure `p_b` (Pa), when on
+    /// The transport-velocity formulation, when on
     /// ([`crate::equations::transport_velocity`]).
-    pub transport: Option<f64>,
+    pub transport: Option<TransportPlan>,
     /// The full stress tensor's viscous part `τ` enters the momentum equation from the
     /// previous evaluation, so that one neighbour pass computes the rates and the forces
     /// (as DualSPHysics does with its SPS stress). Chosen once, by [`Scheme::from_case`]:
@@ -96,6 +96,16 @@ pub struct Scheme {
     /// The fluid pair terms run in `f32` lanes ([`crate::passes::mixed`]): `scheme.precision` is
     /// `auto` or `mixed` and [`Scheme::mixed_obstacle`] finds nothing against it.
     pub mixed: bool,
+}
+
+/// The transport velocity's background pressure `p_b` (Pa) and the anti-clumping
+/// coefficient `R` on its push ([`crate::equations::transport_velocity`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransportPlan {
+    /// `p_b` (Pa).
+    pub background_pressure: f64,
+    /// `R` of `1 + R (W/W(Δx))⁴` (0: the paper's push).
+    pub anti_clumping: f64,
 }
 
 impl Scheme {
@@ -172,10 +182,10 @@ impl Scheme {
             viscous_factor: case.time.viscous_factor,
             shifting: s.shifting.as_ref().map(|sh| sh.coefficient()),
             shifting_speed: None,
-            transport: s
-                .transport_velocity
-                .as_ref()
-                .map(|t| t.background_pressure.unwrap_or(rho0 * c0 * c0)),
+            transport: s.transport_velocity.as_ref().map(|t| TransportPlan {
+                background_pressure: t.background_pressure.unwrap_or(rho0 * c0 * c0),
+                anti_clumping: t.anti_clumping.unwrap_or(0.0),
+            }),
             energy: case.energy.as_ref().map(|e| EnergyParams {
                 cv: e.heat_capacity,
                 k_pair: harmonic_conductivity(e.conductivity, e.conductivity),
