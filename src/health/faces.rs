@@ -11,10 +11,11 @@
 //!
 //! Where the walls have an open end (a tank open at the top), the space behind them is
 //! outside the tank, where water that went over the rim falls and runs down the wall's
-//! outer side: a point deeper behind a face than the middle of the wall (half its dummy
-//! layers, or half the repulsive particles' reach) is nearer that outer side and is not
-//! beyond either. A particle that goes through the wall stands less deep than that while
-//! it crosses, and is counted then.
+//! outer side: a point deeper behind a face than the wall's particles reach (its outer
+//! dummy layer, or the repulsive particles' 2h) stands there and is not beyond either.
+//! Water running down a dummy wall's outer side rests half a spacing beyond that layer. A
+//! particle that goes through the wall stands less deep than that while it crosses, and
+//! is counted then.
 
 use crate::boundary::sampling::Side;
 use crate::case::WallGeometry;
@@ -32,13 +33,14 @@ pub struct WallFaces {
     joined: Vec<(bool, bool)>,
     /// Squared distances closer than this are the same distance (a shared vertex).
     tie2: f64,
-    /// Half the walls' thickness where some wall has an open end (the space behind them
+    /// Where the space behind the walls begins, when some wall has an open end (the space
     /// is reachable round it); `None` for walls that close on themselves.
     outside_beyond: Option<f64>,
 }
 
 impl WallFaces {
-    /// The faces of `walls` (their solid sides), at spacing `dx`, `thickness` thick.
+    /// The faces of `walls` (their solid sides), at spacing `dx`, with their particles
+    /// reaching `thickness` behind the faces.
     pub fn of(walls: &[WallGeometry], dx: f64, thickness: f64) -> Self {
         let mut faces = WallFaces {
             tie2: (1e-6 * dx).powi(2),
@@ -83,7 +85,7 @@ impl WallFaces {
             faces.joined[k] = (ja || meets(a), jb || meets(b));
         }
         let open = faces.joined.iter().any(|&(ja, jb)| !(ja && jb));
-        faces.outside_beyond = open.then_some(0.5 * thickness);
+        faces.outside_beyond = open.then_some(thickness);
         faces
     }
 
@@ -128,7 +130,7 @@ impl WallFaces {
         let depth = best2.sqrt();
         match self.outside_beyond {
             _ if side >= 0.0 => 0.0,
-            Some(middle) if depth > middle => 0.0,
+            Some(outside) if depth > outside => 0.0,
             _ => depth,
         }
     }
@@ -144,14 +146,14 @@ mod tests {
             "name = \"t\"\n[fluid]\nsound_speed = 1.0\n[[fluid.blocks]]\nmin = [0.1, 0.1]\nmax = [0.5, 0.5]\n[discretization]\ndx = 0.1\n[time]\nend = 1.0\noutput_interval = 1.0\n{walls}"
         );
         let case = Case::from_text(&text, "t.toml", &[]).unwrap().case;
-        WallFaces::of(&crate::case::wall_geometry(&case), 0.1, 0.3)
+        WallFaces::of(&crate::case::wall_geometry(&case), 0.1, 0.25)
     }
 
     const TANK_AND_LID: &str = "[walls.tank]\nshape = \"polyline\"\npoints = [[0.0, 1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]\n[walls.lid]\nshape = \"segment\"\na = [0.0, 1.0]\nb = [1.0, 1.0]\nfluid_side = \"right\"\n";
 
     #[test]
     fn a_closed_cavity_is_beyond_everywhere_outside() {
-        // Deeper than the middle of the walls too: nothing gets there but through them.
+        // Deeper than the walls reach too: nothing gets there but through them.
         let f = faces(TANK_AND_LID);
         let d = |x: f64, y: f64| f.depth(Vec2::new(x, y));
         assert_eq!(d(0.5, 0.5), 0.0);
@@ -172,12 +174,12 @@ mod tests {
         assert_eq!(f.depth(Vec2::new(-0.1, 1.2)), 0.0);
         assert_eq!(f.depth(Vec2::new(0.5, 1.2)), 0.0);
         assert!((f.depth(Vec2::new(-0.1, 0.9)) - 0.1).abs() < 1e-12);
-        // Beyond the middle of the 0.3 thick wall: outside the tank, fallen there over
-        // the rim, or running down the wall's outer side.
+        // Beyond the wall's 0.25 reach: outside the tank, fallen there over the rim, or
+        // running down the wall's outer side.
         assert_eq!(f.depth(Vec2::new(-0.5, 0.5)), 0.0);
         assert_eq!(f.depth(Vec2::new(1.3, 0.5)), 0.0);
-        assert_eq!(f.depth(Vec2::new(0.5, -0.16)), 0.0);
-        assert!((f.depth(Vec2::new(0.5, -0.14)) - 0.14).abs() < 1e-12);
+        assert_eq!(f.depth(Vec2::new(0.5, -0.26)), 0.0);
+        assert!((f.depth(Vec2::new(0.5, -0.24)) - 0.24).abs() < 1e-12);
     }
 
     #[test]

@@ -125,10 +125,11 @@ impl Simulation {
         {
             scheme.shifting_speed = Some(reference_speed(&case, fluid_speed));
         }
-        // The wall's thickness: its dummy layers, or the repulsive particles' reach.
+        // How far behind a face the wall's particles reach: its outer dummy layer, or the
+        // repulsive particles' 2h.
         let dx = case.discretization.dx;
         let thickness = match case.boundary.model {
-            BoundaryModel::Adami => f64::from(case.dummy_layers()) * dx,
+            BoundaryModel::Adami => (f64::from(case.dummy_layers()) - 0.5) * dx,
             BoundaryModel::MonaghanKos => 2.0 * scheme.h,
         };
         let faces = WallFaces::of(&walls, dx, thickness);
