@@ -18,6 +18,22 @@ struct Rest {
     inside: usize,
 }
 
+impl Rest {
+    /// Prints the rest of body `name` at spacing `dx` against the reference draft.
+    fn report(&self, name: &str, dx: f64, draft_ref: f64) {
+        println!(
+            "{name}, dx = {dx} ({} particles across): draft {:.4} m (reference {draft_ref:.4}, error {:+.2} % of the height); fluid force {:.1} N/m, weight {:.1} N/m ({:+.2} %); fluid particles inside the body: {}",
+            (2.0 * R / dx).round(),
+            self.draft,
+            100.0 * (self.draft - draft_ref) / (2.0 * R),
+            self.force,
+            self.weight,
+            100.0 * (self.force / self.weight - 1.0),
+            self.inside
+        );
+    }
+}
+
 /// Submerged area of the body at draft `d`.
 fn submerged(disc: bool, d: f64) -> f64 {
     let d = d.clamp(0.0, 2.0 * R);
@@ -112,22 +128,20 @@ fn runs(disc: bool) -> &'static (Rest, Rest, f64) {
     cell.get_or_init(|| {
         // Released 3 cm above the equilibrium that ignores the rise of the water level.
         let y0 = 1.0 + R - draft_ref + 0.03;
-        let name = if disc { "disc, ρ_b/ρ_f = 0.3" } else { "box, ρ_b/ρ_f = 0.5" };
+        let name = if disc {
+            "disc, ρ_b/ρ_f = 0.3"
+        } else {
+            "box, ρ_b/ρ_f = 0.5"
+        };
         let coarse = settle(disc, density, y0, 0.04);
         let fine = settle(disc, density, y0, 0.02);
         for (dx, r) in [(0.04, &coarse), (0.02, &fine)] {
-            println!(
-                "{name}, dx = {dx} ({} particles across): draft {:.4} m (reference {draft_ref:.4}, error {:+.2} % of the height); fluid force {:.1} N/m, weight {:.1} N/m ({:+.2} %); fluid particles inside the body: {}",
-                (2.0 * R / dx).round(),
-                r.draft,
-                100.0 * (r.draft - draft_ref) / (2.0 * R),
-                r.force,
-                r.weight,
-                100.0 * (r.force / r.weight - 1.0),
-                r.inside
-            );
+            r.report(name, dx, draft_ref);
         }
-        println!("{name}: draft changes by {:.2} % of the height when dx is halved", 100.0 * (coarse.draft - fine.draft).abs() / (2.0 * R));
+        println!(
+            "{name}: draft changes by {:.2} % of the height when dx is halved",
+            100.0 * (coarse.draft - fine.draft).abs() / (2.0 * R)
+        );
         (coarse, fine, draft_ref)
     })
 }
@@ -257,15 +271,7 @@ fn floating_box_takes_the_archimedes_draft_on_repulsive_particles() {
         .map(|dx| (dx, settle_on(false, 500.0, y0, dx, "monaghan_kos")))
         .collect();
     for (dx, r) in &rests {
-        println!(
-            "box on repulsive particles, dx = {dx}: draft {:.4} m ({:+.2} % of the height); fluid force {:.1} N/m, weight {:.1} N/m ({:+.2} %); inside {}",
-            r.draft,
-            100.0 * (r.draft - draft_ref) / (2.0 * R),
-            r.force,
-            r.weight,
-            100.0 * (r.force / r.weight - 1.0),
-            r.inside
-        );
+        r.report("box on repulsive particles", *dx, draft_ref);
     }
     for (dx, r) in &rests {
         assert!(
