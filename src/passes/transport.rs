@@ -17,7 +17,10 @@ use rayon::prelude::*;
 /// term, from the drift's `δv`, to `fluid.acc`. `volume` holds `m_j/ρ_j` of every fluid
 /// particle. Dummy particles count in `ã` with their own volume; repulsive boundary
 /// particles are not part of the fluid's support and do not.
-pub fn transport_pass<K: Kernel, W: WallModel>(
+///
+/// `CLUMP`: whether the factor is on (`R > 0`), resolved once so that the paper's push
+/// (`R = 0`) evaluates no kernel value for it per pair.
+pub fn transport_pass<K: Kernel, W: WallModel, const CLUMP: bool>(
     k: K,
     plan: TransportPlan,
     dx: f64,
@@ -29,7 +32,13 @@ pub fn transport_pass<K: Kernel, W: WallModel>(
     let s2 = k.support() * k.support();
     let (p_b, r_ac) = (plan.background_pressure, plan.anti_clumping);
     let inv_w_dx = 1.0 / k.w(dx);
-    let clumping = |r: f64| anti_clumping_factor(r_ac, k.w(r) * inv_w_dx);
+    let clumping = |r: f64| {
+        if CLUMP {
+            anti_clumping_factor(r_ac, k.w(r) * inv_w_dx)
+        } else {
+            1.0
+        }
+    };
     let Fluid {
         pos,
         vel,

@@ -254,7 +254,12 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     });
     if let Some(tp) = s.transport {
         let mut t = Instant::now();
-        passes::transport::transport_pass::<K, W>(k, tp, s.dx, nb, fluid, &bf.volume, boundary);
+        let (f, b, v) = (&mut *fluid, &*boundary, &bf.volume);
+        if tp.anti_clumping > 0.0 {
+            passes::transport::transport_pass::<K, W, true>(k, tp, s.dx, nb, f, v, b);
+        } else {
+            passes::transport::transport_pass::<K, W, false>(k, tp, s.dx, nb, f, v, b);
+        }
         lap(&mut t, &mut phases.corrections);
     }
 }
