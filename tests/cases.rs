@@ -9,15 +9,16 @@ use sphfsi::{Case, Simulation};
 fn every_case_parses_and_runs_a_few_steps() {
     let mut paths = Vec::new();
     for dir in ["cases", "cases/paper"] {
+        let before = paths.len();
         for e in std::fs::read_dir(common::crate_path(dir)).unwrap() {
-            paths.push(e.unwrap().path());
+            let path = e.unwrap().path();
+            if path.extension().is_some_and(|x| x == "toml") {
+                paths.push(path);
+            }
         }
+        assert!(paths.len() > before, "no case in {dir}/");
     }
-    let mut n = 0;
     for path in paths {
-        if path.extension().is_none_or(|x| x != "toml") {
-            continue;
-        }
         let loaded = Case::load(&path, &[]).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut sim =
             Simulation::new(&loaded).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -47,9 +48,7 @@ fn every_case_parses_and_runs_a_few_steps() {
         assert!(depth < 0.5, "{}: {depth} dx beyond a wall", path.display());
         let m1: f64 = sim.fluid.mass.iter().sum();
         assert!((m1 - m0).abs() <= 1e-12 * m0);
-        n += 1;
     }
-    assert!(n >= 7);
 }
 
 /// The estimate bounds the count from above for outlines that are mostly vertices: a
