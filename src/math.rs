@@ -23,13 +23,19 @@ pub type F8 = wide::f32x8;
 /// Number of lanes of [`F8`].
 pub const LANES: usize = 8;
 
-/// `1/√x` in each lane to about two units in the last place: the hardware estimate (12
-/// bits) refined by one Newton step, on the multiply-add units instead of the divider (a
-/// square root and a division were the slowest of the mixed pass's pair terms).
+/// `(√x, 1/√x)` in each lane: the exactly rounded square root, then the exactly rounded
+/// reciprocal of it (the pair loop needs both, for the kernel's gradient factor). Both are
+/// IEEE-754 operations, so every processor gives the same bits.
+///
+/// Not the hardware's reciprocal-square-root estimate (`rsqrt`, refined by a Newton step, as
+/// once here): the instruction set leaves its bits to each processor, and Intel and AMD gave
+/// one run two courses (`tests/determinism.rs` checks the binary for it). On the dam break
+/// this costs about what the estimate did, and less than a first guess from the bit pattern
+/// refined by Newton steps to the same accuracy (docs/determinism.md).
 #[inline(always)]
-pub fn inv_sqrt(x: F8) -> F8 {
-    let y = x.recip_sqrt();
-    y * (F8::splat(1.5) - F8::splat(0.5) * x * y * y)
+pub fn sqrt_and_recip(x: F8) -> (F8, F8) {
+    let r = x.sqrt();
+    (r, F8::ONE / r)
 }
 
 /// The arithmetic the model's formulas are written in, once: `f64` for the scalar passes

@@ -88,7 +88,7 @@ pub fn sample_polyline(points: &[Vec2], closed: bool, side: Side, spacing: f64) 
 /// The corners of a box of half extents `half`, centred at `center`, rotated by `angle`
 /// (radians), counter-clockwise.
 pub fn box_corners(center: Vec2, half: Vec2, angle: f64) -> Vec<Vec2> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = libm::sincos(angle);
     [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
         .iter()
         .map(|&(sx, sy)| {

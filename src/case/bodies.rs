@@ -152,7 +152,7 @@ impl MotionSpec {
             } => {
                 let w = 2.0 * std::f64::consts::PI / period;
                 let a = Vec2::new(amplitude[0], amplitude[1]);
-                let (s, c) = (w * t).sin_cos();
+                let (s, c) = libm::sincos(w * t);
                 (
                     a * s,
                     angle_amplitude * s,

@@ -1,8 +1,9 @@
 //! Scalar fields in case files: a number, or an expression of `x`, `y` (m) and `t` (s),
 //! e.g. `"60 + 10*sin(PI*x/1e-3)"` (exmex syntax: `+ - * / ^`, `sin cos tan exp ln sqrt abs
-//! …`, constants `PI` and `E`). Used for initial velocity and temperature fields and for wall
+//! …`, constants `PI` and `E`, each function from the `libm` crate: [`super::field_ops`]). Used for initial velocity and temperature fields and for wall
 //! temperatures that vary along the wall and in time.
 
+use super::field_ops::LibmOps;
 use exmex::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -35,7 +36,7 @@ pub enum Field {
     Constant(f64),
     /// A compiled expression and, for each of its variables (sorted by name, as exmex
     /// orders them), which of `x`, `y`, `t` it is.
-    Expression(Box<FlatEx<f64>>, Vec<usize>),
+    Expression(Box<FlatEx<f64, LibmOps>>, Vec<usize>),
 }
 
 impl FieldSpec {
@@ -46,7 +47,7 @@ impl FieldSpec {
             FieldSpec::Constant(v) if v.is_finite() => Ok(Field::Constant(*v)),
             FieldSpec::Constant(v) => Err(format!("must be finite, got {v}")),
             FieldSpec::Expression(text) => {
-                let expr = exmex::parse::<f64>(&expand_exponents(text))
+                let expr = FlatEx::<f64, LibmOps>::parse(&expand_exponents(text))
                     .map_err(|e| format!("cannot parse the expression \"{text}\": {e}"))?;
                 let mut slots = Vec::new();
                 for name in expr.var_names() {
@@ -87,8 +88,10 @@ fn expand_exponents(text: &str) -> String {
         let starts_number = (b[i].is_ascii_digit() || b[i] == b'.')
             && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_'));
         if !starts_number {
-            out.push(b[i] as char);
-            i += 1;
+            // A whole character: `π` and `τ` are more than one byte.
+            let c = text[i..].chars().next().unwrap_or_default();
+            out.push(c);
+            i += c.len_utf8().max(1);
             continue;
         }
         let mut j = i;
@@ -158,6 +161,42 @@ mod tests {
             .compile(&["x"])
             .unwrap();
         assert!((g.eval(0.5, 0.0, 0.0) - 1.0).abs() < 1e-15);
+    }
+
+    /// Every function of exmex's default set is there, and computed by `libm`: the bits of
+    /// an expression do not depend on the C library.
+    #[test]
+    fn functions_are_libm_s() {
+        type Named = (&'static str, fn(f64) -> f64);
+        let cases: [Named; 8] = [
+            ("sin(x)", libm::sin),
+            ("cos(x)", libm::cos),
+            ("tan(x)", libm::tan),
+            ("exp(x)", libm::exp),
+            ("ln(x)", libm::log),
+            ("tanh(x)", libm::tanh),
+            ("cbrt(x)", libm::cbrt),
+            ("x^0.7", |x| libm::pow(x, 0.7)),
+        ];
+        for (text, f) in cases {
+            let field = FieldSpec::Expression(text.into()).compile(&["x"]).unwrap();
+            for k in 1..200 {
+                let x = 0.0137 * k as f64;
+                assert_eq!(
+                    field.eval(x, 0.0, 0.0).to_bits(),
+                    f(x).to_bits(),
+                    "{text} at {x}"
+                );
+            }
+        }
+        let all = "abs(x) + signum(x) + asin(x) + acos(x) + atan(x) + sinh(x) + cosh(x) \
+                   + asinh(x) + acosh(1 + x) + atanh(x) + floor(x) + round(x) + ceil(x) \
+                   + trunc(x) + fract(x) + sqrt(x) + log(x) + log2(x) + log10(x) \
+                   + atan2(y, x) + min(x, y) + max(x, y) + PI + π + E + e + TAU + τ";
+        let field = FieldSpec::Expression(all.into())
+            .compile(&["x", "y"])
+            .unwrap();
+        assert!(field.eval(0.5, 0.25, 0.0).is_finite());
     }
 
     #[test]

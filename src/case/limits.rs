@@ -67,7 +67,7 @@ impl Case {
         let (wall_per_metre, body_per_metre) =
             (2.0 * (layers + 2.0) / dx, 2.0 * (layers + 4.0) / dx);
         let per_vertex = 2.0 * (4.0 + (layers + 1.0) * (layers + 1.0));
-        let dist = |a: &[f64; 2], b: &[f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+        let dist = |a: &[f64; 2], b: &[f64; 2]| libm::hypot(a[0] - b[0], a[1] - b[1]);
         let path = |pts: &[[f64; 2]], closed: bool| {
             let open: f64 = pts.windows(2).map(|w| dist(&w[0], &w[1])).sum();
             match (closed, pts.first(), pts.last()) {

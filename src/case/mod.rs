@@ -16,6 +16,7 @@ mod bodies;
 mod build;
 mod build_boundary;
 mod field;
+mod field_ops;
 mod fluid;
 mod geometry;
 mod health;

@@ -246,7 +246,8 @@ fn arc(c: Vec2, r: f64, a0: f64, a1: f64, spacing: f64, include_end: bool) -> Ve
     (0..count)
         .map(|k| {
             let a = a0 + (a1 - a0) * k as f64 / n as f64;
-            let normal = Vec2::new(a.cos(), a.sin());
+            let (sin, cos) = libm::sincos(a);
+            let normal = Vec2::new(cos, sin);
             Sample {
                 pos: c + r * normal,
                 normal,

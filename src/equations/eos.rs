@@ -83,7 +83,7 @@ impl Eos {
                 let x = rho / rho0;
                 let xg = match whole_gamma {
                     Some(n) => x.powi(n),
-                    None => x.powf(gamma),
+                    None => libm::pow(x, gamma),
                 };
                 b * (xg - 1.0)
             }
@@ -114,7 +114,9 @@ impl Eos {
             // fluid near them (most of a tank's) and those by the free surface have p = 0,
             // and `powf` is the dearest operation of their extrapolation.
             Eos::Tait { rho0, .. } if p == 0.0 => rho0,
-            Eos::Tait { rho0, gamma, b, .. } => rho0 * (1.0 + p / b).max(1e-6).powf(1.0 / gamma),
+            Eos::Tait { rho0, gamma, b, .. } => {
+                rho0 * libm::pow((1.0 + p / b).max(1e-6), 1.0 / gamma)
+            }
         }
     }
 
@@ -133,7 +135,7 @@ impl Eos {
         match *self {
             Eos::Morris1997 { c } => rho0 + rho0 * g * depth / (c * c),
             Eos::Tait { rho0, gamma, b, .. } => {
-                rho0 * (1.0 + rho0 * g * depth / b).powf(1.0 / gamma)
+                rho0 * libm::pow(1.0 + rho0 * g * depth / b, 1.0 / gamma)
             }
         }
     }

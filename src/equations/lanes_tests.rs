@@ -9,7 +9,7 @@ use crate::equations::momentum::stress_term;
 use crate::equations::strain_rate::add_velocity_gradient_term;
 use crate::kernel::Kernel;
 use crate::kernel::{CubicSpline, WendlandC2};
-use crate::math::{F8, LANES, V8, Vec2, inv_sqrt};
+use crate::math::{F8, LANES, V8, Vec2, sqrt_and_recip};
 
 const H: f64 = 0.013;
 
@@ -51,15 +51,30 @@ fn kernel_matches<K: Kernel>(k: K) {
     assert!(beyond.to_array().iter().all(|&x| x == 0.0));
 }
 
+/// The lanes' `√x` and `1/√x` are the exactly rounded scalar ones bit for bit (IEEE-754
+/// square root and division, no hardware estimate), over the squared distances of any case:
+/// 2⁻⁸⁰ to 2⁴⁰ m², every binade, mantissas spread across it; `1/√x` within one unit in the
+/// last place of the exact value.
 #[test]
-fn inverse_square_root_is_within_two_ulp() {
-    let x = F8::from_array(std::array::from_fn(|l| 1e-6 * (1.0 + 3.7 * l as f32)));
-    for (y, x) in inv_sqrt(x).to_array().iter().zip(x.to_array()) {
-        let exact = 1.0 / f64::from(x).sqrt();
-        assert!(
-            (f64::from(*y) - exact).abs() < 2.4e-7 * exact,
-            "1/√{x}: {y}"
-        );
+fn square_root_and_its_reciprocal_are_ieee_bit_for_bit() {
+    for e in -80..40 {
+        for m in 0..16 {
+            let x = F8::from_array(std::array::from_fn(|l| {
+                (1.0 + (m * LANES + l) as f32 / 128.0) * 2f32.powi(e)
+            }));
+            let (r, inv_r) = sqrt_and_recip(x);
+            for l in 0..LANES {
+                let x = x.to_array()[l];
+                assert_eq!(r.to_array()[l].to_bits(), x.sqrt().to_bits(), "√{x}");
+                let y = inv_r.to_array()[l];
+                assert_eq!(y.to_bits(), (1.0 / x.sqrt()).to_bits(), "1/√{x}");
+                let exact = 1.0 / f64::from(x).sqrt();
+                assert!(
+                    (f64::from(y) - exact).abs() <= f64::from(f32::EPSILON) * exact,
+                    "1/√{x}"
+                );
+            }
+        }
     }
 }
 

@@ -81,7 +81,7 @@ impl HealthPlan {
 /// `sqrt(2 g H)` (what `sound_speed_factor` scales), the walls' surface speeds (a lid),
 /// the bodies' initial speeds and the fluid's own initial speed.
 pub fn reference_speed(case: &Case, fluid_speed: f64) -> f64 {
-    let norm = |v: [f64; 2]| v[0].hypot(v[1]);
+    let norm = |v: [f64; 2]| libm::hypot(v[0], v[1]);
     let walls = case.walls.values().map(|w| {
         let c = w.conditions();
         norm(c.velocity) + c.tangential_speed.abs()

@@ -102,7 +102,8 @@ impl BodySolids {
             s.reach2.push(r * r);
             s.origin.push(from_parry(b.pose.translation));
             let a = b.pose.rotation.angle();
-            s.cos_sin.push((a.cos(), a.sin()));
+            let (sin, cos) = libm::sincos(a);
+            s.cos_sin.push((cos, sin));
         }
         s
     }
@@ -115,7 +116,8 @@ impl BodySolids {
     /// Moves body `k` to `origin`, turned by `angle`.
     pub fn place(&mut self, k: usize, origin: Vec2, angle: f64) {
         self.origin[k] = origin;
-        self.cos_sin[k] = (angle.cos(), angle.sin());
+        let (sin, cos) = libm::sincos(angle);
+        self.cos_sin[k] = (cos, sin);
     }
 
     /// How deep `p` stands inside any body (m); 0 outside all.

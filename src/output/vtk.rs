@@ -109,7 +109,7 @@ pub fn write_bodies(path: &Path, sim: &crate::Simulation) -> Result<(), RunError
     let mut types = Vec::new();
     for body in sim.bodies() {
         let outline = sim.case.bodies[&body.name].shape.outline(b.spacing);
-        let (s, c) = body.angle.sin_cos();
+        let (s, c) = libm::sincos(body.angle);
         let start = pts.len() as u64;
         for q in &outline {
             pts.push(body.position + crate::math::Vec2::new(c * q.x - s * q.y, s * q.x + c * q.y));

@@ -72,7 +72,7 @@ impl Array {
                     unreachable!("the speed is the length of an f32 vector array")
                 };
                 for p in v.chunks_exact(2) {
-                    let norm = (p[0] as f64).hypot(p[1] as f64) as f32;
+                    let norm = libm::hypot(p[0] as f64, p[1] as f64) as f32;
                     out.write_all(&norm.to_le_bytes())?;
                 }
             }

@@ -29,7 +29,7 @@ use crate::equations::continuity::{continuity_sum_from_velocity_gradient, contin
 use crate::equations::momentum::momentum_pair;
 use crate::equations::strain_rate::{add_velocity_gradient_term, viscous_stress};
 use crate::kernel::Kernel;
-use crate::math::{F8, LANES, Mat2, V8, Vec2, inv_sqrt};
+use crate::math::{F8, LANES, Mat2, V8, Vec2, sqrt_and_recip};
 use crate::neighbors::iter::Neighbours;
 use crate::neighbors::runs::{for_each_run, gather};
 use crate::particles::{Boundary, Fluid};
@@ -128,9 +128,10 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     if reach.none() {
                         continue;
                     }
-                    let inv_r = reach & inv_sqrt(r2);
+                    let (r, inv_r) = sqrt_and_recip(r2);
+                    let inv_r = reach & inv_r;
                     // ∇W = F x_ij, zero out of reach.
-                    let f = reach & k.grad_factor_lanes(r2 * inv_r, inv_r);
+                    let f = reach & k.grad_factor_lanes(r, inv_r);
                     let grad = x_ij.scale(f);
                     let volj = F8::splat(vol_j as f32);
                     let v_ij = vi - V8::splat(vj.x as f32, vj.y as f32);

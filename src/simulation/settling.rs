@@ -40,7 +40,7 @@ impl Simulation {
                 self.move_by(Shift::Packing);
                 lap(&mut t, &mut self.phases.corrections);
             }
-            let damp = (-dt / tau).exp();
+            let damp = libm::exp(-dt / tau);
             for v in &mut self.fluid.vel {
                 *v *= damp;
             }

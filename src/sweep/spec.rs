@@ -328,7 +328,7 @@ fn range_values(r: &Range) -> Result<Vec<f64>, String> {
                 i as f64 / (n - 1) as f64
             };
             let x = if log {
-                r.from * (r.to / r.from).powf(f)
+                r.from * libm::pow(r.to / r.from, f)
             } else {
                 r.from + (r.to - r.from) * f
             };
