@@ -12,15 +12,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::Ordering;
 
-pub const SWEEP_EXIT_CODES: &str = "Exit codes:
-  0    every run is done (or the plan was printed)
-  1    some run failed, diverged or is not finished (see summary.csv)
-  2    the sweep itself is bad: the file, a key or value to vary, a run whose case would be
-       invalid, --shard, or the output folder (nothing was run)
-  130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM: the signal is passed on to the runs
-       going, which stop with a checkpoint; finished runs are kept and skipped by the next
-       sweep, which resumes the interrupted ones";
-
 /// The arguments of `sphfsi sweep`.
 #[derive(clap::Args)]
 pub struct Args {
@@ -116,7 +107,7 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
     // The runs, in the same process group (or the same Slurm job step), get the signal
     // themselves and stop with a checkpoint; the sweep stops starting new ones and the
     // next sweep resumes them. A second signal exits at once.
-    let interrupt = crate::signals::listen();
+    let interrupt = super::signals::listen();
     let opts = Options {
         out: out.clone(),
         jobs,
