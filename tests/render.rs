@@ -5,7 +5,8 @@
 mod common;
 
 use sphfsi::render::colormap::Colormap;
-use sphfsi::render::frames::{FluidFile, Trajectories};
+use sphfsi::render::frames::FluidFile;
+use sphfsi::render::run_files::Trajectories;
 use sphfsi::render::{Field, frames};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;

@@ -1,6 +1,6 @@
 //! Colour maps: a 256-entry table sampled once from `colorous` (the d3-scale-chromatic
 //! maps): viridis for one-signed fields, ColorBrewer's RdBu, blue for negative, for signed
-//! ones.
+//! ones; and blending a colour into a pixel.
 
 /// A colour map as a lookup table.
 #[derive(Debug, Clone)]
@@ -58,6 +58,16 @@ impl Scale {
     pub fn colour(&self, v: f32) -> [u8; 3] {
         let (lo, hi) = (self.lo as f32, self.hi as f32);
         self.map.at((v - lo) / (hi - lo))
+    }
+}
+
+/// Blends the opaque `colour` with coverage `a` into pixel `k` of an opaque RGBA buffer.
+#[inline]
+pub fn blend(data: &mut [u8], k: usize, colour: [u8; 3], a: f32) {
+    let px = &mut data[4 * k..4 * k + 3];
+    for (d, &c) in px.iter_mut().zip(&colour) {
+        let v = *d as f32 + (c as f32 - *d as f32) * a;
+        *d = (v + 0.5) as u8;
     }
 }
 

@@ -3,22 +3,12 @@
 //! through tiny-skia, about a hundred times the splat), walls as grey dots, bodies as
 //! tiny-skia paths, the colour bar and the time as text.
 
-use super::colormap::Scale;
-use super::frames::Pose;
+use super::colormap::{Scale, blend};
+use super::run_files::Pose;
 use super::text;
 use crate::case::BodyShape;
 use serde::Serialize;
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke, Transform};
-
-/// Blends the opaque `colour` with coverage `a` into pixel `k` of an opaque RGBA buffer.
-#[inline]
-pub fn blend(data: &mut [u8], k: usize, colour: [u8; 3], a: f32) {
-    let px = &mut data[4 * k..4 * k + 3];
-    for (d, &c) in px.iter_mut().zip(&colour) {
-        let v = *d as f32 + (c as f32 - *d as f32) * a;
-        *d = (v + 0.5) as u8;
-    }
-}
 
 /// A disc of radius `r` pixels centred at (`cx`, `cy`), its edge anti-aliased over one
 /// pixel; a disc smaller than a pixel is drawn faded by its size.

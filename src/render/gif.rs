@@ -1,7 +1,7 @@
 //! The animation: one GIF frame per rendered picture, each quantised to its own palette
 //! (NeuQuant, from the `gif` crate) on the worker that drew it, written in order.
 
-use super::RenderError;
+use super::error::RenderError;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};

@@ -9,8 +9,13 @@
 //! can show. Values beyond the range take the end colours. A resumed run rebuilds the same
 //! range from the same case and frame 0, so its pictures match those before the stop.
 
-use super::frames::{FrameRef, Pose};
-use super::{Field, Options, RangeSource, RenderError, Scene, encode, write_png_with};
+use super::encode;
+use super::error::RenderError;
+use super::frames::FrameRef;
+use super::options::{Field, Options};
+use super::range::auto_range;
+use super::run_files::Pose;
+use super::scene::{FlowAsk, RangeSource, Scene, write_png_with};
 use crate::error::RunError;
 use crate::output::writer::{BodyPose, FrameHook};
 use crate::simulation::Simulation;
@@ -93,7 +98,7 @@ impl Scales {
             },
             Field::Id => (lo, hi),
         };
-        super::auto_range(field, (lo, hi))
+        auto_range(field, (lo, hi))
     }
 }
 
@@ -160,7 +165,7 @@ impl Live {
                 Some(r) => RangeSource::Given(r),
                 None => RangeSource::Physics(&self.scales),
             };
-            let ask = super::FlowAsk {
+            let ask = FlowAsk {
                 arrows: self.arrows,
                 streamlines: self.streamlines,
                 speed: self.scales.speed,

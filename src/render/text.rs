@@ -52,7 +52,7 @@ pub fn draw(pix: &mut Pixmap, s: &str, x: f32, y: f32, size: f32, colour: [u8; 3
         outline.draw(|gx, gy, cov| {
             let (px, py) = (b.min.x as i32 + gx as i32, b.min.y as i32 + gy as i32);
             if px >= 0 && py >= 0 && px < w && py < h {
-                super::draw::blend(data, (py * w + px) as usize, colour, cov);
+                super::colormap::blend(data, (py * w + px) as usize, colour, cov);
             }
         });
     }
