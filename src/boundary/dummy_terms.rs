@@ -4,12 +4,12 @@
 //! velocity gradient.
 
 use crate::equations::continuity::continuity_term;
+use crate::equations::pair_acceleration::{ViscousPartner, momentum_acceleration};
 use crate::equations::strain_rate::add_velocity_gradient_term;
 use crate::kernel::Kernel;
 use crate::math::{Mat2, Vec2};
 use crate::neighbors::iter::{Neighbours, for_each_wall_neighbour};
 use crate::particles::Boundary;
-use crate::passes::forces::{ViscousPartner, momentum_acceleration};
 use crate::scheme::Scheme;
 use crate::scheme::forms::ViscousForm;
 

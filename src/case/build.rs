@@ -2,7 +2,7 @@
 //! fluid lattice, and the domain.
 
 use super::geometry::{BodyGeometry, WallGeometry, inside_body, too_close, v, wall_geometry};
-use super::validate::invalid;
+use super::locate::invalid;
 use super::{Case, FieldSpec, InitialDensity};
 use crate::boundary::BoundaryModel;
 use crate::equations::eos::Eos;

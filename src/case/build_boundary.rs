@@ -2,7 +2,7 @@
 //! wrapped into the periodic axes and rid of duplicates) and the bodies'.
 
 use super::geometry::{BodyGeometry, WallGeometry, body_geometry, v};
-use super::validate::invalid;
+use super::locate::invalid;
 use super::{Case, WallConditions};
 use crate::boundary::BoundaryModel;
 use crate::boundary::dummy::sample_wall_layers;

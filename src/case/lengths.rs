@@ -4,7 +4,7 @@
 //! by the parser itself.)
 
 use super::Case;
-use super::validate::invalid;
+use super::locate::invalid;
 use crate::error::CaseError;
 use serde_json::Value as Read;
 use toml::{Table, Value};

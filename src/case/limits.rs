@@ -3,7 +3,7 @@
 //! domain is known) the neighbour grid's memory.
 
 use super::bodies::BodyShape;
-use super::validate::invalid;
+use super::locate::invalid;
 use super::{Case, WallSpec};
 use crate::boundary::BoundaryModel;
 use crate::error::CaseError;

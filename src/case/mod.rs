@@ -40,6 +40,7 @@ pub use geometry::{BodyGeometry, WallGeometry, wall_geometry};
 pub use health::HealthSpec;
 pub(crate) use limits::check_cell_grid;
 pub use load::LoadedCase;
+pub(crate) use locate::invalid;
 pub use overrides::apply_overrides;
 pub use preset::Preset;
 pub use scheme_spec::{
@@ -47,7 +48,6 @@ pub use scheme_spec::{
     ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, TransportVelocitySpec, ViscosityModel,
     XsphSpec,
 };
-pub(crate) use validate::invalid;
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};
 
 use crate::kernel::KernelKind;

@@ -2,7 +2,7 @@
 //! leaves them out (so `case.toml` in the output folder records what ran), and a key the case
 //! gives against the preset is refused, naming both.
 
-use super::validate::invalid;
+use super::locate::invalid;
 use super::{Case, ViscosityModel};
 use crate::boundary::{BoundaryModel, RepulsiveForce};
 use crate::error::CaseError;

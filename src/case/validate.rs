@@ -1,36 +1,8 @@
 //! Checks that a parsed case is possible and consistent, naming the key and its line.
 
-use super::locate::line_of;
+use super::locate::{invalid, positive};
 use super::{Case, DensityForm};
 use crate::error::CaseError;
-
-/// Builds [`CaseError::Invalid`] for `key`, with its line in `text`.
-pub(crate) fn invalid(
-    text: &str,
-    origin: &str,
-    key: &str,
-    message: impl Into<String>,
-) -> CaseError {
-    CaseError::Invalid {
-        origin: origin.to_string(),
-        key: key.to_string(),
-        line: line_of(text, key),
-        message: message.into(),
-    }
-}
-
-pub(super) fn positive(text: &str, origin: &str, key: &str, v: f64) -> Result<(), CaseError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(
-            text,
-            origin,
-            key,
-            format!("must be a positive number, got {v}"),
-        ))
-    }
-}
 
 fn in_range(
     text: &str,

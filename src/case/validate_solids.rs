@@ -2,7 +2,7 @@
 //! joints, and the periodic axes (which no wall may cross and no body may use).
 
 use super::bodies::{BodyKind, BodySpec, JointSpec, MotionSpec};
-use super::validate::{invalid, positive};
+use super::locate::{invalid, positive};
 use super::{Case, WallSpec};
 use crate::error::CaseError;
 use std::collections::BTreeMap;

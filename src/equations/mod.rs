@@ -14,6 +14,7 @@ pub mod eos;
 pub mod heat_conduction;
 pub mod momentum;
 pub mod morris_viscosity;
+pub mod pair_acceleration;
 pub mod strain_rate;
 pub mod summation;
 pub mod transport_velocity;

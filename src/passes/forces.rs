@@ -1,10 +1,9 @@
-//! The momentum equation (Eq. 29): the fluid pair term, and the force pass where it is not
-//! fused into the rate pass.
+//! The force pass (the momentum equation, Eq. 29, where it is not fused into the rate
+//! pass): the fluid pairs' [`momentum_acceleration`], the walls' and gravity.
 
 use crate::boundary::dummy_terms::FluidPoint;
 use crate::boundary::wall_acceleration::add_wall_acceleration;
-use crate::equations::momentum::momentum_pair;
-use crate::equations::morris_viscosity::morris_term;
+use crate::equations::pair_acceleration::{ViscousPartner, momentum_acceleration};
 use crate::kernel::Kernel;
 use crate::math::Vec2;
 use crate::neighbors::iter::{
@@ -14,57 +13,6 @@ use crate::particles::{Boundary, Fluid, correction};
 use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
-
-/// What the Morris term of a pair sees of the neighbour: its mass and the relative
-/// velocity (a fluid neighbour's own; a dummy particle's weighted by its wall's no-slip
-/// weight and seen with its no-slip velocity).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct ViscousPartner {
-    /// The mass in the Morris term.
-    pub(crate) mass: f64,
-    /// `v_i - v_j` in the Morris term.
-    pub(crate) v_ij: Vec2,
-}
-
-/// The one `f64` momentum pair sum: [`momentum_pair`] (Eq. 29 and the artificial viscosity
-/// with the pair's `v_ij`) and, with `V = Morris`, the Morris term of `viscous`; for a fluid
-/// neighbour (of [`force_pass`] and the fused rate pass, [`crate::passes::rates`], with
-/// its own mass and `v_ij` as `viscous`) and a dummy particle
-/// ([`crate::boundary::dummy_terms`]) alike.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(crate) fn momentum_acceleration<V: ViscousForm>(
-    s: &Scheme,
-    h: f64,
-    m_j: f64,
-    s_i: [f64; 3],
-    s_j: [f64; 3],
-    rho_i: f64,
-    rho_j: f64,
-    v_ij: Vec2,
-    viscous: ViscousPartner,
-    x_ij: Vec2,
-    r2: f64,
-    grad: Vec2,
-) -> Vec2 {
-    let (rho_mean, v_dot_x) = (0.5 * (rho_i + rho_j), v_ij.dot(&x_ij));
-    let pair = momentum_pair(
-        &s.artificial,
-        m_j,
-        s_i,
-        s_j,
-        rho_mean,
-        v_dot_x,
-        r2,
-        grad.into(),
-    );
-    let mut t: Vec2 = pair.into();
-    if V::MORRIS {
-        let (m, v) = (viscous.mass, viscous.v_ij);
-        t += morris_term(s.mu, h, m, rho_i, rho_j, v, x_ij, r2, grad);
-    }
-    t
-}
 
 /// Second pass (when not fused into [`crate::passes::rates::rate_pass`]): acceleration
 /// from the stress tensor (Eq. 29), artificial viscosity, Morris viscosity (with `V = Morris`), repulsive

@@ -18,6 +18,7 @@ pub mod live;
 pub mod options;
 pub mod range;
 pub mod run_files;
+pub mod scales;
 pub mod scene;
 pub mod text;
 

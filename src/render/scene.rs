@@ -8,7 +8,7 @@ use super::frames::{FluidFile, FrameRef};
 use super::options::{Field, Report};
 use super::range::{auto_range, extremes};
 use super::run_files::{self, Pose};
-use super::{draw, encode, flow, live};
+use super::{draw, encode, flow, scales};
 use std::path::Path;
 
 /// Where the colour range comes from.
@@ -18,7 +18,7 @@ pub(crate) enum RangeSource<'a> {
     /// The field's extremes over these frames.
     Frames(&'a [FrameRef]),
     /// The run's physical scales and its first frame, before the other frames exist.
-    Physics(&'a live::Scales),
+    Physics(&'a scales::Scales),
 }
 
 /// Everything a frame's picture needs that is the same for all frames.

@@ -2,7 +2,7 @@
 //! KEY=VALUE`, values read as TOML where they are TOML.
 
 use super::SweepError;
-use super::spec::Axis;
+use super::axis::Axis;
 use toml::Value;
 
 /// Parses `KEY=V1,V2,...`; a value is a TOML value (`0.5`, `true`, `[1.0, 2.0]`, `"mls"`)

@@ -7,6 +7,7 @@
 //! [`report`] draws the metrics against the varied values.
 //! docs/sweeps.md describes the file and the command.
 
+pub mod axis;
 pub mod expand;
 pub mod inline;
 pub mod metrics;
@@ -17,9 +18,10 @@ pub mod summary;
 
 use std::path::PathBuf;
 
+pub use axis::Axis;
 pub use expand::{RunPlan, expand, shard};
 pub use metrics::{MetricSpec, Reduce, Source};
-pub use spec::{Axis, Mode, Sweep};
+pub use spec::{Mode, Sweep};
 
 /// A problem with a sweep itself (exit code 2): nothing has been run.
 #[derive(Debug, thiserror::Error)]

@@ -3,6 +3,7 @@
 //! overrides and the metrics.
 
 use super::SweepError;
+use super::axis::Axis;
 use super::inline::{parse_set, parse_vary};
 use super::metrics::MetricSpec;
 use serde::{Deserialize, Serialize};
@@ -19,15 +20,6 @@ pub enum Mode {
     Grid,
     /// The i-th value of every axis together; the axes must have the same length.
     Zip,
-}
-
-/// One varied key and its values, in order.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Axis {
-    /// Dotted key of the case (`discretization.dx`).
-    pub key: String,
-    /// Its values.
-    pub values: Vec<Value>,
 }
 
 /// A resolved sweep.
