@@ -8,6 +8,7 @@
 //! interrupted or killed keeps everything written so far, and every frame a `.pvd` lists
 //! is whole.
 
+pub mod command_error;
 pub mod csv;
 pub mod files;
 pub mod folder;

@@ -13,6 +13,7 @@ pub mod source;
 pub mod units;
 
 use crate::case::Case;
+use crate::output::command_error::CommandError;
 use crate::output::plot::{Plot, Series, axis_label, png_bytes};
 use serde::Serialize;
 use source::{Source, Table};
@@ -86,40 +87,9 @@ pub enum PlotError {
         /// Each column and its units.
         columns: Vec<(String, String)>,
     },
-    /// A bad option value.
-    #[error("{option} {value}: {why}")]
-    BadOption {
-        /// The option.
-        option: &'static str,
-        /// Its value.
-        value: String,
-        /// What is wrong.
-        why: &'static str,
-    },
-    /// A file that cannot be read.
-    #[error("cannot read {}: {source}", path.display())]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
-    },
-    /// A file that is not what a run writes.
-    #[error("{}: {msg}", path.display())]
-    BadFile {
-        /// The file.
-        path: PathBuf,
-        /// What is wrong.
-        msg: String,
-    },
-    /// The plot cannot be written.
-    #[error("cannot write {}: {msg}", path.display())]
-    Write {
-        /// The file or folder.
-        path: PathBuf,
-        /// What went wrong.
-        msg: String,
-    },
+    /// A bad option, an unreadable or malformed file, a plot that cannot be written.
+    #[error(transparent)]
+    Common(#[from] CommandError),
 }
 
 fn known_list(what: &str, known: &[String]) -> String {
@@ -132,34 +102,26 @@ fn known_list(what: &str, known: &[String]) -> String {
 
 impl PlotError {
     fn read(path: &Path, source: std::io::Error) -> Self {
-        Self::Read {
-            path: path.to_path_buf(),
-            source,
-        }
+        CommandError::read(path, source).into()
     }
 
     fn bad(path: &Path, msg: impl Into<String>) -> Self {
-        Self::BadFile {
-            path: path.to_path_buf(),
-            msg: msg.into(),
-        }
+        CommandError::bad(path, msg).into()
     }
 
     fn write(path: &Path, msg: impl std::fmt::Display) -> Self {
-        Self::Write {
-            path: path.to_path_buf(),
-            msg: msg.to_string(),
-        }
+        CommandError::write(path, std::io::Error::other(msg.to_string())).into()
+    }
+
+    fn bad_option(option: &'static str, value: impl Into<String>, why: &'static str) -> Self {
+        CommandError::bad_option(option, value, why).into()
     }
 
     /// An output error of the writer the runs use, which names its file itself.
     fn output(e: crate::RunError) -> Self {
         match e {
-            crate::RunError::Output { path, message } => Self::Write { path, msg: message },
-            e => Self::Write {
-                path: PathBuf::new(),
-                msg: e.to_string(),
-            },
+            crate::RunError::Output { path, message } => Self::write(&path, message),
+            e => Self::write(&PathBuf::new(), e),
         }
     }
 }
@@ -238,11 +200,7 @@ pub struct SeriesInfo {
 
 /// Parses `--size WxH`.
 pub fn parse_size(s: &str) -> Result<(u32, u32), PlotError> {
-    let bad = |why| PlotError::BadOption {
-        option: "--size",
-        value: s.to_string(),
-        why,
-    };
+    let bad = |why| PlotError::bad_option("--size", s, why);
     let (w, h) = crate::output::parse_pixels(s).map_err(bad)?;
     if !(MIN_SIZE.0..=MAX_SIDE).contains(&w) || !(MIN_SIZE.1..=MAX_SIDE).contains(&h) {
         return Err(bad(
@@ -260,11 +218,11 @@ pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
     check_size(opts.size)?;
     check_out(opts.out.as_deref())?;
     if opts.columns.is_empty() {
-        return Err(PlotError::BadOption {
-            option: "COLUMN",
-            value: String::new(),
-            why: "give at least one column to plot",
-        });
+        return Err(PlotError::bad_option(
+            "COLUMN",
+            "",
+            "give at least one column to plot",
+        ));
     }
     let table = source::read(dir, &case, &source)?;
     let vs = opts.vs.clone().unwrap_or(source.default_vs().to_string());
@@ -349,11 +307,11 @@ fn source_of(opts: &Options) -> Result<Source, PlotError> {
 fn check_out(out: Option<&Path>) -> Result<(), PlotError> {
     match out {
         Some(p) if p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) => {
-            Err(PlotError::BadOption {
-                option: "--out",
-                value: p.display().to_string(),
-                why: "the plot is a PNG: give a file name ending in .png",
-            })
+            Err(PlotError::bad_option(
+                "--out",
+                p.display().to_string(),
+                "the plot is a PNG: give a file name ending in .png",
+            ))
         }
         _ => Ok(()),
     }

@@ -1,5 +1,6 @@
 //! What rendering can fail with.
 
+use crate::output::command_error::CommandError;
 use std::path::{Path, PathBuf};
 
 /// Why a folder cannot be rendered.
@@ -37,61 +38,29 @@ pub enum RenderError {
         /// The arrays the frame has.
         written: Vec<String>,
     },
-    /// A bad option value.
-    #[error("{option} {value}: {why}")]
-    BadOption {
-        /// The option (`--size`).
-        option: &'static str,
-        /// Its value.
-        value: String,
-        /// What is wrong.
-        why: &'static str,
-    },
-    /// A file that cannot be read.
-    #[error("cannot read {}: {source}", path.display())]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
-    },
-    /// A file that is not what a run writes.
-    #[error("{}: {msg}", path.display())]
-    BadFile {
-        /// The file.
-        path: PathBuf,
-        /// What is wrong.
-        msg: String,
-    },
-    /// A picture that cannot be written.
-    #[error("cannot write {}: {source}", path.display())]
-    Write {
-        /// The file or folder.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
-    },
+    /// A bad option, an unreadable or malformed file, an output that cannot be written.
+    #[error(transparent)]
+    Common(#[from] CommandError),
 }
 
 impl RenderError {
     pub(crate) fn read(path: &Path, source: std::io::Error) -> Self {
-        Self::Read {
-            path: path.to_path_buf(),
-            source,
-        }
+        CommandError::read(path, source).into()
     }
 
     pub(crate) fn bad(path: &Path, msg: impl Into<String>) -> Self {
-        Self::BadFile {
-            path: path.to_path_buf(),
-            msg: msg.into(),
-        }
+        CommandError::bad(path, msg).into()
     }
 
     pub(crate) fn write(path: &Path, source: std::io::Error) -> Self {
-        Self::Write {
-            path: path.to_path_buf(),
-            source,
-        }
+        CommandError::write(path, source).into()
+    }
+
+    pub(crate) fn bad_option(
+        option: &'static str,
+        value: impl Into<String>,
+        why: &'static str,
+    ) -> Self {
+        CommandError::bad_option(option, value, why).into()
     }
 }

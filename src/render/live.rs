@@ -17,6 +17,7 @@ use super::run_files::Pose;
 use super::scales::Scales;
 use super::scene::{FlowAsk, RangeSource, Scene, write_png_with};
 use crate::error::RunError;
+use crate::output::command_error::CommandError;
 use crate::output::writer::{BodyPose, FrameHook};
 use crate::simulation::Simulation;
 use std::path::{Path, PathBuf};
@@ -46,18 +47,18 @@ impl Live {
     pub fn new(dir: &Path, opts: &Options, sim: &Simulation) -> Result<Self, RenderError> {
         opts.check()?;
         if !sim.case.output.vtk {
-            return Err(RenderError::BadOption {
-                option: "--render",
-                value: opts.field.name(),
-                why: "the case writes no fluid frames (output.vtk = false)",
-            });
+            return Err(RenderError::bad_option(
+                "--render",
+                opts.field.name(),
+                "the case writes no fluid frames (output.vtk = false)",
+            ));
         }
         if opts.field == Field::Temperature && sim.case.energy.is_none() {
-            return Err(RenderError::BadOption {
-                option: "--render",
-                value: opts.field.name(),
-                why: "the case has no [energy], so its frames hold no temperature",
-            });
+            return Err(RenderError::bad_option(
+                "--render",
+                opts.field.name(),
+                "the case has no [energy], so its frames hold no temperature",
+            ));
         }
         Ok(Self {
             dir: dir.to_path_buf(),
@@ -132,10 +133,10 @@ impl Live {
 /// code 4), naming the file.
 fn as_run_error(e: RenderError) -> RunError {
     match e {
-        RenderError::Write { path, source } | RenderError::Read { path, source } => {
-            RunError::io(path, &source)
-        }
-        RenderError::BadFile { path, msg } => RunError::output(path, msg),
+        RenderError::Common(
+            CommandError::Write { path, source } | CommandError::Read { path, source },
+        ) => RunError::io(path, &source),
+        RenderError::Common(CommandError::BadFile { path, msg }) => RunError::output(path, msg),
         other => RunError::output("render", other),
     }
 }

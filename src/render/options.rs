@@ -134,11 +134,7 @@ pub const MIN_SIDE: u32 = 64;
 
 /// Parses `--size WxH`.
 pub fn parse_size(s: &str) -> Result<(u32, u32), RenderError> {
-    let bad = |why| RenderError::BadOption {
-        option: "--size",
-        value: s.to_string(),
-        why,
-    };
+    let bad = |why| RenderError::bad_option("--size", s, why);
     let (w, h) = crate::output::parse_pixels(s).map_err(bad)?;
     if !(MIN_SIDE..=MAX_SIDE).contains(&w) || !(MIN_SIDE..=MAX_SIDE).contains(&h) {
         return Err(bad("each side must be 64 to 16384 pixels"));
@@ -148,11 +144,7 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), RenderError> {
 
 /// Parses `--range LO,HI`.
 pub fn parse_range(s: &str) -> Result<(f64, f64), RenderError> {
-    let bad = |why| RenderError::BadOption {
-        option: "--range",
-        value: s.to_string(),
-        why,
-    };
+    let bad = |why| RenderError::bad_option("--range", s, why);
     let (lo, hi) = s.split_once(',').ok_or(bad("expected LO,HI, e.g. 0,2.5"))?;
     let (lo, hi): (f64, f64) = match (lo.trim().parse(), hi.trim().parse()) {
         (Ok(lo), Ok(hi)) => (lo, hi),
@@ -169,7 +161,7 @@ pub fn parse_range(s: &str) -> Result<(f64, f64), RenderError> {
 
 impl Options {
     pub(crate) fn check(&self) -> Result<(), RenderError> {
-        let bad = |option, value: String, why| RenderError::BadOption { option, value, why };
+        let bad = |option, value: String, why| RenderError::bad_option(option, value, why);
         let (w, h) = self.size;
         if !(MIN_SIDE..=MAX_SIDE).contains(&w) || !(MIN_SIDE..=MAX_SIDE).contains(&h) {
             return Err(bad(

@@ -128,10 +128,10 @@ impl Scene {
             .expect("the size is checked");
         let flow = (ask.arrows || ask.streamlines)
             .then(|| {
-                let kernel = info.kernel.ok_or(RenderError::BadFile {
-                    path: dir.join("case.toml"),
-                    msg: "arrows and streamlines need the case's kernel and smoothing length, and this case.toml does not load".into(),
-                })?;
+                let kernel = info.kernel.ok_or_else(|| RenderError::bad(
+                    &dir.join("case.toml"),
+                    "arrows and streamlines need the case's kernel and smoothing length, and this case.toml does not load",
+                ))?;
                 let (lo, hi) = start.iter().fold(
                     (
                         crate::math::Vec2::repeat(f64::INFINITY),
