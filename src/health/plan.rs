@@ -38,6 +38,8 @@ pub struct HealthPlan {
     pub rho0: f64,
     /// Particle spacing (m).
     pub dx: f64,
+    /// The flow's reference speed U (m/s): [`reference_speed`].
+    pub reference_speed: f64,
     /// Mach number of the reference speed.
     pub mach: f64,
     /// Largest `|ρ/ρ0 − 1|`.
@@ -60,11 +62,13 @@ impl HealthPlan {
     /// The limits for `case` with sound speed `c0` and the largest initial fluid speed
     /// `fluid_speed` (m/s).
     pub fn for_case(case: &Case, c0: f64, fluid_speed: f64) -> Self {
-        let mach = reference_speed(case, fluid_speed) / c0;
+        let speed = reference_speed(case, fluid_speed);
+        let mach = speed / c0;
         let h = &case.health;
         HealthPlan {
             rho0: case.fluid.density,
             dx: case.discretization.dx,
+            reference_speed: speed,
             mach,
             density_spread: h.density_spread.unwrap_or_else(|| density_band(mach)),
             pair_distance: h.pair_distance.unwrap_or(PAIR_DISTANCE),
@@ -77,9 +81,12 @@ impl HealthPlan {
     }
 }
 
-/// The flow's speed scale: the largest of the free-fall speed from the fluid's height
+/// The flow's speed scale, the one of the health monitor's Mach number, Sun's shifting and
+/// the pictures' colour range: the largest of the free-fall speed from the fluid's height
 /// `sqrt(2 g H)` (what `sound_speed_factor` scales), the walls' surface speeds (a lid),
-/// the bodies' initial speeds and the fluid's own initial speed.
+/// the bodies' initial speeds and the fluid's own initial speed. Zero where nothing is
+/// expected to flow (pure conduction without gravity): its users then take the bands and
+/// ranges of a fluid at rest, not a speed made up for it.
 pub fn reference_speed(case: &Case, fluid_speed: f64) -> f64 {
     let norm = |v: [f64; 2]| libm::hypot(v[0], v[1]);
     let walls = case.walls.values().map(|w| {

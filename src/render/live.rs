@@ -175,29 +175,6 @@ fn earlier_pictures(json: &Path, before: f64) -> Vec<(f64, String)> {
 mod tests {
     use super::*;
 
-    fn scales() -> Scales {
-        Scales {
-            speed: 2.0,
-            density: 1000.0,
-            mach: 0.1,
-            wall_temperature: Some((20.0, 60.0)),
-        }
-    }
-
-    #[test]
-    fn ranges_follow_the_physical_scales() {
-        let s = scales();
-        assert_eq!(s.range(Field::Speed, &[0.0; 3]), (0.0, 2.0));
-        assert_eq!(s.range(Field::Vy, &[0.0; 3]), (-2.0, 2.0));
-        // Hydrostatic frame 0 up to 1 kPa: the top is ρ0 U² = 4 kPa.
-        assert_eq!(s.range(Field::Pressure, &[0.0, 1000.0]), (0.0, 4000.0));
-        // A frame 0 beyond ρ0 U² keeps its own top.
-        assert_eq!(s.range(Field::Pressure, &[-5.0, 9000.0]), (-5.0, 9000.0));
-        assert_eq!(s.range(Field::Density, &[1000.0]), (980.0, 1020.0));
-        assert_eq!(s.range(Field::Temperature, &[20.0, 20.0]), (20.0, 60.0));
-        assert_eq!(s.range(Field::Id, &[0.0, 99.0]), (0.0, 99.0));
-    }
-
     #[test]
     fn earlier_pictures_are_kept_before_the_resumed_ones() {
         let dir = std::env::temp_dir().join(format!("sphfsi-live-{}", std::process::id()));

@@ -9,7 +9,6 @@ use crate::coupling::{Coupling, NoBodies};
 use crate::diagnostics::{self, StepScan, check_state};
 use crate::error::{CaseError, RunError};
 use crate::health::faces::WallFaces;
-use crate::health::plan::reference_speed;
 use crate::health::solids::BodySolids;
 use crate::health::{Health, HealthPlan};
 use crate::integrator::{final_kick, kick_drift_predict};
@@ -123,7 +122,7 @@ impl Simulation {
             ..
         }) = case.scheme.shifting
         {
-            scheme.shifting_speed = Some(reference_speed(&case, fluid_speed));
+            scheme.shifting_speed = Some(health_plan.reference_speed);
         }
         // How far behind a face the wall's particles reach: its outer dummy layer, or the
         // repulsive particles' 2h.
