@@ -34,20 +34,13 @@ const HANG: Duration = Duration::from_secs(20);
 /// should refuse what would).
 const SLOW: Duration = Duration::from_secs(5);
 
-/// Fluid particles above which `Simulation::new` is skipped: a mutation that refines the
-/// real cases' spacing gives a case that is valid but slow to build, which is no bug.
+/// Fluid lattice points above which `Simulation::new` is skipped: a mutation that refines
+/// the real cases' spacing gives a case that is valid, fits the machine and takes time and
+/// memory in proportion to its size, which is no bug; four such builds at once (the tests
+/// run in parallel) could take most of the test machine's memory. Every other input is
+/// built: walls and domains too large for their fluid are the library's to refuse, before
+/// anything is sampled or allocated.
 const MAX_PARTICLES: u64 = 40_000;
-
-/// Estimated boundary particles above which `Simulation::new` is skipped: a wall stretched
-/// to a metre in a millimetre cavity (800 k boundary particles) takes about 10 s to build
-/// before its neighbour grid is refused as too large, a cost the limits do not yet foresee.
-const MAX_BOUNDARY: u64 = 100_000;
-
-/// Neighbour cells of a given `[domain]` above which `Simulation::new` is skipped: the
-/// limits accept a cell index of up to 40 % of the machine's memory, and a tank whose
-/// domain is mutated to 1e6 m tall (5.5e8 cells, 4.4 GB) takes 7 s to allocate it, a cost
-/// that is valid input and no bug.
-const MAX_CELLS: f64 = 5e7;
 
 fn config() -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES")
@@ -317,22 +310,7 @@ fn build(path: &Path, overrides: &[String]) -> Result<(), String> {
     let Ok(loaded) = Case::load(path, overrides) else {
         return Ok(());
     };
-    // The grid of a given domain or of a periodic axis (the default domain is the walls'
-    // and the fluid's box, which the particle limits already bound).
-    let v = |p: [f64; 2]| sphfsi::math::Vec2::new(p[0], p[1]);
-    let (min, max) = loaded
-        .case
-        .domain
-        .as_ref()
-        .map_or((v([0.0; 2]), v([0.0; 2])), |d| (v(d.min), v(d.max)));
-    let cell = 2.0 * loaded.case.discretization.h_factor * loaded.case.discretization.dx;
-    let periodic = loaded.case.periodic.axes();
-    let cells = sphfsi::neighbors::CellGrid::cells_needed(min, max, cell, periodic);
-    if loaded.case.lattice_count() > MAX_PARTICLES
-        || loaded.case.boundary_estimate().0 > MAX_BOUNDARY
-        || cells.is_nan()
-        || cells > MAX_CELLS
-    {
+    if loaded.case.lattice_count() > MAX_PARTICLES {
         return Ok(());
     }
     let start = Instant::now();

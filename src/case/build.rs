@@ -36,6 +36,13 @@ impl Case {
         let spacing = 0.5 * dx;
         let walls = wall_geometry(self);
         let adami = self.boundary.model == BoundaryModel::Adami;
+        // The neighbour grid from the geometry alone, before a wall is sampled: a wall
+        // stretched far beyond the fluid would otherwise cost seconds of sampling before
+        // the grid it needs is refused.
+        let cell = 2.0 * self.h();
+        let particles = self.lattice_count() as f64 + self.boundary_estimate().0 as f64;
+        let estimate = self.domain_estimate(&walls);
+        crate::case::check_cell_grid(self, text, origin, estimate, cell, particles)?;
         let (boundary, bodies) = self.build_boundary(text, origin, &walls)?;
         let periodic = self.periodic.axes();
 
@@ -164,10 +171,7 @@ impl Case {
         }
         let (mut domain_min, mut domain_max) = match &self.domain {
             Some(d) => (v(d.min), v(d.max)),
-            None => {
-                let pad = 0.25 * (dmax - dmin).max() + 4.0 * self.h();
-                (dmin - Vec2::repeat(pad), dmax + Vec2::repeat(pad))
-            }
+            None => self.padded(dmin, dmax),
         };
         for (a, period) in periodic.iter().enumerate() {
             if let Some((lo, hi)) = *period {
@@ -202,5 +206,31 @@ impl Case {
             domain_min,
             domain_max,
         })
+    }
+}
+
+impl Case {
+    /// The default domain around the box `[lo, hi]` of the walls and the fluid: padded on
+    /// every side by a quarter of its longest side and 4h.
+    fn padded(&self, lo: Vec2, hi: Vec2) -> (Vec2, Vec2) {
+        let pad = 0.25 * (hi - lo).max() + 4.0 * self.h();
+        (lo - Vec2::repeat(pad), hi + Vec2::repeat(pad))
+    }
+
+    /// The domain from the geometry before any particle exists: the given one, or the
+    /// default around the walls' outlines and the fluid blocks (which hold every fluid
+    /// particle, so it covers the built domain).
+    fn domain_estimate(&self, walls: &[WallGeometry]) -> (Vec2, Vec2) {
+        if let Some(d) = &self.domain {
+            return (v(d.min), v(d.max));
+        }
+        let (mut lo, mut hi) = (Vec2::repeat(f64::INFINITY), Vec2::repeat(f64::NEG_INFINITY));
+        let outlines = walls.iter().flat_map(|w| w.outline.iter().copied());
+        let blocks = self.fluid.blocks.iter().flat_map(|b| [v(b.min), v(b.max)]);
+        for p in outlines.chain(blocks) {
+            lo = lo.inf(&p);
+            hi = hi.sup(&p);
+        }
+        self.padded(lo, hi)
     }
 }

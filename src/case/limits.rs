@@ -197,23 +197,36 @@ impl Case {
     }
 }
 
+/// Neighbour cells a particle may have before a domain counts as mostly empty: the cell
+/// index is rebuilt over every cell at each step, so a grid of many cells for each particle
+/// costs its time and memory for nothing. A cell is 2h across, about 2.6 dx, and holds
+/// some 7 particles where the fluid is: 1000 cells a particle allow a domain several
+/// thousand times the fluid's area.
+const CELLS_PER_PARTICLE: f64 = 1000.0;
+
+/// Cells any domain may have whatever its particles (8 MB of cell index).
+const CELLS_FLOOR: f64 = 1e6;
+
 /// Refuses a domain whose neighbour grid, of cells of size `cell` (2h), the machine cannot
-/// hold: a domain far larger than the fluid would have the sort allocate terabytes (and
-/// abort). Checked once the initial state is built, where the default domain is known.
-/// The cell index may take up to 40 % of the machine's memory (a 100 m flume at dx = 2 mm:
-/// 2.3 GB).
+/// hold, or which is mostly empty for its `particles` (more than [`CELLS_PER_PARTICLE`]
+/// cells each, beyond [`CELLS_FLOOR`]): a domain far larger than the fluid would have the
+/// sort allocate terabytes (and abort), or spend seconds on cells no particle reaches.
+/// Checked from the case's geometry before any wall is sampled ([`Case::build`]), and again
+/// on the built state. The cell index may take up to 40 % of the machine's memory (a 100 m
+/// flume at dx = 2 mm: 2.3 GB).
 pub(crate) fn check_cell_grid(
     case: &Case,
     source: &str,
     origin: &str,
-    domain_min: Vec2,
-    domain_max: Vec2,
+    (domain_min, domain_max): (Vec2, Vec2),
     cell: f64,
+    particles: f64,
 ) -> Result<(), CaseError> {
     let cells = CellGrid::cells_needed(domain_min, domain_max, cell, case.periodic.axes());
     let bytes = cells * CellGrid::BYTES_PER_CELL;
     let have = machine_memory() as f64;
-    if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have {
+    let most = CELLS_FLOOR.max(CELLS_PER_PARTICLE * particles);
+    if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have || cells > most {
         let given = if case.domain.is_some() {
             "`domain.min`/`domain.max`"
         } else {
@@ -221,6 +234,16 @@ pub(crate) fn check_cell_grid(
              quarter of its longest side"
         };
         let gib = |b: f64| b / (1u64 << 30) as f64;
+        let sparse = || {
+            if cells > most {
+                format!(
+                    " for {particles:.3e} particles (at most {CELLS_PER_PARTICLE} cells a \
+                     particle, or {CELLS_FLOOR:.0e} in all)"
+                )
+            } else {
+                String::new()
+            }
+        };
         // A periodic axis spans its period: when it is the grid's longer axis, the period
         // is the key to change.
         let periods = case.periodic.axes();
@@ -237,9 +260,10 @@ pub(crate) fn check_cell_grid(
                 format!(
                     "the period [{lo}, {hi}] m spans the neighbour grid on its axis, which \
                      then needs {cells:.3e} cells of 2h = {cell:.4e} m, {:.1} GiB of cell \
-                     index; this machine has {:.1} GiB (and a grid at most {:.3e} cells): \
+                     index{}; this machine has {:.1} GiB (and a grid at most {:.3e} cells): \
                      give the period of the flow",
                     gib(bytes),
+                    sparse(),
                     gib(have),
                     CellGrid::MAX_CELLS
                 ),
@@ -251,7 +275,7 @@ pub(crate) fn check_cell_grid(
             "domain",
             format!(
                 "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m ({given}) needs {cells:.3e} \
-                 neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index; this machine \
+                 neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index{}; this machine \
                  has {:.1} GiB (and a grid at most {:.3e} cells): give a `[domain]` that \
                  just holds the flow, or a larger dx",
                 domain_min.x,
@@ -260,6 +284,7 @@ pub(crate) fn check_cell_grid(
                 domain_max.y,
                 cell,
                 gib(bytes),
+                sparse(),
                 gib(have),
                 CellGrid::MAX_CELLS
             ),
