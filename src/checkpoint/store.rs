@@ -1,11 +1,14 @@
 //! The checkpoints of an output folder: `checkpoints/checkpoint_<step>.sphcp`, the last
 //! two kept (the newest may be the one a kill interrupted; its rename had then not
 //! happened, so the previous one is whole).
+//!
+//! Each is synced to the disk, data and folder entry, before an older one is removed: a
+//! power failure at any moment leaves at least one whole checkpoint once one was written.
 
 use super::Checkpoint;
 use super::file::{self, CheckpointError};
 use crate::error::RunError;
-use crate::output::{create_dir, write_atomic};
+use crate::output::{sync_dir, write_durable};
 use std::path::{Path, PathBuf};
 
 /// The folder of the checkpoints under the output folder `out`.
@@ -18,9 +21,15 @@ pub const KEPT: usize = 2;
 
 /// Writes `state`, taken after step `step`, and removes all but the newest [`KEPT`].
 pub fn write(out: &Path, step: u64, state: &Checkpoint) -> Result<PathBuf, RunError> {
-    let dir = create_dir(&folder(out))?;
+    let dir = folder(out);
+    if !dir.is_dir() {
+        std::fs::create_dir_all(&dir).map_err(|e| RunError::io(&dir, &e))?;
+        // The new folder's own entry in the output folder, or a power failure can take
+        // the folder and every checkpoint in it.
+        sync_dir(out).map_err(|e| RunError::io(out, &e))?;
+    }
     let path = dir.join(format!("checkpoint_{step:012}.sphcp"));
-    write_atomic(&path, &file::encode(state))?;
+    write_durable(&path, &file::encode(state))?;
     let all = list(out).map_err(|e| RunError::io(&dir, &e))?;
     for old in all.iter().skip(KEPT) {
         std::fs::remove_file(old).map_err(|e| RunError::io(old, &e))?;

@@ -37,6 +37,35 @@ pub fn parse_pixels(s: &str) -> Result<(u32, u32), &'static str> {
 /// Writes `contents` to `path` through a temporary file and a rename, so a reader never
 /// sees half a file.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
+    write_renamed(path, contents, false)
+}
+
+/// [`write_atomic`], durable on return: the file's data reach the disk before the rename,
+/// and the rename itself (the folder's entry) before this returns. A power failure then
+/// leaves either the old file or the whole new one under `path`, never an empty or partial
+/// one, and whatever the caller removes afterwards (an older checkpoint) goes only once
+/// this one is on the disk.
+pub fn write_durable(path: &Path, contents: &[u8]) -> Result<(), RunError> {
+    write_renamed(path, contents, true)?;
+    let dir = parent(path);
+    sync_dir(dir).map_err(|e| RunError::io(dir, &e))
+}
+
+/// The folder holding `path` (`.` for a bare name).
+fn parent(path: &Path) -> &Path {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    }
+}
+
+/// Makes the entries of `dir` (files created, renamed or removed in it) durable.
+pub fn sync_dir(dir: &Path) -> std::io::Result<()> {
+    // On Linux a folder opened read-only can be synced; that is what commits its entries.
+    std::fs::File::open(dir)?.sync_all()
+}
+
+fn write_renamed(path: &Path, contents: &[u8], sync: bool) -> Result<(), RunError> {
     // A temporary name of this writer's own: processes writing the same file at once (the
     // shards of a sweep starting together on a cluster) must not rename each other's.
     static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
@@ -46,7 +75,12 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.{n}.tmp", std::process::id()));
-    if let Err(e) = std::fs::write(&tmp, contents) {
+    let written = if sync {
+        write_synced(&tmp, contents)
+    } else {
+        std::fs::write(&tmp, contents)
+    };
+    if let Err(e) = written {
         // A full disk leaves a part of the file: it is no output.
         let _ = std::fs::remove_file(&tmp);
         return Err(RunError::io(path, &e));
@@ -56,6 +90,16 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), RunError> {
         let _ = std::fs::remove_file(&tmp);
         RunError::io(path, &e)
     })
+}
+
+/// Writes `contents` to a new file at `path` and waits until its data are on the disk.
+fn write_synced(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut f = std::fs::File::create(path)?;
+    f.write_all(contents)?;
+    // The data must be on the disk before the rename is: otherwise a power failure can
+    // leave the new name pointing at an empty or partial file.
+    f.sync_all()
 }
 
 /// Creates `dir` (and parents).
