@@ -95,8 +95,7 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
     let mut sim = Simulation::new(loaded)?;
     let hook = opts.hook(&sim)?;
     let settled = sim.settle_unless(|| opts.signal());
-    let mut files = RunFiles::create(&opts.out_dir, &sim, &loaded.text, hook)?;
-    let first = settled.and_then(|_| files.frame(&mut sim));
+    let files = RunFiles::create(&opts.out_dir, &sim, &loaded.text, hook)?;
     let state = Loop {
         sim,
         files,
@@ -106,7 +105,7 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
         started,
         checkpoint: None,
     };
-    state.drive(first, opts)
+    state.start(settled, opts)
 }
 
 /// Refuses `--set` of a key a resumed run cannot change.
@@ -146,6 +145,22 @@ pub fn resume(found: Found, overrides: &[String], opts: &RunOptions) -> Result<S
     sim.restore(checkpoint.sim).map_err(mismatch)?;
     let hook = opts.hook(&sim)?;
     let output = checkpoint.output;
+    if sim.is_settling() {
+        // Nothing of the run proper was written: the rest of the settling phase, then the
+        // run's output from its start, as a run never stopped writes it.
+        let settled = sim.settle_unless(|| opts.signal());
+        let files = RunFiles::create_keeping_checkpoints(&opts.out_dir, &sim, &loaded.text, hook)?;
+        let state = Loop {
+            sim,
+            files,
+            case_text: &loaded.text,
+            next_output: 1,
+            wall_before: output.wall_time_s,
+            started,
+            checkpoint: Some(path.clone()),
+        };
+        return state.start(settled, opts);
+    }
     let files = match RunFiles::reopen(&opts.out_dir, &sim, &loaded.text, &output, hook) {
         Ok(f) => f,
         Err(e) => {
@@ -198,6 +213,13 @@ impl Loop<'_> {
         Ok(())
     }
 
+    /// The run from its t = 0 on, after the settling phase ended with `settled` (a signal
+    /// there leaves the simulation settling: the run then ends with a checkpoint of it).
+    fn start(mut self, settled: Result<(), RunError>, opts: &RunOptions) -> Result<Summary, Error> {
+        let first = settled.and_then(|_| self.files.frame(&mut self.sim));
+        self.drive(first, opts)
+    }
+
     fn drive(mut self, first: Result<(), RunError>, opts: &RunOptions) -> Result<Summary, Error> {
         let time = &self.sim.case.time;
         let (end, interval) = (time.end, time.output_interval);
@@ -211,8 +233,6 @@ impl Loop<'_> {
         let steps_before = self.sim.step;
         // Warnings given before a checkpoint this run resumes from were told then.
         let mut told = self.sim.health.warnings.len();
-        // Interrupted during settling, the run has no state to continue from.
-        let started_run = first.is_ok();
         let mut outcome = first;
         while outcome.is_ok() && self.sim.time < end - tol && self.sim.step < max_steps {
             if let Some(signal) = opts.signal() {
@@ -263,10 +283,11 @@ impl Loop<'_> {
             }
         }
         progress.finish();
-        // A signal leaves a checkpoint to resume from; so does a completed run with
-        // checkpoints (to go on past its end with `--set time.end`).
+        // A signal leaves a checkpoint to resume from (in the settling phase too: the
+        // simulation is then still settling, and its checkpoint says so); so does a
+        // completed run with checkpoints (to go on past its end with `--set time.end`).
         let wants_checkpoint = match &outcome {
-            Err(RunError::Interrupted { .. }) => started_run,
+            Err(RunError::Interrupted { .. }) => true,
             Ok(()) => every.is_some(),
             Err(_) => false,
         };

@@ -419,3 +419,72 @@ fn a_full_disk_exits_4_naming_the_file_and_leaves_no_partial_frame() {
         std::panic::resume_unwind(e);
     }
 }
+
+/// A signal during the settling phase writes a checkpoint of the settling state
+/// (`checkpoint_settling_<step>`); the resumed run settles on from there, starts the run
+/// proper and ends with the bytes of a run never stopped, and its own checkpoints then
+/// replace the settling one.
+#[test]
+fn a_run_stopped_while_it_settles_resumes_to_the_same_bytes() {
+    let name = "floating_box_still_water";
+    // Settling (held box, packing) takes most of the run's steps, so that a signal sent
+    // early in the run's wall time lands in it.
+    let sets = [
+        "settling.duration=0.5",
+        "time.end=0.1",
+        "time.checkpoint_interval=0.05",
+    ];
+    let reference = fresh_dir("settling-reference");
+    let t = Instant::now();
+    let r = run(&case(name), &reference, &sets);
+    let wall = t.elapsed();
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+
+    for (sig, code_) in [("TERM", 143), ("INT", 130)] {
+        let dir = fresh_dir(&format!("settling-{sig}"));
+        let mut child = spawn(&case(name), &dir, &sets);
+        // The settling phase writes nothing to wait for: a fifth of the reference's wall
+        // time is well inside it (a signal before its first step is fine too: the
+        // checkpoint is then of its start).
+        let t = Instant::now();
+        while t.elapsed() < wall / 5 {
+            assert!(child.try_wait().unwrap().is_none(), "the run ended early");
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        signal(&child, sig);
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(code_), "{err}");
+        assert!(err.contains("sphfsi resume"), "{err}");
+        let s = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+        assert!(s.contains("\"status\": \"interrupted\""), "{s}");
+        let cps = checkpoints(&dir);
+        let names: Vec<String> = cps
+            .iter()
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert!(
+            names.len() == 1 && names[0].starts_with("checkpoint_settling_"),
+            "one checkpoint of the settling phase expected (did settling end before the signal?): {names:?}"
+        );
+        assert!(s.contains(&format!("checkpoints/{}", names[0])), "{s}");
+        let r = resume(&dir, &[]);
+        assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+        assert_same_results(&reference, &dir);
+        // The run's checkpoints at 0.05 and at its end; the settling one, older than both,
+        // was removed.
+        let names: Vec<String> = checkpoints(&dir)
+            .iter()
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(
+            names,
+            checkpoints(&reference)
+                .iter()
+                .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+                .collect::<Vec<_>>()
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    std::fs::remove_dir_all(&reference).unwrap();
+}

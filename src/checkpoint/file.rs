@@ -18,9 +18,9 @@ use super::Checkpoint;
 use std::path::{Path, PathBuf};
 
 const MAGIC: &[u8; 12] = b"SPHFSI-CKPT\n";
-/// The layout of [`Checkpoint`]. 4: rapier's world is kept in insertion-ordered maps (its
-/// `enhanced-determinism`), and the state continues on IEEE-only arithmetic (docs/determinism.md).
-pub const FORMAT: u32 = 4;
+/// The layout of [`Checkpoint`]. 5: the state says whether it was taken during the settling
+/// phase (a signal there writes a checkpoint too).
+pub const FORMAT: u32 = 5;
 /// The program's version, which must match to resume.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 

@@ -56,6 +56,9 @@ pub struct SimState<'a> {
     pub phases: PhaseTimes,
     /// What the health monitor has seen so far.
     pub health: Cow<'a, Health>,
+    /// Taken during the settling phase: the clock is the settling phase's, the
+    /// settling-only walls are still there and the bodies are held; a resume goes on settling.
+    pub settling: bool,
 }
 
 /// What the output writers of a run had written at a checkpoint.

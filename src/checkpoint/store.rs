@@ -1,6 +1,8 @@
 //! The checkpoints of an output folder: `checkpoints/checkpoint_<step>.sphcp`, the last
 //! two kept (the newest may be the one a kill interrupted; its rename had then not
-//! happened, so the previous one is whole).
+//! happened, so the previous one is whole). One taken during the settling phase is
+//! `checkpoint_settling_<step>.sphcp`: its steps count the settling phase's, which starts
+//! its own count again at zero, and it is older than every checkpoint of the run proper.
 //!
 //! Each is synced to the disk, data and folder entry, before an older one is removed: a
 //! power failure at any moment leaves at least one whole checkpoint once one was written.
@@ -28,7 +30,8 @@ pub fn write(out: &Path, step: u64, state: &Checkpoint) -> Result<PathBuf, RunEr
         // the folder and every checkpoint in it.
         sync_dir(out).map_err(|e| RunError::io(out, &e))?;
     }
-    let path = dir.join(format!("checkpoint_{step:012}.sphcp"));
+    let phase = if state.sim.settling { "settling_" } else { "" };
+    let path = dir.join(format!("checkpoint_{phase}{step:012}.sphcp"));
     write_durable(&path, &file::encode(state))?;
     let all = list(out).map_err(|e| RunError::io(&dir, &e))?;
     for old in all.iter().skip(KEPT) {
@@ -47,11 +50,21 @@ pub fn list(out: &Path) -> std::io::Result<Vec<PathBuf>> {
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| is_checkpoint(p))
         .collect();
-    // The step is zero-padded: the names sort as the steps.
-    files.sort();
+    // The step is zero-padded: within a phase the names sort as the steps.
+    files.sort_by_cached_key(|p| {
+        let name = p
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned();
+        (!name.starts_with(SETTLING), name)
+    });
     files.reverse();
     Ok(files)
 }
+
+/// How the name of a checkpoint taken during the settling phase begins.
+const SETTLING: &str = "checkpoint_settling_";
 
 fn is_checkpoint(p: &Path) -> bool {
     p.file_name()

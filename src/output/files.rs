@@ -44,6 +44,28 @@ impl RunFiles {
         resolved_case: &str,
         hook: Option<Box<dyn FrameHook>>,
     ) -> Result<Self, RunError> {
+        Self::start(dir, sim, resolved_case, hook, true)
+    }
+
+    /// [`RunFiles::create`] for a run resumed from a checkpoint of its settling phase: that
+    /// checkpoint stays until the run has written its own (the store keeps the newest),
+    /// so a kill before them still leaves one to resume from.
+    pub fn create_keeping_checkpoints(
+        dir: &Path,
+        sim: &Simulation,
+        resolved_case: &str,
+        hook: Option<Box<dyn FrameHook>>,
+    ) -> Result<Self, RunError> {
+        Self::start(dir, sim, resolved_case, hook, false)
+    }
+
+    fn start(
+        dir: &Path,
+        sim: &Simulation,
+        resolved_case: &str,
+        hook: Option<Box<dyn FrameHook>>,
+        clear_checkpoints: bool,
+    ) -> Result<Self, RunError> {
         create_dir(dir)?;
         for (sub, prefix) in [
             ("fluid", "fluid_"),
@@ -57,7 +79,9 @@ impl RunFiles {
         if pictures.exists() {
             std::fs::remove_file(&pictures).map_err(|e| RunError::io(&pictures, &e))?;
         }
-        crate::checkpoint::store::clear(dir)?;
+        if clear_checkpoints {
+            crate::checkpoint::store::clear(dir)?;
+        }
         let summary = dir.join("summary.json");
         // A summary left by an earlier run would speak for this one until it ends.
         if summary.exists() {

@@ -7,6 +7,12 @@ use crate::particles::Rates;
 use std::borrow::Cow;
 
 impl Simulation {
+    /// In the settling phase: [`Simulation::settle`] was stopped by a signal before the
+    /// phase's end, or a checkpoint of such a moment was restored.
+    pub fn is_settling(&self) -> bool {
+        self.bodies_frozen
+    }
+
     /// The state after the last step, borrowing the particle arrays.
     pub fn snapshot(&self) -> SimState<'_> {
         SimState {
@@ -21,11 +27,14 @@ impl Simulation {
             bodies: self.coupling.save(),
             phases: self.phases,
             health: Cow::Borrowed(&self.health),
+            settling: self.bodies_frozen,
         }
     }
 
     /// Puts back a state from [`Simulation::snapshot`] of a run of the same case (this one
-    /// built from it and not settled); why not, if the state cannot belong to it.
+    /// built from it and not settled); why not, if the state cannot belong to it. A state
+    /// taken during settling leaves the simulation settling ([`Simulation::is_settling`]):
+    /// [`Simulation::settle`] then finishes the phase.
     pub fn restore(&mut self, state: SimState) -> Result<(), String> {
         let fluid = state.fluid.into_owned();
         let boundary = state.boundary.into_owned();
@@ -52,7 +61,7 @@ impl Simulation {
         self.dt = state.dt;
         self.phases = state.phases;
         self.health = state.health.into_owned();
-        self.bodies_frozen = false;
+        self.bodies_frozen = state.settling;
         // The particles are in cell order already: the sorts only rebuild the indices.
         self.boundary_index = Default::default();
         self.fluid_index = Default::default();

@@ -17,7 +17,9 @@ impl Simulation {
     }
 
     /// [`Simulation::settle`], stopping with [`RunError::Interrupted`] as soon as
-    /// `interrupted()` names a signal (Ctrl-C during a long settling phase).
+    /// `interrupted()` names a signal (Ctrl-C during a long settling phase), after a whole
+    /// settling step (damping included). The simulation is then still settling: its
+    /// snapshot is a checkpoint from which this continues the phase, step for step.
     pub fn settle_unless(&mut self, interrupted: impl Fn() -> Option<i32>) -> Result<(), RunError> {
         let Some(spec) = self.case.settling.clone() else {
             return Ok(());
