@@ -20,8 +20,9 @@ const EXIT_CODES: &str = "Exit codes:
   4    the output could not be written (a full disk, a folder the run may not write to); the
        message names the file; every frame listed so far is complete
   130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM (a cluster's time limit): the step ends,
-       a checkpoint and the summary are written (`sphfsi resume` continues); a second signal
-       exits at once, keeping what is written";
+       a checkpoint and the summary are written (`sphfsi resume` continues); signals within a
+       second of the first count as the same one; one more after that exits at once with
+       128 + its number, keeping what is written";
 
 #[derive(Parser)]
 #[command(name = "sphfsi", version, about = "2D weakly compressible SPH with repulsive walls and rapier rigid bodies", after_help = EXIT_CODES)]

@@ -115,7 +115,8 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
     let (jobs, threads) = runner::parallelism(a.jobs, a.threads);
     // The runs, in the same process group (or the same Slurm job step), get the signal
     // themselves and stop with a checkpoint; the sweep stops starting new ones and the
-    // next sweep resumes them. A second signal exits at once.
+    // next sweep resumes them. A second signal a second or more after the first exits at
+    // once.
     let interrupt = crate::signals::listen();
     let opts = Options {
         out: out.clone(),

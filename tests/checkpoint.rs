@@ -488,3 +488,100 @@ fn a_run_stopped_while_it_settles_resumes_to_the_same_bytes() {
     }
     std::fs::remove_dir_all(&reference).unwrap();
 }
+
+/// Files in the checkpoints folder that are temporary (a checkpoint being written).
+fn checkpoint_temporaries(dir: &Path) -> Vec<PathBuf> {
+    let Ok(e) = std::fs::read_dir(dir.join("checkpoints")) else {
+        return Vec::new();
+    };
+    e.map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "tmp"))
+        .collect()
+}
+
+/// Two signals sent together are one request (a terminal's Ctrl-C reaches a sweep and its
+/// runs together, Slurm signals every process of a job): the run stops as after one, with
+/// its checkpoint and summary, and resumes to the same bytes.
+#[test]
+fn two_signals_together_stop_the_run_as_one() {
+    let sets = ["time.end=0.3", "time.checkpoint_interval=0.05"];
+    let name = "shear_cavity";
+    let reference = fresh_dir("together-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    let dir = fresh_dir("together");
+    let mut child = spawn(&case(name), &dir, &sets);
+    wait_until(&mut child, "a checkpoint", || !checkpoints(&dir).is_empty());
+    signal(&child, "TERM");
+    signal(&child, "INT");
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    // The code of the one taken first (both may be pending when the signal thread looks,
+    // and it reports them in its own order): the other counted as the same request.
+    assert!(
+        matches!(out.status.code(), Some(130 | 143)),
+        "{:?}: {err}",
+        out.status.code()
+    );
+    let s = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+    assert!(s.contains("\"status\": \"interrupted\""), "{s}");
+    assert_listed_frames_whole(&dir);
+    let r = resume(&dir, &[]);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    assert_same_results(&reference, &dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
+/// A second signal a second or more after the first exits at once with 128 + its number,
+/// even in the middle of the checkpoint the first asked for: no summary, the checkpoint
+/// cut short never under a checkpoint's name, and every frame listed so far whole.
+///
+/// The run is the dam break at ~1 M particles, whose checkpoint takes long enough to write
+/// that the test can see its temporary file. The process is stopped (SIGSTOP) while that
+/// file is there, so that the second signal comes more than a second after the first
+/// however loaded the machine, and continued (SIGCONT) with the signal pending.
+#[test]
+fn a_second_signal_a_second_later_exits_at_once_keeping_what_is_written() {
+    let dir = fresh_dir("second-signal");
+    let sets = [
+        "discretization.dx=0.0014144271570014145",
+        "time.end=10.0",
+        "time.output_interval=10.0",
+    ];
+    let mut child = spawn(&case("dam_break"), &dir, &sets);
+    wait_until(&mut child, "the first frame", || listed(&dir).len() == 1);
+    signal(&child, "TERM");
+    wait_until(&mut child, "the checkpoint being written", || {
+        !checkpoint_temporaries(&dir).is_empty()
+    });
+    signal(&child, "STOP");
+    let frozen = Instant::now();
+    let writing = !checkpoint_temporaries(&dir).is_empty();
+    if !writing {
+        signal(&child, "CONT");
+        let _ = child.wait();
+        panic!("the checkpoint was renamed before the run was stopped: the test did not run");
+    }
+    while frozen.elapsed() < Duration::from_millis(1500) {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    signal(&child, "INT");
+    signal(&child, "CONT");
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(
+        !dir.join("summary.json").exists(),
+        "a summary was written: the run was not cut short"
+    );
+    assert!(
+        checkpoints(&dir).is_empty(),
+        "the cut checkpoint is under a checkpoint's name: {:?}",
+        checkpoints(&dir)
+    );
+    assert_eq!(assert_listed_frames_whole(&dir), 1);
+    let ts = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    assert!(ts.ends_with('\n') && ts.lines().count() >= 2, "{ts}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
