@@ -4,9 +4,10 @@
 //!
 //! `cargo bench --bench checkpoint` prints, per case: fluid and boundary particles, the
 //! file's size and bytes per fluid particle, and the best and median of `REPEATS` writes
-//! (snapshot, encode, write by rename) and reads (read, check, decode, restore into a
-//! simulation built from the case). The file goes to the system's temporary folder, so the
-//! write time is that of its page cache (a checkpoint is not synced to the disk).
+//! (snapshot, encode, write, sync and rename) and reads (read, check, decode, restore into a
+//! simulation built from the case). The file goes to the system's temporary folder; the
+//! write includes syncing the file and the folder to the disk that folder is on (a tmpfs
+//! makes the sync free).
 //! `BENCH_CHECKPOINT_DX=0.005` picks another spacing for the dam break.
 
 use sphfsi::checkpoint::{Checkpoint, OutputState, file, store};
