@@ -40,9 +40,9 @@ impl Case {
         // stretched far beyond the fluid would otherwise cost seconds of sampling before
         // the grid it needs is refused.
         let cell = 2.0 * self.h();
-        let particles = self.lattice_count() as f64 + self.boundary_estimate().0 as f64;
         let estimate = self.domain_estimate(&walls);
-        crate::case::check_cell_grid(self, text, origin, estimate, cell, particles)?;
+        let fluid_count = self.lattice_count() as f64;
+        crate::case::check_cell_grid(self, text, origin, estimate, cell, fluid_count)?;
         let (boundary, bodies) = self.build_boundary(text, origin, &walls)?;
         let periodic = self.periodic.axes();
 

@@ -197,10 +197,11 @@ impl Case {
     }
 }
 
-/// Neighbour cells a particle may have before a domain counts as mostly empty: the cell
-/// index is rebuilt over every cell at each step, so a grid of many cells for each particle
-/// costs its time and memory for nothing. A cell is 2h across, about 2.6 dx, and holds
-/// some 7 particles where the fluid is: 1000 cells a particle allow a domain several
+/// Neighbour cells a fluid particle may have before a domain counts as mostly empty: the
+/// cell index is rebuilt over every cell at each step, so a grid of many cells for each
+/// particle costs its time and memory for nothing (and walls far larger than the fluid
+/// cost the sampling of their particles too). A cell is 2h across, about 2.6 dx, and holds
+/// some 7 particles where the fluid is: 1000 cells a fluid particle allow a domain several
 /// thousand times the fluid's area.
 const CELLS_PER_PARTICLE: f64 = 1000.0;
 
@@ -208,8 +209,8 @@ const CELLS_PER_PARTICLE: f64 = 1000.0;
 const CELLS_FLOOR: f64 = 1e6;
 
 /// Refuses a domain whose neighbour grid, of cells of size `cell` (2h), the machine cannot
-/// hold, or which is mostly empty for its `particles` (more than [`CELLS_PER_PARTICLE`]
-/// cells each, beyond [`CELLS_FLOOR`]): a domain far larger than the fluid would have the
+/// hold, or which is mostly empty for its `particles` of fluid (more than
+/// [`CELLS_PER_PARTICLE`] cells each, beyond [`CELLS_FLOOR`]): a domain far larger than the fluid would have the
 /// sort allocate terabytes (and abort), or spend seconds on cells no particle reaches.
 /// Checked from the case's geometry before any wall is sampled ([`Case::build`]), and again
 /// on the built state. The cell index may take up to 40 % of the machine's memory (a 100 m
@@ -237,8 +238,8 @@ pub(crate) fn check_cell_grid(
         let sparse = || {
             if cells > most {
                 format!(
-                    " for {particles:.3e} particles (at most {CELLS_PER_PARTICLE} cells a \
-                     particle, or {CELLS_FLOOR:.0e} in all)"
+                    " for {particles:.3e} fluid particles (at most {CELLS_PER_PARTICLE} cells \
+                     a fluid particle, or {CELLS_FLOOR:.0e} in all)"
                 )
             } else {
                 String::new()

@@ -110,7 +110,7 @@ impl Simulation {
             &loaded.origin,
             (domain_min, domain_max),
             2.0 * scheme.h,
-            (fluid.len() + boundary.len()) as f64,
+            fluid.len() as f64,
         )?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let fluid_speed = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
