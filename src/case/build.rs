@@ -40,6 +40,7 @@ impl Case {
         // stretched far beyond the fluid would otherwise cost seconds of sampling before
         // the grid it needs is refused.
         let cell = 2.0 * self.h();
+        self.check_blocks_in_domain(text, origin)?;
         let estimate = self.domain_estimate(&walls);
         let fluid_count = self.lattice_count() as f64;
         crate::case::check_cell_grid(self, text, origin, estimate, cell, fluid_count)?;
@@ -215,6 +216,40 @@ impl Case {
     fn padded(&self, lo: Vec2, hi: Vec2) -> (Vec2, Vec2) {
         let pad = 0.25 * (hi - lo).max() + 4.0 * self.h();
         (lo - Vec2::repeat(pad), hi + Vec2::repeat(pad))
+    }
+
+    /// Refuses a fluid block that reaches beyond a given domain (on an axis that is not
+    /// periodic): its particles there would leave at the first step, and until then sit in
+    /// the grid's border cells, every one of them a neighbour candidate of every other.
+    fn check_blocks_in_domain(&self, text: &str, origin: &str) -> Result<(), CaseError> {
+        let Some(d) = &self.domain else {
+            return Ok(());
+        };
+        let periodic = self.periodic.axes();
+        for (bi, b) in self.fluid.blocks.iter().enumerate() {
+            let beyond = (0..2)
+                .any(|a| periodic[a].is_none() && (b.min[a] < d.min[a] || b.max[a] > d.max[a]));
+            if beyond {
+                return Err(invalid(
+                    text,
+                    origin,
+                    &format!("fluid.blocks.{bi}"),
+                    format!(
+                        "the block [{}, {}] × [{}, {}] reaches beyond the domain [{}, {}] × \
+                         [{}, {}]: its particles there would leave at the first step",
+                        b.min[0],
+                        b.max[0],
+                        b.min[1],
+                        b.max[1],
+                        d.min[0],
+                        d.max[0],
+                        d.min[1],
+                        d.max[1]
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The domain from the geometry before any particle exists: the given one, or the
