@@ -2,6 +2,7 @@
 //! fluid lattice, and the domain.
 
 use super::geometry::{BodyGeometry, WallGeometry, inside_body, too_close, v, wall_geometry};
+use super::limits::check_cell_grid;
 use super::locate::invalid;
 use super::{Case, FieldSpec, InitialDensity};
 use crate::boundary::BoundaryModel;
@@ -43,7 +44,7 @@ impl Case {
         self.check_blocks_in_domain(text, origin)?;
         let estimate = self.domain_estimate(&walls);
         let fluid_count = self.lattice_count() as f64;
-        crate::case::check_cell_grid(self, text, origin, estimate, cell, fluid_count)?;
+        check_cell_grid(self, text, origin, estimate, cell, fluid_count)?;
         let (boundary, bodies) = self.build_boundary(text, origin, &walls)?;
         let periodic = self.periodic.axes();
 

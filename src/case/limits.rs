@@ -212,10 +212,11 @@ const CELLS_FLOOR: f64 = 1e6;
 /// hold, or which is mostly empty for its `particles` of fluid (more than
 /// [`CELLS_PER_PARTICLE`] cells each, beyond [`CELLS_FLOOR`]): a domain far larger than the fluid would have the
 /// sort allocate terabytes (and abort), or spend seconds on cells no particle reaches.
-/// Checked from the case's geometry before any wall is sampled ([`Case::build`]), and again
-/// on the built state. The cell index may take up to 40 % of the machine's memory (a 100 m
+/// Checked once, from the case's geometry before any wall is sampled ([`Case::build`]):
+/// that domain holds the built one (the fluid blocks hold every fluid particle) and the
+/// lattice counts at least the fluid particles built, so the built state needs no check. The cell index may take up to 40 % of the machine's memory (a 100 m
 /// flume at dx = 2 mm: 2.3 GB).
-pub(crate) fn check_cell_grid(
+pub(super) fn check_cell_grid(
     case: &Case,
     source: &str,
     origin: &str,

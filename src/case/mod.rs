@@ -38,7 +38,6 @@ pub use field::{Field, FieldSpec};
 pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
 pub use geometry::{BodyGeometry, WallGeometry, wall_geometry};
 pub use health::HealthSpec;
-pub(crate) use limits::check_cell_grid;
 pub use load::LoadedCase;
 pub(crate) use locate::invalid;
 pub use overrides::apply_overrides;

@@ -104,14 +104,6 @@ impl Simulation {
         if scheme.transport.is_some() {
             fluid.enable_transport_velocity();
         }
-        crate::case::check_cell_grid(
-            &case,
-            &loaded.source,
-            &loaded.origin,
-            (domain_min, domain_max),
-            2.0 * scheme.h,
-            fluid.len() as f64,
-        )?;
         let grid = CellGrid::new(domain_min, domain_max, 2.0 * scheme.h, case.periodic.axes());
         let fluid_speed = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let health_plan = HealthPlan::for_case(&case, scheme.c0, fluid_speed);
