@@ -96,16 +96,7 @@ pub fn run(loaded: &LoadedCase, opts: &RunOptions) -> Result<Summary, Error> {
     let hook = opts.hook(&sim)?;
     let settled = sim.settle_unless(|| opts.signal());
     let files = RunFiles::create(&opts.out_dir, &sim, &loaded.text, hook)?;
-    let state = Loop {
-        sim,
-        files,
-        case_text: &loaded.text,
-        next_output: 1,
-        wall_before: 0.0,
-        started,
-        checkpoint: None,
-    };
-    state.start(settled, opts)
+    Loop::from_start(sim, files, &loaded.text, (0.0, started), None).start(settled, opts)
 }
 
 /// Refuses `--set` of a key a resumed run cannot change.
@@ -150,15 +141,8 @@ pub fn resume(found: Found, overrides: &[String], opts: &RunOptions) -> Result<S
         // run's output from its start, as a run never stopped writes it.
         let settled = sim.settle_unless(|| opts.signal());
         let files = RunFiles::create_keeping_checkpoints(&opts.out_dir, &sim, &loaded.text, hook)?;
-        let state = Loop {
-            sim,
-            files,
-            case_text: &loaded.text,
-            next_output: 1,
-            wall_before: output.wall_time_s,
-            started,
-            checkpoint: Some(path.clone()),
-        };
+        let timing = (output.wall_time_s, started);
+        let state = Loop::from_start(sim, files, &loaded.text, timing, Some(path.clone()));
         return state.start(settled, opts);
     }
     let files = match RunFiles::reopen(&opts.out_dir, &sim, &loaded.text, &output, hook) {
@@ -194,7 +178,27 @@ struct Loop<'a> {
     checkpoint: Option<PathBuf>,
 }
 
-impl Loop<'_> {
+impl<'a> Loop<'a> {
+    /// A run whose output starts at t = 0 (a new run, or one resumed while it settled):
+    /// `wall_before` seconds spent before `started`, the checkpoint it was resumed from.
+    fn from_start(
+        sim: Simulation,
+        files: RunFiles,
+        case_text: &'a str,
+        (wall_before, started): (f64, Instant),
+        checkpoint: Option<PathBuf>,
+    ) -> Self {
+        Loop {
+            sim,
+            files,
+            case_text,
+            next_output: 1,
+            wall_before,
+            started,
+            checkpoint,
+        }
+    }
+
     fn wall_time(&self) -> f64 {
         self.wall_before + self.started.elapsed().as_secs_f64()
     }
