@@ -535,7 +535,9 @@ fn two_signals_together_stop_the_run_as_one() {
 
 /// A second signal a second or more after the first exits at once with 128 + its number,
 /// even in the middle of the checkpoint the first asked for: no summary, the checkpoint
-/// cut short never under a checkpoint's name, and every frame listed so far whole.
+/// cut short never under a checkpoint's name, and every frame listed so far whole. (Its
+/// temporary stays until the next run in the folder writes or clears the checkpoints:
+/// `checkpoint::store`'s own test.)
 ///
 /// The run is the dam break at ~1 M particles, whose checkpoint takes long enough to write
 /// that the test can see its temporary file. The process is stopped (SIGSTOP) while that

@@ -4,6 +4,7 @@
 mod common;
 
 use common::cli::sphfsi;
+use std::process::Command;
 
 fn tmp(name: &str) -> std::path::PathBuf {
     common::cli::tmp(&format!("cli-{name}"))
@@ -182,4 +183,31 @@ fn bad_command_lines_exit_2_and_say_why() {
         "invalid type: integer `1`, expected a boolean",
     );
     assert_bad_input(&["check", case, "--set", "=1"], "the key is empty");
+}
+
+/// `SPHFSI_MAX_MEMORY` holds the cases to less memory than the machine's: the dam break
+/// at a spacing of 500 k particles (~120 MB) passes the check under 8 GiB and is refused
+/// under 64 MiB, naming the spacing and the budget; a budget that is no byte count is bad
+/// input.
+#[test]
+fn a_memory_budget_refuses_what_would_not_fit_it() {
+    let check = |budget: &str| {
+        Command::new(env!("CARGO_BIN_EXE_sphfsi"))
+            .args(["check", "cases/dam_break.toml"])
+            .args(["--set", "discretization.dx=0.002"])
+            .env("SPHFSI_MAX_MEMORY", budget)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap()
+    };
+    assert_eq!(check("8G").status.code(), Some(0));
+    let o = check("64M");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("discretization.dx"), "{err}");
+    assert!(err.contains("SPHFSI_MAX_MEMORY"), "{err}");
+    let o = check("plenty");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("SPHFSI_MAX_MEMORY"), "{err}");
 }

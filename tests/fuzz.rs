@@ -34,15 +34,17 @@ const HANG: Duration = Duration::from_secs(20);
 /// should refuse what would).
 const SLOW: Duration = Duration::from_secs(5);
 
-/// Fluid lattice points above which `Simulation::new` is skipped: a mutation that refines
-/// the real cases' spacing gives a case that is valid, fits the machine and takes time and
-/// memory in proportion to its size, which is no bug; four such builds at once (the tests
-/// run in parallel) could take most of the test machine's memory. Every other input is
-/// built: walls and domains too large for their fluid are the library's to refuse, before
-/// anything is sampled or allocated.
-const MAX_PARTICLES: u64 = 40_000;
+/// The memory budget every input is built under, as a cluster job runs under its
+/// allocation (`SPHFSI_MAX_MEMORY`, or the job's cgroup): the library refuses a case that
+/// would not fit it, before anything is sampled. A mutation that refines the real cases'
+/// spacing gives a valid case that takes time and memory in proportion to its size; under
+/// this budget the largest such case holds about a million particles, which builds in
+/// about half a second on an idle core, well within [`SLOW`], and four of them at once
+/// (the tests run in parallel) take at most a gigabyte.
+const BUDGET: u64 = 256 << 20;
 
 fn config() -> ProptestConfig {
+    sphfsi::case::set_memory_budget(BUDGET);
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -278,7 +280,7 @@ fn temp_file(bytes: &[u8]) -> PathBuf {
     p
 }
 
-/// Loads `bytes` with `overrides` and, if it loads and is not too large, builds it: any
+/// Loads `bytes` with `overrides` and, if it loads, builds it: any
 /// outcome but a panic, a hang or a slow build is fine. Runs on a thread of its own, so
 /// that a hang fails the test (naming its input) instead of stopping it.
 fn load_and_build(bytes: Vec<u8>, overrides: Vec<String>) {
@@ -310,9 +312,6 @@ fn build(path: &Path, overrides: &[String]) -> Result<(), String> {
     let Ok(loaded) = Case::load(path, overrides) else {
         return Ok(());
     };
-    if loaded.case.lattice_count() > MAX_PARTICLES {
-        return Ok(());
-    }
     let start = Instant::now();
     let _ = Simulation::new(&loaded);
     let took = start.elapsed();

@@ -4,6 +4,7 @@
 
 use super::bodies::BodyShape;
 use super::locate::invalid;
+use super::memory::memory_budget;
 use super::{Case, WallSpec};
 use crate::boundary::BoundaryModel;
 use crate::error::CaseError;
@@ -18,20 +19,6 @@ const MAX_FRAMES: f64 = 1e6;
 /// sixteen fields (212 B), their reorder scratch, its cell index entries and reaction,
 /// with room for the samples the build makes on the way. An upper estimate, not a count.
 const BOUNDARY_BYTES: u64 = 512;
-
-/// Physical memory of the machine (bytes), from /proc/meminfo; 24 GiB if unknown.
-pub fn machine_memory() -> u64 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("MemTotal:"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|kb| kb.parse::<u64>().ok())
-        })
-        .map(|kb| kb * 1024)
-        .unwrap_or(24 << 30)
-}
 
 impl Case {
     /// Number of lattice points the fluid blocks will hold at spacing `dx` (before removal
@@ -157,8 +144,8 @@ impl Case {
         let need = n.saturating_mul(per_particle as u64);
         let (nb, longest) = self.boundary_estimate();
         let need_boundary = nb.saturating_mul(BOUNDARY_BYTES);
-        let have = machine_memory();
-        if need.saturating_add(need_boundary) <= have / 10 * 8 {
+        let have = memory_budget();
+        if need.saturating_add(need_boundary) <= have.bytes / 10 * 8 {
             return Ok(());
         }
         let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
@@ -171,11 +158,12 @@ impl Case {
                 format!(
                     "its outline is {length:.4e} m long: with dx = {} the walls and bodies give \
                      about {nb:.3e} boundary particles, which need about {:.1} GiB (the fluid \
-                     {:.1} GiB); this machine has {:.1} GiB",
+                     {:.1} GiB); {} {:.1} GiB",
                     d.dx,
                     gib(need_boundary),
                     gib(need),
-                    gib(have)
+                    have.source,
+                    have.gib()
                 ),
             ),
             _ => invalid(
@@ -184,12 +172,12 @@ impl Case {
                 "discretization.dx",
                 format!(
                     "dx = {} gives {n} fluid particles, which need about {:.1} GiB (and the \
-                     walls' and bodies' boundary particles up to {:.1} GiB more); this machine \
-                     has {:.1} GiB",
+                     walls' and bodies' boundary particles up to {:.1} GiB more); {} {:.1} GiB",
                     d.dx,
                     gib(need),
                     gib(need_boundary),
-                    gib(have)
+                    have.source,
+                    have.gib()
                 ),
             ),
         };
@@ -226,7 +214,8 @@ pub(super) fn check_cell_grid(
 ) -> Result<(), CaseError> {
     let cells = CellGrid::cells_needed(domain_min, domain_max, cell, case.periodic.axes());
     let bytes = cells * CellGrid::BYTES_PER_CELL;
-    let have = machine_memory() as f64;
+    let budget = memory_budget();
+    let have = budget.bytes as f64;
     let most = CELLS_FLOOR.max(CELLS_PER_PARTICLE * particles);
     if cells.is_nan() || cells > CellGrid::MAX_CELLS || bytes > 0.4 * have || cells > most {
         let given = if case.domain.is_some() {
@@ -262,10 +251,11 @@ pub(super) fn check_cell_grid(
                 format!(
                     "the period [{lo}, {hi}] m spans the neighbour grid on its axis, which \
                      then needs {cells:.3e} cells of 2h = {cell:.4e} m, {:.1} GiB of cell \
-                     index{}; this machine has {:.1} GiB (and a grid at most {:.3e} cells): \
-                     give the period of the flow",
+                     index{}; {} {:.1} GiB (and a grid at most {:.3e} cells): give the \
+                     period of the flow",
                     gib(bytes),
                     sparse(),
+                    budget.source,
                     gib(have),
                     CellGrid::MAX_CELLS
                 ),
@@ -277,9 +267,9 @@ pub(super) fn check_cell_grid(
             "domain",
             format!(
                 "the domain [{:.4}, {:.4}] × [{:.4}, {:.4}] m ({given}) needs {cells:.3e} \
-                 neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index{}; this machine \
-                 has {:.1} GiB (and a grid at most {:.3e} cells): give a `[domain]` that \
-                 just holds the flow, or a larger dx",
+                 neighbour cells of 2h = {:.4e} m, {:.1} GiB of cell index{}; {} {:.1} GiB \
+                 (and a grid at most {:.3e} cells): give a `[domain]` that just holds the \
+                 flow, or a larger dx",
                 domain_min.x,
                 domain_max.x,
                 domain_min.y,
@@ -287,6 +277,7 @@ pub(super) fn check_cell_grid(
                 cell,
                 gib(bytes),
                 sparse(),
+                budget.source,
                 gib(have),
                 CellGrid::MAX_CELLS
             ),

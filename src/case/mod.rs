@@ -24,6 +24,7 @@ mod lengths;
 mod limits;
 mod load;
 mod locate;
+mod memory;
 mod overrides;
 mod preset;
 mod scheme_spec;
@@ -40,6 +41,7 @@ pub use geometry::{BodyGeometry, WallGeometry, wall_geometry};
 pub use health::HealthSpec;
 pub use load::LoadedCase;
 pub(crate) use locate::invalid;
+pub use memory::{MAX_MEMORY_VAR, MemoryBudget, memory_budget, parse_bytes, set_memory_budget};
 pub use overrides::apply_overrides;
 pub use preset::Preset;
 pub use scheme_spec::{

@@ -33,6 +33,7 @@ pub fn write(out: &Path, step: u64, state: &Checkpoint) -> Result<PathBuf, RunEr
     let phase = if state.sim.settling { "settling_" } else { "" };
     let path = dir.join(format!("checkpoint_{phase}{step:012}.sphcp"));
     write_durable(&path, &file::encode(state))?;
+    remove_stale_temporaries(&dir);
     let all = list(out).map_err(|e| RunError::io(&dir, &e))?;
     for old in all.iter().skip(KEPT) {
         std::fs::remove_file(old).map_err(|e| RunError::io(old, &e))?;
@@ -63,6 +64,25 @@ pub fn list(out: &Path) -> std::io::Result<Vec<PathBuf>> {
     Ok(files)
 }
 
+/// Removes the temporaries of checkpoints whose writing was cut short (a second signal, or
+/// a kill, stops the process between the write and the rename): each takes a checkpoint's
+/// size, and nothing ever reads them. Called once this process's own write has been
+/// renamed into place, so every such file left is stale. Best effort: a temporary that
+/// cannot be removed costs disk, not results.
+fn remove_stale_temporaries(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
+        let stale = path.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
+            n.starts_with(".checkpoint_") && n.contains(".sphcp.") && n.ends_with(".tmp")
+        });
+        if stale {
+            let _ = std::fs::remove_file(&path);
+        }
+    }
+}
+
 /// How the name of a checkpoint taken during the settling phase begins.
 const SETTLING: &str = "checkpoint_settling_";
 
@@ -78,6 +98,7 @@ pub fn clear(out: &Path) -> Result<(), RunError> {
     for f in list(out).map_err(|e| RunError::io(&dir, &e))? {
         std::fs::remove_file(&f).map_err(|e| RunError::io(&f, &e))?;
     }
+    remove_stale_temporaries(&dir);
     Ok(())
 }
 
@@ -125,5 +146,28 @@ pub fn newest_valid(out: &Path) -> Result<Found, CheckpointError> {
         None => Err(CheckpointError::None {
             dir: out.to_path_buf(),
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A checkpoint's temporary left by a process stopped mid-write goes with the next
+    /// run's first checkpoint or its start over ([`clear`]); the user's files stay.
+    #[test]
+    fn stale_checkpoint_temporaries_are_removed_and_nothing_else() {
+        let out = std::env::temp_dir().join(format!("sphfsi-stale-{}", std::process::id()));
+        let dir = folder(&out);
+        std::fs::create_dir_all(&dir).unwrap();
+        let stale = dir.join(".checkpoint_000000000040.sphcp.4242.0.tmp");
+        let kept = [dir.join("notes.txt"), dir.join(".hidden.tmp")];
+        for f in kept.iter().chain([&stale]) {
+            std::fs::write(f, b"x").unwrap();
+        }
+        clear(&out).unwrap();
+        assert!(!stale.exists());
+        assert!(kept.iter().all(|f| f.exists()));
+        std::fs::remove_dir_all(&out).unwrap();
     }
 }

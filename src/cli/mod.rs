@@ -15,11 +15,23 @@ mod validate;
 
 use args::{Cli, Command};
 use clap::Parser;
+use sphfsi::case::{MAX_MEMORY_VAR, parse_bytes, set_memory_budget};
 use std::process::ExitCode;
 
 /// Parses the command line, runs its command and returns the exit code it documents.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    // A job held to less memory than the node's says so here; the case checks then refuse
+    // what would not fit it (the cgroup's limit they read themselves).
+    if let Some(text) = std::env::var_os(MAX_MEMORY_VAR) {
+        match parse_bytes(&text.to_string_lossy()) {
+            Ok(bytes) => set_memory_budget(bytes),
+            Err(e) => {
+                eprintln!("error: {MAX_MEMORY_VAR}: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    }
     let threads = match &cli.command {
         Command::Run { how, .. } | Command::Resume { how, .. } => how.threads,
         Command::Validate { threads, .. } => *threads,
