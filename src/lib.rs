@@ -36,6 +36,7 @@ pub mod scheme;
 pub mod simulation;
 pub mod sweep;
 pub mod validation;
+pub mod waves;
 
 pub use case::{Case, LoadedCase};
 pub use error::{CaseError, RunError};

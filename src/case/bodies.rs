@@ -1,8 +1,8 @@
 //! Rigid bodies and joints in the case file (`[bodies.<name>]`, `[joints.<name>]`): their
-//! schema and a kinematic body's prescribed motion. Their shapes' geometry is in
-//! `shapes.rs`.
+//! schema. A kinematic body's prescribed motion is in `motion.rs`, their shapes' geometry
+//! in `shapes.rs`.
 
-use crate::math::Vec2;
+use super::motion::MotionSpec;
 use serde::{Deserialize, Serialize};
 
 /// A rigid body.
@@ -106,62 +106,6 @@ pub enum Dof {
     Y,
     /// Rotation.
     Rotation,
-}
-
-/// Prescribed motion of a kinematic body.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
-pub enum MotionSpec {
-    /// Constant velocity from the initial pose.
-    Constant {
-        /// m/s.
-        #[serde(default)]
-        velocity: [f64; 2],
-        /// rad/s.
-        #[serde(default)]
-        angular_velocity: f64,
-    },
-    /// `x = x0 + A sin(2π t / T)`, `θ = θ0 + A_θ sin(2π t / T)`.
-    Oscillation {
-        /// Amplitude of the translation (m).
-        #[serde(default)]
-        amplitude: [f64; 2],
-        /// Amplitude of the rotation (rad).
-        #[serde(default)]
-        angle_amplitude: f64,
-        /// Period T (s).
-        period: f64,
-    },
-}
-
-impl MotionSpec {
-    /// Offset of position and angle from the initial pose at time `t`, and their rates.
-    pub fn offset(&self, t: f64) -> (Vec2, f64, Vec2, f64) {
-        match *self {
-            MotionSpec::Constant {
-                velocity,
-                angular_velocity,
-            } => {
-                let v = Vec2::new(velocity[0], velocity[1]);
-                (v * t, angular_velocity * t, v, angular_velocity)
-            }
-            MotionSpec::Oscillation {
-                amplitude,
-                angle_amplitude,
-                period,
-            } => {
-                let w = 2.0 * std::f64::consts::PI / period;
-                let a = Vec2::new(amplitude[0], amplitude[1]);
-                let (s, c) = libm::sincos(w * t);
-                (
-                    a * s,
-                    angle_amplitude * s,
-                    a * (w * c),
-                    angle_amplitude * w * c,
-                )
-            }
-        }
-    }
 }
 
 /// A joint between a body and the world or another body.

@@ -25,6 +25,7 @@ mod limits;
 mod load;
 mod locate;
 mod memory;
+mod motion;
 mod overrides;
 mod preset;
 mod scheme_spec;
@@ -32,8 +33,9 @@ mod shapes;
 mod validate;
 mod validate_solids;
 mod walls;
+mod waves;
 
-pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec, MotionSpec};
+pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec};
 pub use build::InitialState;
 pub use field::{Field, FieldSpec};
 pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
@@ -42,6 +44,7 @@ pub use health::HealthSpec;
 pub use load::LoadedCase;
 pub(crate) use locate::invalid;
 pub use memory::{MAX_MEMORY_VAR, MemoryBudget, memory_budget, parse_bytes, set_memory_budget};
+pub use motion::{MotionSpec, WavemakerSpec};
 pub use overrides::apply_overrides;
 pub use preset::Preset;
 pub use scheme_spec::{
@@ -50,6 +53,7 @@ pub use scheme_spec::{
     XsphSpec,
 };
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};
+pub use waves::{WaterColumn, WavemakerReport};
 
 use crate::kernel::KernelKind;
 use serde::{Deserialize, Serialize};

@@ -366,6 +366,7 @@ impl Case {
         if self.fluid.body_force.iter().any(|v| !v.is_finite()) {
             return Err(invalid(text, o, "fluid.body_force", "must be finite"));
         }
+        self.check_wavemakers(text, o)?;
         self.check_memory(text, o)
     }
 }

@@ -1,8 +1,9 @@
 //! Checks of what the fluid meets: the walls' shapes and conditions, the bodies and
 //! joints, and the periodic axes (which no wall may cross and no body may use).
 
-use super::bodies::{BodyKind, BodySpec, JointSpec, MotionSpec};
+use super::bodies::{BodyKind, BodySpec, JointSpec};
 use super::locate::{invalid, positive};
+use super::motion::MotionSpec;
 use super::{Case, WallSpec};
 use crate::error::CaseError;
 use std::collections::BTreeMap;
@@ -406,18 +407,7 @@ fn finite_pose(b: &BodySpec, key: &str, text: &str, origin: &str) -> Result<(), 
         text,
         origin,
     )?;
-    let motion = match &b.motion {
-        Some(MotionSpec::Constant {
-            velocity,
-            angular_velocity,
-        }) => [velocity[0], velocity[1], *angular_velocity],
-        Some(MotionSpec::Oscillation {
-            amplitude,
-            angle_amplitude,
-            ..
-        }) => [amplitude[0], amplitude[1], *angle_amplitude],
-        None => [0.0; 3],
-    };
+    let motion = b.motion.as_ref().map(|m| m.numbers()).unwrap_or_default();
     all_finite(&[("motion", &motion)], key, text, origin)
 }
 

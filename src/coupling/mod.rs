@@ -7,6 +7,7 @@
 //! (`transmit_forces`). [`NoBodies`] is the fluid-only version; [`rapier::RapierCoupling`]
 //! the rapier one.
 
+pub mod motion;
 pub mod rapier;
 
 use crate::math::Vec2;

@@ -16,6 +16,7 @@
 //! ratios of floating and sinking bodies (≳ 0.3); its error is first order in `dt`, which is
 //! the acoustic step and thus far below the bodies' time scales.
 
+use super::motion::Motion;
 use super::{BodyState, Coupling};
 use crate::case::{BodyGeometry, WallGeometry};
 use crate::case::{BodyKind, Case, Dof, JointSpec};
@@ -31,7 +32,7 @@ struct Body {
     handle: RigidBodyHandle,
     owner: u32,
     kind: BodyKind,
-    motion: Option<crate::case::MotionSpec>,
+    motion: Option<Motion>,
     pose0: (Vec2, f64),
     force: Vec2,
     torque: f64,
@@ -124,7 +125,10 @@ impl RapierCoupling {
                 handle,
                 owner,
                 kind: spec.kind,
-                motion: spec.motion.clone(),
+                motion: spec.motion.as_ref().map(|m| {
+                    let level = case.water_in_front(&g.name).map_or(0.0, |w| w.top);
+                    Motion::new(m, case.g(), level)
+                }),
                 pose0: (from_parry(g.pose.translation), spec.angle),
                 force: Vec2::zeros(),
                 torque: 0.0,
@@ -294,11 +298,8 @@ impl Coupling for RapierCoupling {
                 }
                 BodyKind::Kinematic => {
                     if let Some(m) = &b.motion {
-                        let (dx, da, _, _) = m.offset(t_next);
-                        rb.set_next_kinematic_position(Pose::new(
-                            v2(b.pose0.0 + dx),
-                            b.pose0.1 + da,
-                        ));
+                        let (p, a) = m.pose(t_next, b.pose0);
+                        rb.set_next_kinematic_position(Pose::new(v2(p), a));
                     }
                 }
                 BodyKind::Fixed => {}

@@ -1,0 +1,7 @@
+//! Waves: the theory of regular waves, and the wavemakers that make them.
+
+pub mod theory;
+pub mod wavemaker;
+
+pub use theory::RegularWave;
+pub use wavemaker::Paddle;
