@@ -220,7 +220,9 @@ impl<'a> Loop<'a> {
     /// The run from its t = 0 on, after the settling phase ended with `settled` (a signal
     /// there leaves the simulation settling: the run then ends with a checkpoint of it).
     fn start(mut self, settled: Result<(), RunError>, opts: &RunOptions) -> Result<Summary, Error> {
-        let first = settled.and_then(|_| self.files.frame(&mut self.sim));
+        let first = settled
+            .and_then(|_| self.files.frame(&mut self.sim))
+            .and_then(|_| self.files.sample_gauges(&self.sim));
         self.drive(first, opts)
     }
 
@@ -259,6 +261,9 @@ impl<'a> Loop<'a> {
                 self.sim.phases.output += t.elapsed().as_secs_f64();
                 self.next_output += 1;
                 self.sim.watch_output();
+            }
+            if outcome.is_ok() {
+                outcome = self.files.sample_gauges(&self.sim);
             }
             while let Some(w) = self.sim.health.warnings.get(told) {
                 told += 1;

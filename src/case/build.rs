@@ -180,25 +180,7 @@ impl Case {
                 (domain_min[a], domain_max[a]) = (lo, hi);
             }
         }
-        for (name, p) in &self.probes {
-            for (end, q) in [("from", p.from), ("to", p.to)] {
-                if q[0] < domain_min.x
-                    || q[0] > domain_max.x
-                    || q[1] < domain_min.y
-                    || q[1] > domain_max.y
-                {
-                    return Err(invalid(
-                        text,
-                        origin,
-                        &format!("probes.{name}.{end}"),
-                        format!(
-                            "the point ({}, {}) lies outside the domain [{}, {}] × [{}, {}]",
-                            q[0], q[1], domain_min.x, domain_max.x, domain_min.y, domain_max.y
-                        ),
-                    ));
-                }
-            }
-        }
+        self.check_regions_in_domain(text, origin, (domain_min, domain_max))?;
         Ok(InitialState {
             fluid,
             boundary,

@@ -3,7 +3,7 @@
 
 use super::geometry::{BodyGeometry, WallGeometry, body_geometry, v};
 use super::locate::invalid;
-use super::{Case, WallConditions};
+use super::{BodyKind, Case, WallConditions};
 use crate::boundary::BoundaryModel;
 use crate::boundary::dummy::sample_wall_layers;
 use crate::boundary::sampling::{Sample, Side, sample_polyline};
@@ -130,8 +130,11 @@ impl Case {
         }
         let bodies = body_geometry(self);
         for b in &bodies {
-            // A body that starts inside a wall would be pushed out violently by contact.
-            for w in walls {
+            // A dynamic body that starts inside a wall would be pushed out violently by
+            // contact. A kinematic or fixed one is not moved by contacts: it may reach into
+            // a wall, as a wavemaker's paddle reaches into the floor to seal it.
+            let dynamic = self.bodies[&b.name].kind == BodyKind::Dynamic;
+            for w in walls.iter().filter(|_| dynamic) {
                 if parry2d_f64::query::intersection_test(&b.pose, &*b.shape, &w.pose, &*w.shape)
                     .map(|i| i.intersecting)
                     .unwrap_or(false)

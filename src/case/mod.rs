@@ -28,6 +28,7 @@ mod memory;
 mod motion;
 mod overrides;
 mod preset;
+mod regions;
 mod scheme_spec;
 mod shapes;
 mod validate;
@@ -47,6 +48,7 @@ pub use memory::{MAX_MEMORY_VAR, MemoryBudget, memory_budget, parse_bytes, set_m
 pub use motion::{MotionSpec, WavemakerSpec};
 pub use overrides::apply_overrides;
 pub use preset::Preset;
+pub use regions::{DampingSpec, GaugeSpec};
 pub use scheme_spec::{
     ArtificialViscositySpec, DensityDiffusionSpec, DensityForm, KernelGradientSpec, Precision,
     ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, TransportVelocitySpec, ViscosityModel,
@@ -114,6 +116,12 @@ pub struct Case {
     /// Line probes by name, sampled at every output time into `probes/<name>.csv`.
     #[serde(default)]
     pub probes: BTreeMap<String, ProbeSpec>,
+    /// Absorbing zones by name: the velocity relaxed towards zero across each.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub damping: BTreeMap<String, DampingSpec>,
+    /// Wave gauges by name: the free-surface elevation at each, into `gauges.csv`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub gauges: BTreeMap<String, GaugeSpec>,
 }
 
 fn default_gravity() -> [f64; 2] {
@@ -290,11 +298,17 @@ pub struct OutputSpec {
     /// Write the ParaView series (`fluid.pvd`, `boundary.pvd`).
     #[serde(default = "yes")]
     pub vtk: bool,
+    /// Time between the rows of `gauges.csv` (s); `time.output_interval` without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gauge_interval: Option<f64>,
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
-        Self { vtk: true }
+        Self {
+            vtk: true,
+            gauge_interval: None,
+        }
     }
 }
 

@@ -305,11 +305,7 @@ impl Case {
         self.validate_periodic(text, o)?;
         for (name, p) in &self.probes {
             // The name becomes a file name under probes/.
-            if name.is_empty()
-                || !name
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-            {
+            if !super::regions::is_plain_name(name) {
                 return Err(invalid(
                     text,
                     o,
@@ -344,6 +340,7 @@ impl Case {
                 ));
             }
         }
+        self.validate_regions(text, o)?;
         self.validate_wall_conditions(text, o)?;
         if let Some(p) = &self.fluid.initial_pressure {
             p.compile(&["x", "y"])

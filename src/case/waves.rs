@@ -163,7 +163,7 @@ impl Case {
                 ));
             }
             if let Some(h) = w.hinge
-                && !(h[1] < water.top)
+                && h[1] >= water.top
             {
                 return bad(format!(
                     "the hinge at y = {} m is not below the still level {:.4} m",

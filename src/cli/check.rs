@@ -3,6 +3,7 @@
 use super::report::bad_input;
 use sphfsi::Simulation;
 use sphfsi::case::{Case, Precision};
+use sphfsi::waves::wavemaker::PaddleKind;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -114,5 +115,34 @@ pub fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         steps * n as f64,
         count(steps * n as f64 / rate)
     );
+    for w in c.wavemakers() {
+        let wave = &w.paddle.wave;
+        let kind = match w.kind {
+            PaddleKind::Piston => "piston",
+            PaddleKind::Flap => "flap",
+        };
+        println!(
+            "wavemaker  `{}`, {kind}: H = {} m, T = {} s, d = {} m: L = {:.4} m, kd = {:.3}, \
+             stroke {:.4} m (H/S = {:.4}){}, Ursell {:.2}, breaking limit {:.4} m",
+            w.body,
+            wave.height,
+            wave.period,
+            wave.depth,
+            wave.length(),
+            wave.kd(),
+            w.paddle.stroke,
+            wave.height / w.paddle.stroke,
+            if w.paddle.second != 0.0 {
+                format!(", second harmonic {:.3e} m", w.paddle.second)
+            } else {
+                String::new()
+            },
+            wave.ursell(),
+            wave.miche_limit()
+        );
+        for warning in &w.warnings {
+            println!("warning     `{}`: {warning}", w.body);
+        }
+    }
     ExitCode::SUCCESS
 }

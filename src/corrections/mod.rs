@@ -1,6 +1,8 @@
 //! Corrections of Section 2.7: XSPH, Shepard and MLS density re-initialisation, and the
-//! Randles–Libersky kernel-gradient correction; and particle shifting (not in the paper).
+//! Randles–Libersky kernel-gradient correction; and particle shifting and the absorbing
+//! zones of wave flumes (not in the paper).
 
+pub mod damping;
 pub mod kernel_gradient;
 pub mod mls;
 pub mod shepard;

@@ -3,6 +3,7 @@
 
 use super::csv::CsvWriter;
 use super::folder::{remove_frames, remove_frames_from};
+use super::gauges::{GAUGES_CSV, Gauges};
 use super::probes::Probe;
 use super::vtk::{PvdSeries, write_bodies, write_boundary};
 use super::writer::{FrameHook, FrameWriter};
@@ -28,6 +29,7 @@ pub struct RunFiles {
     timeseries: CsvWriter,
     /// Probe name and its file.
     probes: Vec<(String, Probe)>,
+    gauges: Option<Gauges>,
     vtk: bool,
     /// Output times written.
     pub frames: usize,
@@ -110,6 +112,7 @@ impl RunFiles {
         }
         Ok(Self {
             probes,
+            gauges: Gauges::create(dir, sim)?,
             dir: dir.to_path_buf(),
             fluid: FrameWriter::with_hook(PvdSeries::new(dir.join("fluid.pvd")), hook),
             bodies_pvd: (has_bodies && vtk).then(|| PvdSeries::new(dir.join("bodies.pvd"))),
@@ -153,6 +156,9 @@ impl RunFiles {
             .keys()
             .map(|name| length(&format!("probes/{name}.csv")))
             .collect::<Result<Vec<_>, _>>()?;
+        let gauges_len = (!sim.case.gauges.is_empty())
+            .then(|| length(GAUGES_CSV))
+            .transpose()?;
 
         write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
         let fluid_pvd = PvdSeries::with_entries(dir.join("fluid.pvd"), state.fluid_frames.clone());
@@ -181,6 +187,9 @@ impl RunFiles {
         }
         Ok(Self {
             probes,
+            gauges: gauges_len
+                .map(|n| Gauges::append(dir, sim, n))
+                .transpose()?,
             dir: dir.to_path_buf(),
             fluid: FrameWriter::with_hook(fluid_pvd, hook),
             bodies_pvd,
@@ -238,6 +247,14 @@ impl RunFiles {
         Ok(())
     }
 
+    /// A row of `gauges.csv`, if one is due now.
+    pub fn sample_gauges(&mut self, sim: &Simulation) -> Result<(), RunError> {
+        match &mut self.gauges {
+            Some(g) => g.sample(sim),
+            None => Ok(()),
+        }
+    }
+
     /// What is written, once every queued frame is on disk: for a checkpoint.
     pub fn state(&mut self, next_output: usize, wall_time_s: f64) -> Result<OutputState, RunError> {
         let fluid_frames = if self.vtk {
@@ -251,6 +268,9 @@ impl RunFiles {
         }
         for (name, p) in &self.probes {
             csv_lengths.push((format!("probes/{name}.csv"), p.len()));
+        }
+        if let Some(g) = &self.gauges {
+            csv_lengths.push((GAUGES_CSV.to_string(), g.len()));
         }
         Ok(OutputState {
             frames: self.frames,

@@ -12,6 +12,7 @@ pub mod command_error;
 pub mod csv;
 pub mod files;
 pub mod folder;
+pub mod gauges;
 pub mod plot;
 pub mod probes;
 pub mod progress;

@@ -5,7 +5,7 @@
 //! ([`forces`]), the energy ([`energy`]), the transport velocity's push ([`transport`])
 //! and, after the step, particle shifting
 //! ([`shifting`]); and, outside the step, the fields at arbitrary points
-//! ([`interpolation`]). The walls' terms in these passes live in [`crate::boundary`].
+//! ([`interpolation`]) and the free surface along a vertical line ([`surface`]). The walls' terms in these passes live in [`crate::boundary`].
 //!
 //! Every pass is a gather: particle `i` reads its neighbours and writes only its own
 //! entries, so each is a plain rayon `par_iter` with no locks and a result independent of
@@ -21,5 +21,6 @@ pub mod interpolation;
 pub mod mixed;
 pub mod rates;
 pub mod shifting;
+pub mod surface;
 pub mod transport;
 pub mod wall_strength;

@@ -4,6 +4,7 @@ use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
 use crate::case::{Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
+use crate::corrections::damping::{DampingZone, damp};
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
 use crate::diagnostics::{self, StepScan, check_state};
@@ -78,6 +79,8 @@ pub struct Simulation {
     solids: BodySolids,
     /// The bodies' poses, filled by the coupling each step.
     poses: Vec<(Vec2, f64)>,
+    /// The absorbing zones.
+    damping: Vec<DampingZone>,
 }
 
 impl Simulation {
@@ -145,6 +148,7 @@ impl Simulation {
                 })
             })
             .collect();
+        let damping = case.damping.values().map(DampingZone::new).collect();
         let mut sim = Simulation {
             case,
             scheme,
@@ -173,6 +177,7 @@ impl Simulation {
             faces,
             solids,
             poses,
+            damping,
         };
         sim.sort_boundary();
         sim.evaluate();
@@ -342,6 +347,10 @@ impl Simulation {
         // of their own when a correction changed the state after it; the passes that
         // remove escaped particles and report a bad one run only when it finds one.
         let kicked = final_kick(&mut self.fluid, dt, kick_density, min, max);
+        // After the scan: the damped speeds are lower, so its time step stays safe.
+        if !self.damping.is_empty() {
+            damp(&self.damping, &self.fluid.pos, &mut self.fluid.vel, dt);
+        }
         lap(&mut t, &mut self.phases.integration);
         let reinitialised = self.reinitialise_density();
         let shifted = self.shift_particles(dt);

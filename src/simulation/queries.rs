@@ -45,6 +45,18 @@ impl Simulation {
         dispatch::with_kernel(&self.scheme, At(self, points))
     }
 
+    /// The free surface's height at `x` (see [`passes::surface`]); `None` where no fluid
+    /// is within the kernel support of the vertical line there.
+    pub fn surface_height(&self, x: f64) -> Option<f64> {
+        struct At<'a>(&'a Simulation, f64);
+        impl dispatch::KernelFn<Option<f64>> for At<'_> {
+            fn call<K: Kernel>(self, k: K) -> Option<f64> {
+                passes::surface::surface_height(k, &self.0.fluid, self.1)
+            }
+        }
+        dispatch::with_kernel(&self.scheme, At(self, x))
+    }
+
     /// Pressure from the current (full-step) density, for output.
     pub fn refresh_pressure(&mut self) {
         passes::density::update_pressure(&self.scheme.eos, &mut self.fluid);

@@ -199,7 +199,7 @@ mod tests {
         };
         let best = (0..3600)
             .map(|i| i as f64 * TAU / 3600.0)
-            .map(|p| rms(p))
+            .map(rms)
             .fold(f64::INFINITY, f64::min);
         assert!(best < 1e-3, "RMS {best} m");
         // And the second harmonic matters there: linear theory misses by more.
