@@ -116,3 +116,77 @@ fn still_water_with_a_damping_zone_keeps_its_mass_and_is_damped_in_the_zone() {
         without.1
     );
 }
+
+/// A tank of `walls` with the fluid `block` (TOML of one `[[fluid.blocks]]` entry's keys).
+fn tank(block: &str, walls: &str) -> Simulation {
+    let text = format!(
+        r#"
+name = "shapes"
+[fluid]
+sound_speed = 20.0
+[[fluid.blocks]]
+{block}
+[walls.tank]
+shape = "polyline"
+points = {walls}
+fluid_side = "left"
+[boundary]
+model = "adami"
+[discretization]
+dx = 0.02
+[time]
+end = 1.0
+output_interval = 0.1
+"#
+    );
+    Simulation::new(&Case::from_text(&text, "shapes", &[]).unwrap()).unwrap()
+}
+
+fn sorted_positions(sim: &Simulation) -> Vec<(u64, u64)> {
+    let mut p: Vec<(u64, u64)> = sim
+        .fluid
+        .pos
+        .iter()
+        .map(|p| (p.x.to_bits(), p.y.to_bits()))
+        .collect();
+    p.sort_unstable();
+    p
+}
+
+/// A fill of a rectangular tank up to a level is the rectangle of water to that level,
+/// particle for particle; so is a polygon of the same rectangle.
+#[test]
+fn a_fill_and_a_polygon_of_a_rectangle_are_the_rectangle() {
+    let walls = "[[0.0, 1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]";
+    let block = tank("min = [0.0, 0.0]\nmax = [1.0, 0.4]", walls);
+    let fill = tank("fill = { seed = [0.5, 0.2], level = 0.4 }", walls);
+    let polygon = tank(
+        "polygon = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.4], [0.0, 0.4]]",
+        walls,
+    );
+    assert_eq!(sorted_positions(&block), sorted_positions(&fill));
+    assert_eq!(sorted_positions(&block), sorted_positions(&polygon));
+}
+
+/// Water filled over a 1:4 beach up to 0.4 m: every particle below the level and above
+/// the bed, and the water's area (particles × dx²) that of the trapezoid within half a
+/// particle along its wetted boundary (the lattice's cells cut by the slope).
+#[test]
+fn a_fill_over_a_beach_is_the_water_below_the_level() {
+    let walls = "[[0.0, 1.0], [0.0, 0.0], [2.0, 0.0], [6.0, 1.0]]";
+    let sim = tank("fill = { seed = [1.0, 0.2], level = 0.4 }", walls);
+    let bed = |x: f64| if x < 2.0 { 0.0 } else { (x - 2.0) / 4.0 };
+    for p in &sim.fluid.pos {
+        assert!(p.y < 0.4 && p.y > bed(p.x), "({}, {})", p.x, p.y);
+    }
+    let dx = 0.02;
+    // The flat part and the triangle over the slope, from x = 2 to 3.6.
+    let area = 2.0 * 0.4 + 0.5 * 1.6 * 0.4;
+    let wetted = 0.4 + 2.0 + (1.6f64.powi(2) + 0.4f64.powi(2)).sqrt() + 3.6;
+    let measured = sim.fluid.len() as f64 * dx * dx;
+    assert!(
+        (measured - area).abs() < 0.5 * dx * wetted,
+        "area {measured} against {area} (tolerance {})",
+        0.5 * dx * wetted
+    );
+}

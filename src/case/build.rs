@@ -4,6 +4,7 @@
 use super::geometry::{BodyGeometry, WallGeometry, inside_body, too_close, v, wall_geometry};
 use super::limits::check_cell_grid;
 use super::locate::invalid;
+use super::water::lattice_mask;
 use super::{Case, FieldSpec, InitialDensity};
 use crate::boundary::BoundaryModel;
 use crate::equations::eos::Eos;
@@ -100,8 +101,21 @@ impl Case {
                 )?),
                 None => None,
             };
+            let mask = lattice_mask(
+                b,
+                (&walls, &bodies),
+                (lo, nx, ny),
+                dx,
+                spacing,
+                text,
+                origin,
+                &key,
+            )?;
             for iy in 0..ny {
                 for ix in 0..nx {
+                    if mask.as_ref().is_some_and(|m| !m[iy * nx + ix]) {
+                        continue;
+                    }
                     let p = lo + Vec2::new((ix as f64 + 0.5) * dx, (iy as f64 + 0.5) * dx);
                     if walls.iter().any(|w| too_close(w, p, spacing))
                         || bodies

@@ -40,7 +40,7 @@ pub struct FluidSpec {
     /// `initial` (the Taylor–Green vortex starts in balance with its pressure field).
     #[serde(default)]
     pub initial_pressure: Option<FieldSpec>,
-    /// Rectangular blocks of fluid, filled on a square lattice of spacing `dx`.
+    /// Blocks of fluid (rectangles, polygons, fills), on a square lattice of spacing `dx`.
     #[serde(default)]
     pub blocks: Vec<BlockSpec>,
 }
@@ -72,9 +72,11 @@ pub enum InitialDensity {
     Uniform,
 }
 
-/// A rectangle of fluid.
+/// A block of fluid: a rectangle (`min`, `max`), a polygon, or a fill of the walls up to
+/// a level from a seed. For a polygon `min`/`max` are its box, for a fill the walls' box
+/// up to the level (resolved when the case is read); the lattice is on `min`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "BlockInput")]
 pub struct BlockSpec {
     /// Lower-left corner (m).
     pub min: [f64; 2],
@@ -87,6 +89,83 @@ pub struct BlockSpec {
     /// `energy.initial_temperature`.
     #[serde(default)]
     pub temperature: Option<FieldSpec>,
+    /// The polygon the fluid fills (m), its vertices in order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polygon: Option<Vec<[f64; 2]>>,
+    /// The walls' inside filled from a seed up to a level.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fill: Option<FillSpec>,
+}
+
+/// A fill: the lattice points connected to `seed` without crossing a wall, up to `level`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FillSpec {
+    /// A point in the water (m).
+    pub seed: [f64; 2],
+    /// The still level the water fills to (m).
+    pub level: f64,
+}
+
+/// A block as written: a rectangle, a polygon or a fill.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BlockInput {
+    min: Option<[f64; 2]>,
+    max: Option<[f64; 2]>,
+    #[serde(default)]
+    velocity: [FieldSpec; 2],
+    #[serde(default)]
+    temperature: Option<FieldSpec>,
+    #[serde(default)]
+    polygon: Option<Vec<[f64; 2]>>,
+    #[serde(default)]
+    fill: Option<FillSpec>,
+}
+
+impl TryFrom<BlockInput> for BlockSpec {
+    type Error = String;
+
+    fn try_from(b: BlockInput) -> Result<Self, String> {
+        let (min, max) = match (b.min, b.max, &b.polygon, &b.fill) {
+            (Some(min), Some(max), None, None) => (min, max),
+            (None, None, Some(p), None) => {
+                if p.len() < 3 {
+                    return Err(format!(
+                        "a polygon block needs at least three vertices, got {}",
+                        p.len()
+                    ));
+                }
+                let lo = p
+                    .iter()
+                    .fold([f64::INFINITY; 2], |a, q| [a[0].min(q[0]), a[1].min(q[1])]);
+                let hi = p.iter().fold([f64::NEG_INFINITY; 2], |a, q| {
+                    [a[0].max(q[0]), a[1].max(q[1])]
+                });
+                (lo, hi)
+            }
+            // The walls' box, resolved once the case is read (`Case::resolve_fills`).
+            (None, None, None, Some(f)) => ([f64::NEG_INFINITY; 2], [f64::INFINITY, f.level]),
+            (None, None, None, None) | (Some(_), None, None, None) => {
+                return Err("missing field `max`".into());
+            }
+            (None, Some(_), None, None) => return Err("missing field `min`".into()),
+            _ => {
+                return Err(
+                    "a block is a rectangle (`min` and `max`), a `polygon` or a `fill`: give one"
+                        .into(),
+                );
+            }
+        };
+        Ok(BlockSpec {
+            min,
+            max,
+            velocity: b.velocity,
+            temperature: b.temperature,
+            polygon: b.polygon,
+            fill: b.fill,
+        })
+    }
 }
 
 /// The energy equation (Eq. 31) with Cleary–Monaghan conduction (Eq. 33).

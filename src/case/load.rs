@@ -46,10 +46,11 @@ impl Case {
             )
         };
         let text = super::preset::expand(&text);
-        let case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
+        let mut case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
             origin: origin.clone(),
             message: e.to_string().trim_end().to_string(),
         })?;
+        case.resolve_fills(&source, &origin)?;
         case.check_array_lengths(&text, &source, &origin)?;
         case.validate(&source, &origin)?;
         Ok(LoadedCase {

@@ -34,12 +34,13 @@ mod shapes;
 mod validate;
 mod validate_solids;
 mod walls;
+mod water;
 mod waves;
 
 pub use bodies::{BodyKind, BodyShape, BodySpec, Dof, JointSpec};
 pub use build::InitialState;
 pub use field::{Field, FieldSpec};
-pub use fluid::{BlockSpec, EnergySpec, FluidSpec, InitialDensity};
+pub use fluid::{BlockSpec, EnergySpec, FillSpec, FluidSpec, InitialDensity};
 pub use geometry::{BodyGeometry, WallGeometry, wall_geometry};
 pub use health::HealthSpec;
 pub use load::LoadedCase;

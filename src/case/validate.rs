@@ -177,6 +177,7 @@ impl Case {
                 ));
             }
         }
+        self.validate_water_shapes(text, o)?;
         if f.sound_speed.is_none() && self.g() * self.fluid_height() <= 0.0 {
             return Err(invalid(
                 text,

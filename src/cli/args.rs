@@ -204,6 +204,10 @@ pub enum Command {
         /// The probe's output time nearest T (s).
         #[arg(long, value_name = "T", allow_hyphen_values = true)]
         at: Option<f64>,
+        /// Read gauges.csv: the columns are gauge names (the elevation, m), drawn with the
+        /// case's wave theory where it has a wavemaker.
+        #[arg(long)]
+        gauges: bool,
         /// The PNG [default: DIR/plots/<name>.png]; a JSON file of the curves goes beside it.
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,

@@ -65,8 +65,8 @@ pub enum PlotError {
     /// `--at` without `--probe`.
     #[error("--at is the output time of a probe's profile; give --probe NAME with it")]
     AtWithoutProbe,
-    /// `--body` and `--probe` together.
-    #[error("--body and --probe read different files; give one of them")]
+    /// Two of `--body`, `--probe` and `--gauges` together.
+    #[error("--body, --probe and --gauges read different files; give one of them")]
     BodyAndProbe,
     /// `--at` outside the probe file's times.
     #[error("--at {at}: {} has output times from {first} s to {last} s", path.display())]
@@ -139,6 +139,8 @@ pub struct Options {
     pub probe: Option<String>,
     /// The probe's output time nearest this (s).
     pub at: Option<f64>,
+    /// `gauges.csv`: the columns are gauge names.
+    pub gauges: bool,
     /// The PNG [default: `DIR/plots/<name>.png`].
     pub out: Option<PathBuf>,
     /// Picture size in pixels.
@@ -235,7 +237,11 @@ pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
             });
         }
     }
-    let y_units = one_unit(&opts.columns)?;
+    let y_units = match source {
+        // Every column of gauges.csv but the time is an elevation.
+        Source::Gauges => "m",
+        _ => one_unit(&opts.columns)?,
+    };
     let x_units = units::units(&vs).unwrap_or_default();
     let (mut series, mut info) = run_series(&table, &vs, &opts.columns);
     let mut note = None;
@@ -290,6 +296,13 @@ pub fn plot(dir: &Path, opts: &Options) -> Result<Plotted, PlotError> {
 
 /// The rows the options select.
 fn source_of(opts: &Options) -> Result<Source, PlotError> {
+    if opts.gauges {
+        return match (&opts.body, &opts.probe, opts.at) {
+            (None, None, None) => Ok(Source::Gauges),
+            (_, _, Some(_)) if opts.probe.is_none() => Err(PlotError::AtWithoutProbe),
+            _ => Err(PlotError::BodyAndProbe),
+        };
+    }
     match (&opts.body, &opts.probe, opts.at) {
         (Some(_), Some(_), _) => Err(PlotError::BodyAndProbe),
         (_, Some(p), None) => Err(PlotError::ProbeWithoutAt(p.clone())),
@@ -408,6 +421,7 @@ fn stem(source: &Source, vs: &str, columns: &[String], time: Option<f64>) -> Str
     let mut parts = Vec::new();
     match source {
         Source::Timeseries => {}
+        Source::Gauges => parts.push("gauges".into()),
         Source::Body(b) => parts.push(b.clone()),
         Source::Probe { name, .. } => parts.push(name.clone()),
     }
@@ -436,6 +450,7 @@ fn title(case: &Case, source: &Source, vs: &str, columns: &[String], time: Optio
     let what = format!("{} against {vs}", columns.join(", "));
     match source {
         Source::Timeseries => format!("{}: {what}", case.name),
+        Source::Gauges => format!("{}: surface elevation at gauges {what}", case.name),
         Source::Body(b) => format!("{}, body {b}: {what}", case.name),
         Source::Probe { name, .. } => format!(
             "{}, probe {name} at t = {} s: {what}",

@@ -9,7 +9,10 @@
 //!   line and `v` on the horizontal one, for a probe along that line; `shear_cavity`: the
 //!   Stokes solution (Re → 0) the same way;
 //! - `couette`, `poiseuille`: the series of Morris, Fox & Zhu (1997), `u` at the probe's
-//!   points at the probe's output time.
+//!   points at the probe's output time;
+//! - any case with a wavemaker: each gauge's elevation in `gauges.csv` against
+//!   second-order Stokes theory of the wave asked for, in the phase the paddle gives it,
+//!   from the time the full wave has reached the gauge.
 //!
 //! A reference is rows under the run's own column names, so it is drawn against whichever
 //! pair of its columns the plot has (`u` against `s`, or `y` against `u`).
@@ -29,7 +32,7 @@ pub struct Reference {
     /// A table (markers) rather than a formula (a line).
     pub markers: bool,
     /// Column names, those of the run's file.
-    pub columns: Vec<&'static str>,
+    pub columns: Vec<String>,
     /// Rows of values under `columns`.
     pub rows: Vec<Vec<f64>>,
 }
@@ -57,6 +60,7 @@ pub fn references(
     };
     match (case.name.as_str(), source, probe) {
         ("dam_break", Source::Timeseries, _) => dam_break(case).map(|r| vec![r]),
+        (_, Source::Gauges, _) => Ok(gauges(case)),
         ("cavity_re100", _, Some(p)) => cavity(case, p, Cavity::Ghia(100)).map(|r| vec![r]),
         ("cavity_re1000", _, Some(p)) => cavity(case, p, Cavity::Ghia(1000)).map(|r| vec![r]),
         ("shear_cavity", _, Some(p)) => cavity(case, p, Cavity::Stokes).map(|r| vec![r]),
@@ -65,6 +69,48 @@ pub fn references(
         }
         _ => Ok(Vec::new()),
     }
+}
+
+fn names(columns: &[&str]) -> Vec<String> {
+    columns.iter().map(|c| c.to_string()).collect()
+}
+
+/// Second-order Stokes theory at each gauge, of the case's first wavemaker's wave, from
+/// the time the full wave has reached the gauge to the case's end (none without a
+/// wavemaker).
+fn gauges(case: &Case) -> Vec<Reference> {
+    let Some(w) = case.wavemakers().into_iter().next() else {
+        return Vec::new();
+    };
+    let Some(face) = case
+        .water_in_front(&w.body)
+        .map(|c| c.x - case.discretization.dx)
+    else {
+        return Vec::new();
+    };
+    let p = &w.paddle;
+    let end = case.time.end;
+    let step = p.wave.period / 40.0;
+    case.gauges
+        .iter()
+        .map(|(name, g)| {
+            let distance = g.x - face;
+            let from = p.settled_from(distance);
+            let n = ((end - from) / step).floor().max(0.0) as usize;
+            Reference {
+                label: format!(
+                    "2nd-order Stokes, H = {} m, T = {} s ({name})",
+                    p.wave.height, p.wave.period
+                ),
+                markers: false,
+                columns: vec!["time".into(), name.clone()],
+                rows: (0..=n)
+                    .map(|k| from + k as f64 * step)
+                    .map(|t| vec![t, p.theory(distance, t)])
+                    .collect(),
+            }
+        })
+        .collect()
 }
 
 /// The case's single fluid block (a column, a cavity, a channel).
@@ -100,7 +146,7 @@ fn dam_break(case: &Case) -> Result<Reference, String> {
     Ok(Reference {
         label: "Martin & Moyce 1952 (n² = 2)".into(),
         markers: true,
-        columns: vec!["time", "front_x"],
+        columns: names(&["time", "front_x"]),
         rows: martin_moyce_front()
             .into_iter()
             .map(|(t, z)| vec![t / scale, min[0] + z * a])
@@ -184,7 +230,7 @@ fn cavity(case: &Case, probe: &ProbeSpec, which: Cavity) -> Result<Reference, St
     Ok(Reference {
         label,
         markers: true,
-        columns: vec!["s", "x", "y", value],
+        columns: names(&["s", "x", "y", value]),
         rows,
     })
 }
@@ -221,7 +267,7 @@ fn channel(case: &Case, probe: &ProbeSpec, t: f64) -> Result<Reference, String> 
     Ok(Reference {
         label: format!("Morris et al. 1997, exact at t = {t} s"),
         markers: false,
-        columns: vec!["s", "x", "y", "u"],
+        columns: names(&["s", "x", "y", "u"]),
         rows,
     })
 }

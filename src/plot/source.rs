@@ -13,6 +13,8 @@ pub enum Source {
     Timeseries,
     /// `bodies.csv`, the rows of this body.
     Body(String),
+    /// `gauges.csv`, every row: one column of elevation (m) per gauge.
+    Gauges,
     /// `probes/<name>.csv`, the rows of the output time nearest `at`.
     Probe {
         /// The probe.
@@ -28,6 +30,7 @@ impl Source {
         match self {
             Source::Timeseries => "timeseries.csv".into(),
             Source::Body(_) => "bodies.csv".into(),
+            Source::Gauges => crate::output::gauges::GAUGES_CSV.into(),
             Source::Probe { name, .. } => format!("probes/{name}.csv"),
         }
     }

@@ -15,6 +15,7 @@ mod heat;
 pub mod reference;
 mod spin_down;
 mod taylor_green;
+mod waves;
 
 use crate::case::{Case, LoadedCase};
 use crate::error::{CaseError, RunError};
@@ -161,6 +162,7 @@ pub const NAMES: &[&str] = &[
     "cavity_re100",
     "cavity_re1000",
     "vortex_spin_down",
+    "wave_flume",
 ];
 
 /// Runs the validation of case `name` (its file in `cases_dir`).
@@ -181,6 +183,7 @@ pub fn validate(name: &str, level: Level, cases_dir: &Path) -> Result<Report, Er
         "cavity_re100" => cavity::ghia(&ctx, 100),
         "cavity_re1000" => cavity::ghia(&ctx, 1000),
         "vortex_spin_down" => spin_down::validate(&ctx),
+        "wave_flume" => waves::flume(&ctx),
         _ => return Err(Error::Unknown(name.to_string())),
     }?;
     report.wall_time = started.elapsed().as_secs_f64();

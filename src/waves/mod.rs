@@ -1,5 +1,6 @@
 //! Waves: the theory of regular waves, and the wavemakers that make them.
 
+pub mod analysis;
 pub mod theory;
 pub mod wavemaker;
 

@@ -52,6 +52,22 @@ impl Paddle {
         }
     }
 
+    /// Second-order Stokes theory's elevation (m) at `distance` in front of the paddle's
+    /// face at rest, at time `t`, as the paddle makes it: a face displaced as
+    /// `S/2 sin(ωt + φ)` makes the progressive wave `η(kx − ωt − φ)` (its crest where
+    /// the face moves forward fastest). Holds once the wave train's front, travelling at
+    /// the group speed, and the ramp behind it have passed ([`Paddle::settled_from`]).
+    pub fn theory(&self, distance: f64, t: f64) -> f64 {
+        let w = &self.wave;
+        w.stokes2_elevation(w.k * distance - w.omega * t - self.phase)
+    }
+
+    /// When the wave at `distance` in front of the paddle is the full wave: the front's
+    /// travel at the group speed, and the ramp (s).
+    pub fn settled_from(&self, distance: f64) -> f64 {
+        distance / self.wave.group_speed() + self.ramp_time
+    }
+
     /// The ramp's factor at `t`: `(1 − cos(π t / t_r)) / 2` up to `t_r`, then 1.
     fn ramp(&self, t: f64) -> f64 {
         if t >= self.ramp_time {
