@@ -79,9 +79,11 @@ fn assert_refused(f: &Path, expect: &Expect) {
 #[test]
 fn every_bad_case_gives_its_error() {
     let dir = common::crate_path("tests/bad_cases");
+    // The cases; their motion files are in `signals/`.
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
     files.sort();
     assert!(files.len() >= 72, "{} bad cases", files.len());

@@ -152,3 +152,20 @@ fn a_piston_makes_the_wave_asked_for_and_the_zone_absorbs_it() {
     assert_eq!(rows("wave height"), 4, "four gauges compared");
     assert_eq!(rows("reflection coefficient"), 2);
 }
+
+/// A piston driven by the CIEMito experiment's measured signal: the elevation at the
+/// experiment's first two gauges against the measured one, until a reflection from its
+/// structure could be back, and the paddle's seal.
+#[test]
+fn a_measured_paddle_signal_makes_the_measured_waves() {
+    let report = quick("wavemaker_file");
+    assert_targets(&report, |_| true);
+    assert_eq!(
+        report
+            .rows
+            .iter()
+            .filter(|r| r.quantity.starts_with("elevation against the experiment"))
+            .count(),
+        2
+    );
+}

@@ -123,6 +123,20 @@ struct BlockInput {
     fill: Option<FillSpec>,
 }
 
+impl BlockSpec {
+    /// The top of the block's water at spacing `dx` (m): its lattice's top row's upper
+    /// edge, where the fluid's volume ends. A rectangle whose height is not a multiple of
+    /// dx holds fewer rows than its height, and a fill holds the rows whose centres are
+    /// below its level.
+    pub fn water_top(&self, dx: f64) -> f64 {
+        let rows = match &self.fill {
+            Some(f) => ((f.level - self.min[1]) / dx - 0.5).ceil().max(0.0),
+            None => ((self.max[1] - self.min[1]) / dx + 1e-9).floor().max(0.0),
+        };
+        self.min[1] + rows * dx
+    }
+}
+
 impl TryFrom<BlockInput> for BlockSpec {
     type Error = String;
 

@@ -27,14 +27,26 @@ impl Case {
         let text =
             String::from_utf8(bytes).map_err(|e| not_text(path, e.as_bytes(), e.utf8_error()))?;
         let origin = path.display().to_string();
-        Self::from_text(&text, &origin, overrides)
+        let dir = path.parent().unwrap_or(Path::new(""));
+        Self::from_text_in(&text, &origin, overrides, dir)
     }
 
-    /// Parses case text, applies overrides and validates it.
+    /// Parses case text, applies overrides and validates it; a motion file's relative
+    /// path is from the current folder.
     pub fn from_text(
         text: &str,
         origin: &str,
         overrides: &[String],
+    ) -> Result<LoadedCase, CaseError> {
+        Self::from_text_in(text, origin, overrides, Path::new(""))
+    }
+
+    /// [`Case::from_text`] for a case file in `dir`.
+    fn from_text_in(
+        text: &str,
+        origin: &str,
+        overrides: &[String],
+        dir: &Path,
     ) -> Result<LoadedCase, CaseError> {
         let source = text.to_string();
         let (text, origin) = if overrides.is_empty() {
@@ -53,6 +65,7 @@ impl Case {
         case.resolve_fills(&source, &origin)?;
         case.check_array_lengths(&text, &source, &origin)?;
         case.validate(&source, &origin)?;
+        let text = case.load_signals(dir, &text, &source, &origin)?;
         Ok(LoadedCase {
             case,
             text,

@@ -34,6 +34,40 @@ pub enum MotionSpec {
     /// A flap wavemaker: the body turns about `hinge` with the stroke at the still level
     /// that makes the wave (towards +x).
     Flap(WavemakerSpec),
+    /// A paddle driven by a measured signal: a piston's displacement (m) or a flap's angle
+    /// (rad, positive with its top towards +x) from a CSV file.
+    File(MotionFileSpec),
+}
+
+/// A measured paddle signal.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionFileSpec {
+    /// The CSV file: relative to the case file (made absolute in the case as run).
+    pub path: String,
+    /// `"piston"` (the value is the displacement along x) or `"flap"` (the angle).
+    #[serde(default)]
+    pub paddle: PaddleType,
+    /// The column of the value (default: the second; the first is the time).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub column: Option<String>,
+    /// A flap's hinge (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hinge: Option<[f64; 2]>,
+    /// The signal, read when the case is loaded.
+    #[serde(skip)]
+    pub signal: Option<std::sync::Arc<crate::waves::signal::Signal>>,
+}
+
+/// What a file's signal moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PaddleType {
+    /// A piston: the value is the displacement (m).
+    #[default]
+    Piston,
+    /// A flap: the value is the angle from the vertical (rad), about `hinge`.
+    Flap,
 }
 
 /// The wave a wavemaker is to make.
@@ -96,6 +130,7 @@ impl MotionSpec {
                 v.extend(w.hinge.iter().flatten());
                 v
             }
+            MotionSpec::File(f) => f.hinge.iter().flatten().copied().collect(),
         }
     }
 }

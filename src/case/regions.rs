@@ -50,13 +50,15 @@ pub(super) fn is_plain_name(name: &str) -> bool {
 }
 
 impl Case {
-    /// The still level at `x`: the highest top of the fluid blocks spanning it.
+    /// The still level at `x`: the highest top of the water of the fluid blocks spanning
+    /// it (their lattice's top edge, [`super::BlockSpec::water_top`]).
     pub fn still_level_at(&self, x: f64) -> Option<f64> {
+        let dx = self.discretization.dx;
         self.fluid
             .blocks
             .iter()
             .filter(|b| b.min[0] <= x && x <= b.max[0])
-            .map(|b| b.max[1])
+            .map(|b| b.water_top(dx))
             .reduce(f64::max)
     }
 

@@ -3,7 +3,7 @@
 //! theory).
 
 use super::locate::invalid;
-use super::motion::MotionSpec;
+use super::motion::{MotionSpec, PaddleType};
 use super::{BodyKind, Case};
 use crate::error::CaseError;
 use crate::math::{Vec2, to_parry};
@@ -18,7 +18,7 @@ pub struct WaterColumn {
     pub x: f64,
     /// Its bed (the lowest block bottom there) (m).
     pub bottom: f64,
-    /// Its still level (the highest block top there) (m).
+    /// Its still level (the highest top of the blocks' water there) (m).
     pub top: f64,
 }
 
@@ -45,8 +45,9 @@ impl Case {
             .blocks
             .iter()
             .filter(|k| k.min[0] <= x && x <= k.max[0]);
+        let dx = self.discretization.dx;
         let (bottom, top) = blocks.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
-            (lo.min(k.min[1]), hi.max(k.max[1]))
+            (lo.min(k.min[1]), hi.max(k.water_top(dx)))
         });
         (bottom <= top).then_some(WaterColumn { x, bottom, top })
     }
@@ -99,11 +100,33 @@ impl Case {
     pub(super) fn check_wavemakers(&self, text: &str, o: &str) -> Result<(), CaseError> {
         for (name, b) in &self.bodies {
             let Some(motion) = &b.motion else { continue };
+            let key = format!("bodies.{name}.motion");
+            let bad = |m: String| Err(invalid(text, o, &key, m));
+            if let MotionSpec::File(f) = motion {
+                if b.kind != BodyKind::Kinematic {
+                    return bad(format!(
+                        "a paddle's signal moves a kinematic body; this one is {:?} (give \
+                         kind = \"kinematic\")",
+                        b.kind
+                    )
+                    .to_lowercase());
+                }
+                match (f.paddle, f.hinge) {
+                    (PaddleType::Flap, None) => {
+                        return bad("a flap's signal needs its `hinge` = [x, y] (m)".into());
+                    }
+                    (PaddleType::Piston, Some(_)) => {
+                        return bad(
+                            "a piston has no hinge (for a flap give paddle = \"flap\")".into()
+                        );
+                    }
+                    _ => {}
+                }
+                continue;
+            }
             let Some(w) = motion.wavemaker() else {
                 continue;
             };
-            let key = format!("bodies.{name}.motion");
-            let bad = |m: String| Err(invalid(text, o, &key, m));
             if b.kind != BodyKind::Kinematic {
                 return bad(format!(
                     "a wavemaker moves a kinematic body; this one is {:?} (give kind = \

@@ -115,6 +115,26 @@ pub fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         steps * n as f64,
         count(steps * n as f64 / rate)
     );
+    for (name, b) in &c.bodies {
+        if let Some(sphfsi::case::MotionSpec::File(f)) = &b.motion
+            && let Some(s) = &f.signal
+        {
+            println!(
+                "paddle      `{name}`: {:?} signal from {}, to t = {} s",
+                f.paddle,
+                f.path,
+                s.end()
+            );
+            if s.end() < c.time.end {
+                println!(
+                    "warning     `{name}`: the signal ends at {} s, before time.end = {} s: \
+                     the paddle holds its last position after it",
+                    s.end(),
+                    c.time.end
+                );
+            }
+        }
+    }
     for w in c.wavemakers() {
         let wave = &w.paddle.wave;
         let kind = match w.kind {

@@ -1,13 +1,15 @@
 //! A kinematic body's prescribed motion, resolved once from its [`MotionSpec`]: its pose
 //! at any time, from which rapier takes its velocity.
 
-use crate::case::MotionSpec;
+use crate::case::{MotionSpec, PaddleType};
 use crate::math::Vec2;
 use crate::waves::Paddle;
+use crate::waves::signal::Signal;
 use crate::waves::wavemaker::PaddleKind;
+use std::sync::Arc;
 
 /// A prescribed motion, with everything it needs computed.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Motion {
     /// Constant velocity and rate of turn.
     Constant {
@@ -27,6 +29,15 @@ pub enum Motion {
     },
     /// A piston: the pose moves along x by the paddle's displacement.
     Piston(Paddle),
+    /// A piston driven by a measured displacement.
+    PistonSignal(Arc<Signal>),
+    /// A flap driven by a measured angle (positive: its top towards +x) about `hinge`.
+    FlapSignal {
+        /// The angle (rad).
+        signal: Arc<Signal>,
+        /// The point it turns about (m).
+        hinge: Vec2,
+    },
     /// A flap: the pose turns about `hinge` so that the paddle's face moves by the
     /// displacement at `lever` above the hinge (the still level).
     Flap {
@@ -61,6 +72,21 @@ impl Motion {
                 omega: 2.0 * std::f64::consts::PI / period,
             },
             MotionSpec::Piston(w) => Motion::Piston(Paddle::new(w, PaddleKind::Piston, g)),
+            // The signal is read when the case is loaded; a spec built otherwise holds still.
+            MotionSpec::File(f) => match (&f.signal, f.paddle) {
+                (Some(s), PaddleType::Piston) => Motion::PistonSignal(s.clone()),
+                (Some(s), PaddleType::Flap) => {
+                    let h = f.hinge.unwrap_or_default();
+                    Motion::FlapSignal {
+                        signal: s.clone(),
+                        hinge: Vec2::new(h[0], h[1]),
+                    }
+                }
+                (None, _) => Motion::Constant {
+                    velocity: Vec2::zeros(),
+                    angular_velocity: 0.0,
+                },
+            },
             MotionSpec::Flap(w) => {
                 let hinge = w.hinge.unwrap_or_default();
                 Motion::Flap {
@@ -75,6 +101,12 @@ impl Motion {
     /// The pose (translation, angle) at time `t` of a body whose pose at t = 0 is `pose0`.
     pub fn pose(&self, t: f64, pose0: (Vec2, f64)) -> (Vec2, f64) {
         let (p0, a0) = pose0;
+        // The rotation of `p0` about `hinge` by `turn`.
+        let about = |hinge: Vec2, turn: f64| {
+            let (s, c) = libm::sincos(turn);
+            let r = p0 - hinge;
+            hinge + Vec2::new(c * r.x - s * r.y, s * r.x + c * r.y)
+        };
         match *self {
             Motion::Constant {
                 velocity,
@@ -89,6 +121,12 @@ impl Motion {
                 (p0 + amplitude * s, a0 + angle_amplitude * s)
             }
             Motion::Piston(paddle) => (p0 + Vec2::new(paddle.displacement(t), 0.0), a0),
+            Motion::PistonSignal(ref s) => (p0 + Vec2::new(s.value(t), 0.0), a0),
+            Motion::FlapSignal { ref signal, hinge } => {
+                // A top moved towards +x turns the body clockwise.
+                let turn = -signal.value(t);
+                (about(hinge, turn), a0 + turn)
+            }
             Motion::Flap {
                 paddle,
                 hinge,
@@ -96,12 +134,7 @@ impl Motion {
             } => {
                 // A face moved towards +x at the still level turns the body clockwise.
                 let turn = -libm::atan2(paddle.displacement(t), lever);
-                let (s, c) = libm::sincos(turn);
-                let r = p0 - hinge;
-                (
-                    hinge + Vec2::new(c * r.x - s * r.y, s * r.x + c * r.y),
-                    a0 + turn,
-                )
+                (about(hinge, turn), a0 + turn)
             }
         }
     }

@@ -163,6 +163,7 @@ pub const NAMES: &[&str] = &[
     "cavity_re1000",
     "vortex_spin_down",
     "wave_flume",
+    "wavemaker_file",
 ];
 
 /// Runs the validation of case `name` (its file in `cases_dir`).
@@ -184,6 +185,7 @@ pub fn validate(name: &str, level: Level, cases_dir: &Path) -> Result<Report, Er
         "cavity_re1000" => cavity::ghia(&ctx, 1000),
         "vortex_spin_down" => spin_down::validate(&ctx),
         "wave_flume" => waves::flume(&ctx),
+        "wavemaker_file" => waves::measured_signal(&ctx),
         _ => return Err(Error::Unknown(name.to_string())),
     }?;
     report.wall_time = started.elapsed().as_secs_f64();

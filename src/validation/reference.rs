@@ -34,6 +34,9 @@ pub const GHIA_V: &str =
 pub const MARTIN_MOYCE: &str =
     include_str!("../../assets/reference/martin_moyce1952_front_n2_2_table2.csv");
 
+/// The CIEMito flume experiment: `t, piston, WG1, WG2, WG3` (s, m).
+pub const CIEMITO: &str = include_str!("../../assets/reference/waves_ciemito_experiment.csv");
+
 /// Martin & Moyce's surge front `(T, Z)`: `T = t sqrt(2g/a)`, `Z = z/a`, `z` the front's
 /// distance from the back wall and `a` the column's width (its height is `2a`).
 pub fn martin_moyce_front() -> Vec<(f64, f64)> {

@@ -290,6 +290,137 @@ pub fn flume(ctx: &Context) -> Result<Report, Error> {
     })
 }
 
+/// The experiment's gauges and where they stood (m), and its wave's period (s) and the
+/// structure that reflected its waves (from x = 4.0 m), from the table's header.
+const CIEMITO_GAUGES: [(&str, f64, usize); 2] = [("WG1", 1.38, 2), ("WG2", 2.83, 3)];
+const CIEMITO_PERIOD: f64 = 1.0;
+const CIEMITO_STRUCTURE: f64 = 4.0;
+
+/// The RMS deviation of a gauge from a measured record, as a fraction of the measured
+/// height (trough to crest) over the window: the target of a generated profile.
+const MEASURED: f64 = 0.10;
+
+/// A piston driven by the CIEMito experiment's measured signal (`cases/wavemaker_file.toml`)
+/// against the elevations measured at its first two gauges, the SPH gauge read at the
+/// experiment's times, from the time the waves' front has reached the gauge (at the group
+/// speed, after the signal starts) and a period more, to the time a reflection from the
+/// experiment's structure could be back.
+pub fn measured_signal(ctx: &Context) -> Result<Report, Error> {
+    // 16 particles over the 0.31 m depth (the case's 0.01 m gives 31).
+    let quick = ["discretization.dx=0.019375"];
+    let sim = ctx.simulation(&quick, &[])?;
+    let dx = sim.scheme().dx;
+    let dx_full = ctx.load(&[])?.case.discretization.dx;
+    let case = sim.case.clone();
+    let paddle = case
+        .bodies
+        .iter()
+        .find(|(_, b)| matches!(b.motion, Some(MotionSpec::File(_))))
+        .map(|(n, _)| n.clone())
+        .ok_or_else(|| Error::Mismatch {
+            case: ctx.name.clone(),
+            key: "bodies.*.motion (a file)".into(),
+            actual: 0.0,
+            expected: 1.0,
+        })?;
+    let Some(water) = case.water_in_front(&paddle) else {
+        return Err(Error::Mismatch {
+            case: ctx.name.clone(),
+            key: "fluid.blocks (water in front of the paddle)".into(),
+            actual: 0.0,
+            expected: 1.0,
+        });
+    };
+    let face = water.x - dx;
+    let depth = water.top - water.bottom;
+    super::expect_param(ctx, "the still level in front of the paddle", depth, 0.31)?;
+    let exp = super::reference::table(super::reference::CIEMITO);
+    let start = exp.iter().find(|r| r[1] != 0.0).map_or(0.0, |r| r[0]);
+    let cg = RegularWave::new(0.05, CIEMITO_PERIOD, depth, case.g()).group_speed();
+    let flume = run(ctx, sim, &paddle)?;
+    let label = format!("{} (dx = {dx} m)", ctx.name);
+    let mut rows = Vec::new();
+    let mut plots = Vec::new();
+    for (name, x, col) in CIEMITO_GAUGES {
+        let Some((_, _, record)) = flume.records.iter().find(|(n, _, _)| n == name) else {
+            continue;
+        };
+        let from = start + (x - face) / cg + CIEMITO_PERIOD;
+        let to = start + (2.0 * CIEMITO_STRUCTURE - face - x) / cg;
+        // The SPH record at the experiment's times (linear between its own samples,
+        // 0.02 s apart against the table's 0.1 s).
+        let at = |t: f64| {
+            let k = record
+                .t
+                .partition_point(|&s| s <= t)
+                .clamp(1, record.t.len() - 1);
+            let (t0, t1) = (record.t[k - 1], record.t[k]);
+            let f = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+            record.eta[k - 1] + f * (record.eta[k] - record.eta[k - 1])
+        };
+        let pairs: Vec<(f64, f64, f64)> = exp
+            .iter()
+            .filter(|r| (from..=to).contains(&r[0]))
+            .map(|r| (r[0], r[col], at(r[0])))
+            .collect();
+        if pairs.len() < 2 {
+            continue;
+        }
+        let (lo, hi) = pairs
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.1), b.max(p.1))
+            });
+        let rms =
+            (pairs.iter().map(|p| (p.2 - p.1).powi(2)).sum::<f64>() / pairs.len() as f64).sqrt();
+        rows.push(Row {
+            case: label.clone(),
+            quantity: format!(
+                "elevation against the experiment, gauge {name} (x = {x} m, {from:.1}–{to:.1} s)"
+            ),
+            measure: format!("RMS(η - η_exp) / H_exp, H_exp = {:.4} m", hi - lo),
+            error: rms / (hi - lo),
+            target: Some(ctx.target(MEASURED, dx, dx_full)),
+        });
+        plots.push(Plot {
+            stem: format!("wavemaker_file_{name}"),
+            title: format!("Gauge {name} at x = {x} m: SPH against the CIEMito experiment"),
+            x_label: "t (s)".into(),
+            y_label: "η (m)".into(),
+            series: vec![
+                Series {
+                    label: "SPH".into(),
+                    points: record
+                        .t
+                        .iter()
+                        .copied()
+                        .zip(record.eta.iter().copied())
+                        .collect(),
+                    markers: false,
+                },
+                Series {
+                    label: "experiment (CIEMito)".into(),
+                    points: exp.iter().map(|r| (r[0], r[col])).collect(),
+                    markers: true,
+                },
+            ],
+        });
+    }
+    rows.push(Row {
+        case: label,
+        quantity: "fluid behind the paddle's back face (its seal)".into(),
+        measure: "deepest fluid particle behind it / dx, every step".into(),
+        error: (flume.behind / dx).max(0.0),
+        target: Some(0.0),
+    });
+    Ok(Report {
+        rows,
+        plots,
+        particles: flume.particles,
+        wall_time: 0.0,
+    })
+}
+
 /// The case's text with its `[damping.*]` tables taken out.
 fn without_damping(source: &str) -> String {
     let mut out = String::new();
