@@ -228,6 +228,28 @@ fn a_case_with_the_transport_velocity_resumes_to_the_same_bytes() {
     std::fs::remove_dir_all(&reference).unwrap();
 }
 
+/// A wave flume resumes to the same bytes: its paddle moved by a measured signal (whose
+/// file the run's `case.toml` names by its absolute path), its absorbing zone and its
+/// gauges (`gauges.csv` cut to the checkpoint and continued).
+#[test]
+fn a_paddle_signal_a_damping_zone_and_gauges_resume_to_the_same_bytes() {
+    let sets = [
+        "time.end=2.0",
+        "time.checkpoint_interval=0.5",
+        "discretization.dx=0.04",
+    ];
+    let name = "wavemaker_file";
+    let reference = fresh_dir("waves-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    let gauges = std::fs::read_to_string(reference.join("gauges.csv")).unwrap();
+    assert!(gauges.starts_with("time,WG1,WG2,WG3\n"), "{gauges}");
+    assert!(gauges.lines().count() > 90, "a row every 0.02 s");
+    interrupted_and_resumed(name, &sets, &reference, "TERM", 143);
+    killed_and_resumed(name, &sets, &reference);
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
 /// A copy of `from` (a finished run's folder) to `to`.
 fn copy_dir(from: &Path, to: &Path) {
     let _ = std::fs::remove_dir_all(to);

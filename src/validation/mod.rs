@@ -290,9 +290,9 @@ pub fn table_csv(rows: &[Row]) -> String {
     for r in rows {
         s.push_str(&format!(
             "{},{},{},{:.4e},{},{}\n",
-            r.case,
-            r.quantity,
-            r.measure,
+            csv_field(&r.case),
+            csv_field(&r.quantity),
+            csv_field(&r.measure),
             100.0 * r.error,
             r.target
                 .map_or(String::new(), |t| format!("{:.2}", 100.0 * t)),
@@ -306,6 +306,15 @@ pub fn table_csv(rows: &[Row]) -> String {
     s
 }
 
+/// A CSV field: quoted (quotes doubled) where it holds a comma, a quote or a line break.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
 /// Max over fluid particles of `|u_i - u(y_i, t)|`, the x-velocity against an exact
 /// profile across a channel whose lower wall is at `y0`.
 pub fn channel_profile_error(sim: &Simulation, y0: f64, exact: impl Fn(f64, f64) -> f64) -> f64 {
@@ -315,4 +324,27 @@ pub fn channel_profile_error(sim: &Simulation, y0: f64, exact: impl Fn(f64, f64)
         .zip(&sim.fluid.vel)
         .map(|(p, v)| (v.x - exact(p.y - y0, sim.time)).abs())
         .fold(0.0, nan_max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A quantity with commas stays one field of `validation.csv`.
+    #[test]
+    fn the_table_quotes_fields_with_commas() {
+        let row = Row {
+            case: "wave_flume".into(),
+            quantity: "wave height, gauge g1 (x = 1 m, 4.5–16.1 s)".into(),
+            measure: "say \"H\"".into(),
+            error: 0.01,
+            target: Some(0.05),
+        };
+        let csv = table_csv(&[row]);
+        let line = csv.lines().nth(1).unwrap();
+        assert_eq!(
+            line,
+            "wave_flume,\"wave height, gauge g1 (x = 1 m, 4.5–16.1 s)\",\"say \"\"H\"\"\",1.0000e0,5.00,pass"
+        );
+    }
 }
