@@ -136,8 +136,8 @@ fn vortex_spin_down_is_symmetric_and_resolved() {
 /// The wave flume at dx = 0.02 m (5 particles over the wave height): at four gauges the
 /// waves' height, period, mean level and profile against second-order Stokes theory, the
 /// absorbing zone's reflection coefficient, and the paddle's seal, each within its target
-/// (the issue's, doubled at this spacing); the bare wall's reflection and the height's
-/// loss per wavelength are reported.
+/// (the issue's, doubled at this spacing); the height's loss per wavelength is reported
+/// (the bare wall's reflection only at the full level, `sphfsi validate wave_flume`).
 #[test]
 fn a_piston_makes_the_wave_asked_for_and_the_zone_absorbs_it() {
     let report = quick("wave_flume");
@@ -150,7 +150,7 @@ fn a_piston_makes_the_wave_asked_for_and_the_zone_absorbs_it() {
             .count()
     };
     assert_eq!(rows("wave height"), 4, "four gauges compared");
-    assert_eq!(rows("reflection coefficient"), 2);
+    assert_eq!(rows("reflection coefficient"), 1);
 }
 
 /// A piston driven by the CIEMito experiment's measured signal: the elevation at the

@@ -4,7 +4,8 @@
 //! more) after the wave has reached the gauge, to the first time a reflection from the
 //! absorbing zone's start could be back. Then the reflection coefficient of the absorbing
 //! zone, by the two-gauge method of Goda & Suzuki (1976) on the flume's last two gauges,
-//! against the same flume with its zone taken out (a vertical wall), over the window
+//! against the same flume with its zone taken out (a vertical wall; at the full level
+//! only), over the window
 //! between the reflection's return and the paddle's re-reflection's; the paddle's seal;
 //! and the height's decay along the flume.
 
@@ -261,8 +262,6 @@ pub fn flume(ctx: &Context) -> Result<Report, Error> {
             let (i, r) = incident_and_reflected(rec(0), rec(1), spacing, &wave, span);
             r / i
         };
-        let walled_sim = ctx.simulation_of(&quick, without_damping)?;
-        let walled = run(ctx, walled_sim, &paddle)?;
         let at = format!(
             "gauges {} and {} (x = {} and {} m, {:.1}–{:.1} s)",
             near.0, far.0, near.1, far.1, span.0, span.1
@@ -274,13 +273,19 @@ pub fn flume(ctx: &Context) -> Result<Report, Error> {
             error: kr(&zoned),
             target: Some(target(REFLECTION)),
         });
-        rows.push(Row {
-            case: label.clone(),
-            quantity: format!("reflection coefficient of the vertical wall alone, {at}"),
-            measure: "a_R / a_I, Goda & Suzuki (1976)".into(),
-            error: kr(&walled),
-            target: None,
-        });
+        // The bare wall is a report, run at the full level only: at the quick level it
+        // would double the tests' longest run.
+        if ctx.level == super::Level::Full {
+            let walled_sim = ctx.simulation_of(&quick, without_damping)?;
+            let walled = run(ctx, walled_sim, &paddle)?;
+            rows.push(Row {
+                case: label.clone(),
+                quantity: format!("reflection coefficient of the vertical wall alone, {at}"),
+                measure: "a_R / a_I, Goda & Suzuki (1976)".into(),
+                error: kr(&walled),
+                target: None,
+            });
+        }
     }
     Ok(Report {
         rows,
