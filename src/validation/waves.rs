@@ -198,29 +198,16 @@ pub fn flume(ctx: &Context) -> Result<Report, Error> {
             error: lag / TAU,
             target: None,
         });
-        plots.push(Plot {
-            stem: format!("wave_flume_{name}"),
-            title: format!("Gauge {name} at x = {x} m: SPH against 2nd-order Stokes"),
-            x_label: "t (s)".into(),
-            y_label: "η (m)".into(),
-            series: vec![
-                Series {
-                    label: "SPH".into(),
-                    points: record
-                        .t
-                        .iter()
-                        .copied()
-                        .zip(record.eta.iter().copied())
-                        .collect(),
-                    markers: false,
-                },
-                Series {
-                    label: format!("2nd-order Stokes, H = {} m, T = {} s", wave.height, period),
-                    points: window.t.iter().map(|&t| (t, theory(t))).collect(),
-                    markers: false,
-                },
-            ],
-        });
+        plots.push(gauge_plot(
+            format!("wave_flume_{name}"),
+            format!("Gauge {name} at x = {x} m: SPH against 2nd-order Stokes"),
+            record,
+            Series {
+                label: format!("2nd-order Stokes, H = {} m, T = {} s", wave.height, period),
+                points: window.t.iter().map(|&t| (t, theory(t))).collect(),
+                markers: false,
+            },
+        ));
     }
     // The height's decay along the flume: the slope of ln H over x, per wavelength.
     if decay.len() >= 2 {
@@ -387,29 +374,16 @@ pub fn measured_signal(ctx: &Context) -> Result<Report, Error> {
             error: rms / (hi - lo),
             target: Some(ctx.target(MEASURED, dx, dx_full)),
         });
-        plots.push(Plot {
-            stem: format!("wavemaker_file_{name}"),
-            title: format!("Gauge {name} at x = {x} m: SPH against the CIEMito experiment"),
-            x_label: "t (s)".into(),
-            y_label: "η (m)".into(),
-            series: vec![
-                Series {
-                    label: "SPH".into(),
-                    points: record
-                        .t
-                        .iter()
-                        .copied()
-                        .zip(record.eta.iter().copied())
-                        .collect(),
-                    markers: false,
-                },
-                Series {
-                    label: "experiment (CIEMito)".into(),
-                    points: exp.iter().map(|r| (r[0], r[col])).collect(),
-                    markers: true,
-                },
-            ],
-        });
+        plots.push(gauge_plot(
+            format!("wavemaker_file_{name}"),
+            format!("Gauge {name} at x = {x} m: SPH against the CIEMito experiment"),
+            record,
+            Series {
+                label: "experiment (CIEMito)".into(),
+                points: exp.iter().map(|r| (r[0], r[col])).collect(),
+                markers: true,
+            },
+        ));
     }
     rows.push(Row {
         case: label,
@@ -424,6 +398,27 @@ pub fn measured_signal(ctx: &Context) -> Result<Report, Error> {
         particles: flume.particles,
         wall_time: 0.0,
     })
+}
+
+/// A gauge's record against its reference, η over t.
+fn gauge_plot(stem: String, title: String, record: &Record, reference: Series) -> Plot {
+    let sph = Series {
+        label: "SPH".into(),
+        points: record
+            .t
+            .iter()
+            .copied()
+            .zip(record.eta.iter().copied())
+            .collect(),
+        markers: false,
+    };
+    Plot {
+        stem,
+        title,
+        x_label: "t (s)".into(),
+        y_label: "η (m)".into(),
+        series: vec![sph, reference],
+    }
 }
 
 /// The case's text with its `[damping.*]` tables taken out.
