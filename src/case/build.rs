@@ -181,6 +181,11 @@ impl Case {
             fluid.set_temperature(temp);
         }
         let (mut dmin, mut dmax) = (wmin, wmax);
+        // A moving wall's domain covers all the space it sweeps.
+        if let Some((lo, hi)) = self.swept_by_walls(&walls) {
+            dmin = dmin.inf(&lo);
+            dmax = dmax.sup(&hi);
+        }
         for p in &fluid.pos {
             dmin = dmin.inf(p);
             dmax = dmax.sup(p);
@@ -259,7 +264,11 @@ impl Case {
         let (mut lo, mut hi) = (Vec2::repeat(f64::INFINITY), Vec2::repeat(f64::NEG_INFINITY));
         let outlines = walls.iter().flat_map(|w| w.outline.iter().copied());
         let blocks = self.fluid.blocks.iter().flat_map(|b| [v(b.min), v(b.max)]);
-        for p in outlines.chain(blocks) {
+        let swept = self
+            .swept_by_walls(walls)
+            .into_iter()
+            .flat_map(|(a, b)| [a, b]);
+        for p in outlines.chain(blocks).chain(swept) {
             lo = lo.inf(&p);
             hi = hi.sup(&p);
         }

@@ -76,6 +76,17 @@ impl FieldSpec {
                 .unwrap_or(false),
         }
     }
+
+    /// Whether the field depends on `x` or `y`.
+    pub fn depends_on_space(&self) -> bool {
+        match self {
+            FieldSpec::Constant(_) => false,
+            FieldSpec::Expression(_) => self
+                .compile(&["x", "y", "t"])
+                .map(|f| matches!(&f, Field::Expression(_, s) if s.contains(&0) || s.contains(&1)))
+                .unwrap_or(false),
+        }
+    }
 }
 
 /// Rewrites number literals with an exponent (`1e-3`, `2.5E4`), which exmex does not

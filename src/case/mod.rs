@@ -34,6 +34,7 @@ mod shapes;
 mod signals;
 mod validate;
 mod validate_solids;
+mod wall_motion;
 mod walls;
 mod water;
 mod waves;
@@ -56,6 +57,7 @@ pub use scheme_spec::{
     ReinitSpec, SchemeSpec, ShiftingModel, ShiftingSpec, TransportVelocitySpec, ViscosityModel,
     XsphSpec,
 };
+pub use wall_motion::MovingWall;
 pub use walls::{BoundarySpec, BoxSide, WallConditions, WallSpec};
 pub use waves::{WaterColumn, WavemakerReport};
 
@@ -204,6 +206,10 @@ pub struct TimeSpec {
     /// Viscous constant: `dt ≤ viscous_factor · h² ρ0 / μ`.
     #[serde(default = "default_viscous_factor")]
     pub viscous_factor: f64,
+    /// The largest time step (s), below the criteria's: the same steps in two runs whose
+    /// criteria differ (a tank at rest and one moving), or a step a study fixes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_dt: Option<f64>,
     /// Stop after this many steps even before `end` (for tests and benchmarks).
     #[serde(default)]
     pub max_steps: Option<u64>,
@@ -287,6 +293,10 @@ pub struct ProbeSpec {
     /// Number of sample points (at least 2).
     #[serde(default = "default_probe_points")]
     pub points: usize,
+    /// A wall whose frame the line is in (a sensor on a moving tank): `from` and `to` are
+    /// the tank's, at its place at t = 0, and the line moves with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<String>,
 }
 
 fn default_probe_points() -> usize {

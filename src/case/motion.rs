@@ -1,10 +1,14 @@
-//! A kinematic body's prescribed motion in the case file (`motion = { type = ... }`): a
-//! constant velocity, an oscillation, or a wavemaker (piston or flap) driven by the wave
-//! it is to make.
+//! A prescribed motion in the case file (`motion = { type = ... }`), of a kinematic body
+//! or of a wall (a moving tank): a constant velocity, a uniform acceleration, an
+//! oscillation, a measured signal, or (bodies only) a wavemaker driven by the wave it is
+//! to make.
 
 use serde::{Deserialize, Serialize};
 
-/// Prescribed motion of a kinematic body.
+/// Prescribed motion of a kinematic body or a wall.
+///
+/// A rotation turns about `pivot`: by default a body's own origin (its `position`), or the
+/// centre of a wall's bounding box.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MotionSpec {
@@ -16,6 +20,18 @@ pub enum MotionSpec {
         /// rad/s.
         #[serde(default)]
         angular_velocity: f64,
+        /// The point the rotation turns about (m).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pivot: Option<[f64; 2]>,
+    },
+    /// From rest, a translation at constant acceleration `a` (a tank braking or
+    /// accelerating), reached through a raised cosine over `ramp` seconds.
+    UniformAcceleration {
+        /// m/s².
+        acceleration: [f64; 2],
+        /// Seconds over which the acceleration grows from zero (0: at once).
+        #[serde(default)]
+        ramp: f64,
     },
     /// `x = x0 + A sin(2π t / T)`, `θ = θ0 + A_θ sin(2π t / T)`.
     Oscillation {
@@ -27,6 +43,14 @@ pub enum MotionSpec {
         angle_amplitude: f64,
         /// Period T (s).
         period: f64,
+        /// The point the rotation turns about (m).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pivot: Option<[f64; 2]>,
+        /// Periods after which it stops and holds its pose (a short excitation, then the
+        /// free decay); without it, for ever. A whole number and a quarter (1.25, 2.75)
+        /// stops it at an extreme, where its velocity is zero.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        cycles: Option<f64>,
     },
     /// A piston wavemaker: the body moves along x with the stroke that makes the wave
     /// (towards +x, the water on the body's +x side).
@@ -39,20 +63,21 @@ pub enum MotionSpec {
     File(MotionFileSpec),
 }
 
-/// A measured paddle signal.
+/// A measured signal: a paddle's or a tank's displacement or angle.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MotionFileSpec {
     /// The CSV file: relative to the case file (made absolute in the case as run).
     pub path: String,
-    /// `"piston"` (the value is the displacement along x) or `"flap"` (the angle).
+    /// `"piston"` (the value is the displacement along x), `"heave"` (along y) or
+    /// `"flap"` (the angle about `hinge`: a tank's roll).
     #[serde(default)]
     pub paddle: PaddleType,
     /// The column of the value (default: the second; the first is the time).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub column: Option<String>,
-    /// A flap's hinge (m).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// A flap's hinge, or a rolling tank's pivot (m).
+    #[serde(default, alias = "pivot", skip_serializing_if = "Option::is_none")]
     pub hinge: Option<[f64; 2]>,
     /// The signal, read when the case is loaded.
     #[serde(skip)]
@@ -68,6 +93,8 @@ pub enum PaddleType {
     Piston,
     /// A flap: the value is the angle from the vertical (rad), about `hinge`.
     Flap,
+    /// A vertical displacement (m): a tank's heave.
+    Heave,
 }
 
 /// The wave a wavemaker is to make.
@@ -113,18 +140,42 @@ impl MotionSpec {
         }
     }
 
+    /// The point a rotation turns about, where the motion names one.
+    pub fn pivot(&self) -> Option<[f64; 2]> {
+        match self {
+            MotionSpec::Constant { pivot, .. } | MotionSpec::Oscillation { pivot, .. } => *pivot,
+            MotionSpec::File(f) => f.hinge,
+            _ => None,
+        }
+    }
+
     /// Every number of the motion, for the finiteness check.
     pub fn numbers(&self) -> Vec<f64> {
         match self {
             MotionSpec::Constant {
                 velocity,
                 angular_velocity,
-            } => vec![velocity[0], velocity[1], *angular_velocity],
+                pivot,
+            } => {
+                let mut v = vec![velocity[0], velocity[1], *angular_velocity];
+                v.extend(pivot.iter().flatten());
+                v
+            }
+            MotionSpec::UniformAcceleration { acceleration, ramp } => {
+                vec![acceleration[0], acceleration[1], *ramp]
+            }
             MotionSpec::Oscillation {
                 amplitude,
                 angle_amplitude,
                 period,
-            } => vec![amplitude[0], amplitude[1], *angle_amplitude, *period],
+                pivot,
+                cycles,
+            } => {
+                let mut v = vec![amplitude[0], amplitude[1], *angle_amplitude, *period];
+                v.extend(pivot.iter().flatten());
+                v.extend(cycles.iter());
+                v
+            }
             MotionSpec::Piston(w) | MotionSpec::Flap(w) => {
                 let mut v = vec![w.height, w.period, w.depth, w.ramp, w.phase];
                 v.extend(w.hinge.iter().flatten());

@@ -39,6 +39,10 @@ pub struct GaugeSpec {
     /// measures at t = 0 without it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub level: Option<f64>,
+    /// A wall whose frame the gauge is in (a gauge on a moving tank): `x` and `level` are
+    /// then the tank's, at its place at t = 0, and the gauge's line turns with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<String>,
 }
 
 /// Whether `name` may name a file or a CSV column: letters, digits, '_' or '-'.
@@ -50,6 +54,28 @@ pub(super) fn is_plain_name(name: &str) -> bool {
 }
 
 impl Case {
+    /// Refuses a `frame` that names no wall of the case.
+    pub(super) fn check_frame(
+        &self,
+        text: &str,
+        o: &str,
+        key: &str,
+        frame: Option<&str>,
+    ) -> Result<(), CaseError> {
+        match frame {
+            Some(w) if !self.walls.contains_key(w) => Err(invalid(
+                text,
+                o,
+                &format!("{key}.frame"),
+                format!(
+                    "names no wall: `{w}` is not one of [walls.*] ({})",
+                    self.walls.keys().cloned().collect::<Vec<_>>().join(", ")
+                ),
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// The still level at `x`: the highest top of the water of the fluid blocks spanning
     /// it (their lattice's top edge, [`super::BlockSpec::water_top`]).
     pub fn still_level_at(&self, x: f64) -> Option<f64> {
@@ -117,6 +143,7 @@ impl Case {
             if !g.x.is_finite() || g.level.is_some_and(|l| !l.is_finite()) {
                 return Err(invalid(text, o, &key, "x and level must be finite"));
             }
+            self.check_frame(text, o, &key, g.frame.as_deref())?;
             if self.gauge_level(g).is_none() {
                 return Err(invalid(
                     text,

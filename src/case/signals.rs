@@ -1,4 +1,4 @@
-//! The measured paddle signals of a case (`motion = { type = "file", ... }`): each file read
+//! The measured signals of a case (paddles' and tanks') (`motion = { type = "file", ... }`): each file read
 //! and checked when the case is loaded, its path made absolute in the case as run, so that
 //! the run's `case.toml` and its checkpoints (which `resume` reads from the output folder)
 //! still find it.
@@ -23,12 +23,21 @@ impl Case {
         source: &str,
         origin: &str,
     ) -> Result<String, CaseError> {
-        let mut rewritten: Vec<(String, String)> = Vec::new();
-        for (name, b) in self.bodies.iter_mut() {
-            let Some(MotionSpec::File(f)) = &mut b.motion else {
+        // (table, name, absolute path) of every relative path made absolute.
+        let mut rewritten: Vec<(&str, String, String)> = Vec::new();
+        let bodies = self
+            .bodies
+            .iter_mut()
+            .map(|(name, b)| ("bodies", name, b.motion.as_mut()));
+        let walls = self
+            .walls
+            .iter_mut()
+            .map(|(name, w)| ("walls", name, w.motion_mut()));
+        for (table, name, motion) in bodies.chain(walls) {
+            let Some(MotionSpec::File(f)) = motion else {
                 continue;
             };
-            let key = format!("bodies.{name}.motion");
+            let key = format!("{table}.{name}.motion");
             let given = Path::new(&f.path);
             let path = if given.is_absolute() {
                 given.to_path_buf()
@@ -55,7 +64,7 @@ impl Case {
                 let absolute = std::fs::canonicalize(&path).unwrap_or(path);
                 let shown = absolute.display().to_string();
                 f.path = shown.clone();
-                rewritten.push((name.clone(), shown));
+                rewritten.push((table, name.clone(), shown));
             }
         }
         if rewritten.is_empty() {
@@ -67,8 +76,8 @@ impl Case {
                     origin: origin.to_string(),
                     message: e.to_string(),
                 })?;
-        for (name, path) in rewritten {
-            doc["bodies"][&name]["motion"]["path"] = toml_edit::value(path);
+        for (table, name, path) in rewritten {
+            doc[table][&name]["motion"]["path"] = toml_edit::value(path);
         }
         Ok(doc.to_string())
     }

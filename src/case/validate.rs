@@ -194,6 +194,9 @@ impl Case {
         if let Some(c) = t.checkpoint_interval {
             positive(text, o, "time.checkpoint_interval", c)?;
         }
+        if let Some(m) = t.max_dt {
+            positive(text, o, "time.max_dt", m)?;
+        }
         self.check_frames(text, o)?;
         in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;
@@ -304,6 +307,7 @@ impl Case {
             ));
         }
         self.validate_periodic(text, o)?;
+        self.validate_wall_motions(text, o)?;
         for (name, p) in &self.probes {
             // The name becomes a file name under probes/.
             if !super::regions::is_plain_name(name) {
@@ -324,6 +328,7 @@ impl Case {
                     ));
                 }
             }
+            self.check_frame(text, o, &format!("probes.{name}"), p.frame.as_deref())?;
             if p.points > 100_000 {
                 return Err(invalid(
                     text,

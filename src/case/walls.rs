@@ -2,10 +2,12 @@
 //! (`[boundary]`).
 
 use super::FieldSpec;
+use super::motion::MotionSpec;
 use crate::boundary::sampling::Side;
 use serde::{Deserialize, Serialize};
 
-/// A fixed wall: a parry shape sampled into repulsive boundary particles.
+/// A wall: a parry shape sampled into boundary particles, fixed or moved rigidly by its
+/// `motion`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum WallSpec {
@@ -25,6 +27,9 @@ pub enum WallSpec {
         /// Slip, wall velocity and temperature.
         #[serde(default)]
         conditions: WallConditions,
+        /// A prescribed rigid motion (a moving tank); fixed without it.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
     },
     /// A rectangle, solid with the fluid `outside` (an obstacle) or hollow with it `inside`
     /// (a closed tank).
@@ -45,6 +50,9 @@ pub enum WallSpec {
         /// Slip, wall velocity and temperature.
         #[serde(default)]
         conditions: WallConditions,
+        /// A prescribed rigid motion (a moving tank); fixed without it.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
     },
     /// A straight segment from `a` to `b`.
     Segment {
@@ -61,6 +69,9 @@ pub enum WallSpec {
         /// Slip, wall velocity and temperature.
         #[serde(default)]
         conditions: WallConditions,
+        /// A prescribed rigid motion (a moving tank); fixed without it.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
     },
 }
 
@@ -109,6 +120,24 @@ impl WallSpec {
             WallSpec::Polyline { conditions, .. }
             | WallSpec::Box { conditions, .. }
             | WallSpec::Segment { conditions, .. } => conditions,
+        }
+    }
+
+    /// The wall's prescribed motion, if it moves.
+    pub fn motion(&self) -> Option<&MotionSpec> {
+        match self {
+            WallSpec::Polyline { motion, .. }
+            | WallSpec::Box { motion, .. }
+            | WallSpec::Segment { motion, .. } => motion.as_ref(),
+        }
+    }
+
+    /// The motion, to fill in a loaded signal.
+    pub(super) fn motion_mut(&mut self) -> Option<&mut MotionSpec> {
+        match self {
+            WallSpec::Polyline { motion, .. }
+            | WallSpec::Box { motion, .. }
+            | WallSpec::Segment { motion, .. } => motion.as_mut(),
         }
     }
 

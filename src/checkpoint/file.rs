@@ -22,7 +22,7 @@ const MAGIC: &[u8; 12] = b"SPHFSI-CKPT\n";
 /// phase (a signal there writes a checkpoint too); rapier's world in insertion-ordered maps
 /// (its `enhanced-determinism`) and the state continued on IEEE-only arithmetic
 /// (docs/determinism.md).
-pub const FORMAT: u32 = 5;
+pub const FORMAT: u32 = 6;
 /// The program's version, which must match to resume.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 

@@ -72,6 +72,8 @@ pub struct OutputState {
     pub fluid_frames: Vec<(f64, String)>,
     /// The body frames listed in `bodies.pvd`.
     pub body_frames: Vec<(f64, String)>,
+    /// The boundary frames listed in `boundary.pvd` (one at each output when walls move).
+    pub boundary_frames: Vec<(f64, String)>,
     /// Each CSV file (relative to the output folder) and its length in bytes.
     pub csv_lengths: Vec<(String, u64)>,
     /// Wall time of the run so far (s).

@@ -12,6 +12,58 @@ pub mod rapier;
 
 use crate::math::Vec2;
 use crate::particles::Boundary;
+pub use motion::Kinematics;
+
+/// Where a moving wall is now: its frame (the world at t = 0) carried by its motion.
+#[derive(Debug, Clone, Copy)]
+pub struct WallFrame {
+    /// Index of the wall among the boundary's owners.
+    pub owner: u32,
+    /// The frame's origin, angle and their rates.
+    pub state: Kinematics,
+    /// Cosine and sine of the angle.
+    cos_sin: (f64, f64),
+}
+
+impl WallFrame {
+    /// The frame of wall `owner` in state `state`.
+    pub fn new(owner: u32, state: Kinematics) -> Self {
+        let (s, c) = libm::sincos(state.angle);
+        Self {
+            owner,
+            state,
+            cos_sin: (c, s),
+        }
+    }
+
+    /// The frame's axes turned into the world: `R q`.
+    pub fn rotate(&self, q: Vec2) -> Vec2 {
+        let (c, s) = self.cos_sin;
+        Vec2::new(c * q.x - s * q.y, s * q.x + c * q.y)
+    }
+
+    /// The world's vector `v` in the frame's axes: `Rᵀ v`.
+    pub fn unrotate(&self, v: Vec2) -> Vec2 {
+        let (c, s) = self.cos_sin;
+        Vec2::new(c * v.x + s * v.y, -s * v.x + c * v.y)
+    }
+
+    /// Where the frame's point `q` is in the world.
+    pub fn to_world(&self, q: Vec2) -> Vec2 {
+        self.state.origin + self.rotate(q)
+    }
+
+    /// The world's point `p` in the frame.
+    pub fn to_local(&self, p: Vec2) -> Vec2 {
+        self.unrotate(p - self.state.origin)
+    }
+
+    /// The velocity of the wall's material at the world's point `p` (m/s).
+    pub fn velocity_at(&self, p: Vec2) -> Vec2 {
+        let r = p - self.state.origin;
+        self.state.velocity + self.state.angular_velocity * Vec2::new(-r.y, r.x)
+    }
+}
 
 /// The state of one body, for output.
 #[derive(Debug, Clone)]
@@ -51,7 +103,10 @@ pub trait Coupling: Send {
     /// Each body's frame origin (m) and angle (rad), in case-file order, into `out` (one
     /// slot a body): what the health monitor places the solids at, without allocating.
     fn poses(&self, out: &mut [(Vec2, f64)]);
-    /// Resets the coupling's clock (after settling).
+    /// The moving walls' frames now, in case order, into `out` (cleared first).
+    fn wall_frames(&self, out: &mut Vec<WallFrame>);
+    /// Resets the coupling's clock (after settling), and puts the moving walls in their
+    /// state at `t`, their velocity with them.
     fn set_time(&mut self, t: f64);
     /// The bodies' whole state, encoded for a checkpoint (empty without bodies).
     fn save(&self) -> Vec<u8>;
@@ -59,7 +114,7 @@ pub trait Coupling: Send {
     fn restore(&mut self, state: &[u8]) -> Result<(), String>;
 }
 
-/// No rigid bodies: fixed walls only.
+/// No rigid bodies and no moving walls.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct NoBodies;
 
@@ -76,6 +131,9 @@ impl Coupling for NoBodies {
         Vec::new()
     }
     fn poses(&self, _out: &mut [(Vec2, f64)]) {}
+    fn wall_frames(&self, out: &mut Vec<WallFrame>) {
+        out.clear();
+    }
     fn set_time(&mut self, _t: f64) {}
     fn save(&self) -> Vec<u8> {
         Vec::new()

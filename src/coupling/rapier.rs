@@ -16,9 +16,9 @@
 //! ratios of floating and sinking bodies (≳ 0.3); its error is first order in `dt`, which is
 //! the acoustic step and thus far below the bodies' time scales.
 
-use super::motion::Motion;
-use super::{BodyState, Coupling};
-use crate::case::{BodyGeometry, WallGeometry};
+use super::motion::{Kinematics, Motion};
+use super::{BodyState, Coupling, WallFrame};
+use crate::case::{BodyGeometry, MovingWall, WallGeometry};
 use crate::case::{BodyKind, Case, Dof, JointSpec};
 use crate::math::{Vec2, from_parry, to_parry};
 use crate::particles::{Boundary, OwnerKind};
@@ -38,12 +38,22 @@ struct Body {
     torque: f64,
 }
 
-/// The rapier world and the fluid-side bookkeeping of each body.
+/// A wall that moves: a kinematic body for rapier, whose state comes from its motion in
+/// closed form (exact velocities and accelerations for the walls' conditions).
+struct Wall {
+    wall: MovingWall,
+    handle: RigidBodyHandle,
+}
+
+/// The rapier world and the fluid-side bookkeeping of each body and moving wall.
 pub struct RapierCoupling {
     world: PhysicsWorld,
     bodies: Vec<Body>,
+    walls: Vec<Wall>,
     /// Owner index → index into `bodies`.
     body_of_owner: Vec<Option<usize>>,
+    /// Whether each owner moves (a body or a moving wall).
+    moves: Vec<bool>,
     /// Per owner: translation, rotation (cos, sin), linear and angular velocity, COM.
     poses: Vec<PoseState>,
     /// Per owner: linear and angular acceleration over the last step.
@@ -58,8 +68,9 @@ fn v2(v: Vec2) -> Vector {
 }
 
 impl RapierCoupling {
-    /// Builds the rapier world: the tank walls as fixed colliders, each body with its
-    /// collider, mass, locks and initial velocity, and the joints.
+    /// Builds the rapier world: the fixed walls as fixed colliders, each moving wall as a
+    /// kinematic body, each body with its collider, mass, locks and initial velocity, and
+    /// the joints.
     pub fn new(
         case: &Case,
         walls: &[WallGeometry],
@@ -71,14 +82,32 @@ impl RapierCoupling {
             ..Default::default()
         };
         let ground = world.bodies.insert(RigidBodyBuilder::fixed().build());
+        let moving = case.moving_walls(walls);
+        let mut moving_walls = Vec::new();
         for w in walls.iter().filter(|w| !w.settling_only) {
             let c = ColliderBuilder::new(w.shape.clone())
                 .position(w.pose)
                 .friction(0.5)
                 .build();
+            let parent = match moving.iter().find(|m| m.name == w.name) {
+                Some(m) => {
+                    // The wall's frame is the world at t = 0: the body starts at the origin.
+                    let handle = world.bodies.insert(
+                        RigidBodyBuilder::kinematic_position_based()
+                            .can_sleep(false)
+                            .build(),
+                    );
+                    moving_walls.push(Wall {
+                        wall: m.clone(),
+                        handle,
+                    });
+                    handle
+                }
+                None => ground,
+            };
             world
                 .colliders
-                .insert_with_parent(c, ground, &mut world.bodies);
+                .insert_with_parent(c, parent, &mut world.bodies);
         }
         let mut bodies = Vec::new();
         let mut body_of_owner = vec![None; boundary.owners.len()];
@@ -199,10 +228,16 @@ impl RapierCoupling {
             };
             world.impulse_joints.insert(h1, h2, joint, true);
         }
+        let mut moves: Vec<bool> = body_of_owner.iter().map(Option::is_some).collect();
+        for w in &moving_walls {
+            moves[w.wall.owner as usize] = true;
+        }
         let mut c = Self {
             world,
             bodies,
+            walls: moving_walls,
             body_of_owner,
+            moves,
             poses: vec![
                 (Vec2::zeros(), (1.0, 0.0), Vec2::zeros(), 0.0, Vec2::zeros());
                 boundary.owners.len()
@@ -212,7 +247,30 @@ impl RapierCoupling {
             time: 0.0,
         };
         c.refresh_poses();
+        // Before a settling phase the walls stand still; it ends with `set_time(0)`.
+        c.place_walls(0.0, case.settling.is_none());
         c
+    }
+
+    /// Puts every moving wall in its state at `t` (at rest there without `moving`).
+    fn place_walls(&mut self, t: f64, moving: bool) {
+        for w in &self.walls {
+            let mut k = w.wall.motion.kinematics(t, (Vec2::zeros(), 0.0));
+            if !moving {
+                k = Kinematics {
+                    velocity: Vec2::zeros(),
+                    angular_velocity: 0.0,
+                    acceleration: Vec2::zeros(),
+                    angular_acceleration: 0.0,
+                    ..k
+                };
+            }
+            let o = w.wall.owner as usize;
+            let (s, c) = libm::sincos(k.angle);
+            // The rigid velocity is taken about the frame's origin.
+            self.poses[o] = (k.origin, (c, s), k.velocity, k.angular_velocity, k.origin);
+            self.accelerations[o] = (k.acceleration, k.angular_acceleration);
+        }
     }
 
     fn refresh_poses(&mut self) {
@@ -234,7 +292,7 @@ impl Coupling for RapierCoupling {
     fn update_boundaries(&mut self, boundary: &mut Boundary) -> bool {
         use rayon::prelude::*;
         let poses = &self.poses;
-        let of = &self.body_of_owner;
+        let moves = &self.moves;
         let accelerations = &self.accelerations;
         let Boundary {
             pos,
@@ -253,7 +311,7 @@ impl Coupling for RapierCoupling {
             .enumerate()
             .for_each(|(k, (((p, n), v), a))| {
                 let o = owner[k] as usize;
-                if of[o].is_none() {
+                if !moves[o] {
                     return;
                 }
                 let (t, (c, s), lin, ang, com) = poses[o];
@@ -305,11 +363,17 @@ impl Coupling for RapierCoupling {
                 BodyKind::Fixed => {}
             }
         }
+        for w in &self.walls {
+            let k = w.wall.motion.kinematics(t_next, (Vec2::zeros(), 0.0));
+            self.world.bodies[w.handle]
+                .set_next_kinematic_position(Pose::new(v2(k.origin), k.angle));
+        }
         // The velocities before the step, in a buffer kept between steps (no allocation).
         self.poses_before.clone_from(&self.poses);
         self.world.step();
         self.time = t_next;
         self.refresh_poses();
+        self.place_walls(t_next, true);
         for b in &self.bodies {
             let (_, _, v0, w0, _) = self.poses_before[b.owner as usize];
             let (_, _, v1, w1, _) = self.poses[b.owner as usize];
@@ -347,8 +411,27 @@ impl Coupling for RapierCoupling {
         }
     }
 
+    fn wall_frames(&self, out: &mut Vec<WallFrame>) {
+        out.clear();
+        for w in &self.walls {
+            let o = w.wall.owner as usize;
+            let (origin, (c, s), velocity, angular_velocity, _) = self.poses[o];
+            let (acceleration, angular_acceleration) = self.accelerations[o];
+            let state = Kinematics {
+                origin,
+                angle: libm::atan2(s, c),
+                velocity,
+                angular_velocity,
+                acceleration,
+                angular_acceleration,
+            };
+            out.push(WallFrame::new(w.wall.owner, state));
+        }
+    }
+
     fn set_time(&mut self, t: f64) {
         self.time = t;
+        self.place_walls(t, true);
     }
 
     fn save(&self) -> Vec<u8> {

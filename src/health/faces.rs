@@ -18,7 +18,8 @@
 //! is counted then.
 
 use crate::boundary::sampling::Side;
-use crate::case::WallGeometry;
+use crate::case::{MovingWall, WallGeometry};
+use crate::coupling::WallFrame;
 use crate::math::Vec2;
 
 /// The faces of the walls, struct-of-arrays: segment `k` runs from `a[k]` along `u[k]`
@@ -42,12 +43,21 @@ impl WallFaces {
     /// The faces of `walls` (their solid sides), at spacing `dx`, with their particles
     /// reaching `thickness` behind the faces.
     pub fn of(walls: &[WallGeometry], dx: f64, thickness: f64) -> Self {
+        Self::of_walls(walls.iter(), dx, thickness)
+    }
+
+    /// [`WallFaces::of`] the walls `walls` yields.
+    fn of_walls<'a>(
+        walls: impl Iterator<Item = &'a WallGeometry>,
+        dx: f64,
+        thickness: f64,
+    ) -> Self {
         let mut faces = WallFaces {
             tie2: (1e-6 * dx).powi(2),
             ..Default::default()
         };
         let mut ends: Vec<Vec2> = Vec::new();
-        for w in walls.iter().filter(|w| !w.settling_only) {
+        for w in walls.filter(|w| !w.settling_only) {
             let sign = match w.side {
                 Side::Left => 1.0,
                 Side::Right => -1.0,
@@ -133,6 +143,72 @@ impl WallFaces {
             Some(outside) if depth > outside => 0.0,
             _ => depth,
         }
+    }
+}
+
+/// The faces of every wall: the fixed walls' in the world, and those of each group of
+/// moving walls that move together (the same motion: a tank of several walls, whose
+/// corners join) in the group's own frame, placed where the group is now.
+#[derive(Debug, Clone, Default)]
+pub struct WallFaceSet {
+    fixed: WallFaces,
+    /// A group's faces (in its frame at t = 0, the world then), the owner of one of its
+    /// walls, and its frame now.
+    moving: Vec<(WallFaces, u32, WallFrame)>,
+}
+
+impl WallFaceSet {
+    /// The faces of `walls`, those of `moving` grouped by motion.
+    pub fn of(walls: &[WallGeometry], moving: &[MovingWall], dx: f64, thickness: f64) -> Self {
+        let moves = |w: &WallGeometry| moving.iter().any(|m| m.name == w.name);
+        let fixed = WallFaces::of_walls(walls.iter().filter(|w| !moves(w)), dx, thickness);
+        let mut groups: Vec<(String, Vec<&MovingWall>)> = Vec::new();
+        for m in moving {
+            let key = format!("{:?}", m.motion);
+            match groups.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, g)) => g.push(m),
+                None => groups.push((key, vec![m])),
+            }
+        }
+        let moving = groups
+            .into_iter()
+            .map(|(_, g)| {
+                let members = walls.iter().filter(|w| g.iter().any(|m| m.name == w.name));
+                let faces = WallFaces::of_walls(members, dx, thickness);
+                let still = g[0].motion.kinematics(0.0, (Vec2::zeros(), 0.0));
+                (faces, g[0].owner, WallFrame::new(g[0].owner, still))
+            })
+            .collect();
+        Self { fixed, moving }
+    }
+
+    /// Whether there are no faces.
+    pub fn is_empty(&self) -> bool {
+        self.fixed.is_empty() && self.moving.iter().all(|(f, _, _)| f.is_empty())
+    }
+
+    /// Whether some walls move.
+    pub fn moves(&self) -> bool {
+        !self.moving.is_empty()
+    }
+
+    /// Places the moving groups at `frames` (every moving wall's, in any order).
+    pub fn place(&mut self, frames: &[WallFrame]) {
+        for (_, owner, frame) in &mut self.moving {
+            if let Some(f) = frames.iter().find(|f| f.owner == *owner) {
+                *frame = *f;
+            }
+        }
+    }
+
+    /// How far `p` stands beyond any wall (m); 0 on the fluid side of all.
+    #[inline]
+    pub fn depth(&self, p: Vec2) -> f64 {
+        let mut d = self.fixed.depth(p);
+        for (faces, _, frame) in &self.moving {
+            d = d.max(faces.depth(frame.to_local(p)));
+        }
+        d
     }
 }
 

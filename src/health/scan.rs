@@ -2,7 +2,7 @@
 //! wall or body face and the density extremes. Max and min are exact in any order, so the
 //! result does not depend on the thread count.
 
-use super::faces::WallFaces;
+use super::faces::WallFaceSet;
 use super::solids::BodySolids;
 use crate::math::Vec2;
 use rayon::prelude::*;
@@ -30,7 +30,7 @@ impl Default for HealthScan {
 
 impl HealthScan {
     /// Scans the positions and densities against the faces and solids.
-    pub fn of(pos: &[Vec2], rho: &[f64], faces: &WallFaces, solids: &BodySolids) -> Self {
+    pub fn of(pos: &[Vec2], rho: &[f64], faces: &WallFaceSet, solids: &BodySolids) -> Self {
         let n = pos.len();
         let block = crate::particles::cheap_part(n);
         let (walls, bodies) = (!faces.is_empty(), !solids.is_empty());

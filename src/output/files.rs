@@ -17,8 +17,13 @@ use std::path::{Path, PathBuf};
 /// Columns of `bodies.csv`.
 pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque";
 
+/// Columns of `walls.csv`: where each wall's reference point is (its pivot, or the centre
+/// of its bounding box), its angle and rates, and the fluid's force and moment about it.
+pub const WALLS_HEADER: &str = "time,wall,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_moment";
+
 const TIMESERIES: &str = "timeseries.csv";
 const BODIES_CSV: &str = "bodies.csv";
+const WALLS_CSV: &str = "walls.csv";
 
 /// The output of a run being written.
 pub struct RunFiles {
@@ -26,6 +31,9 @@ pub struct RunFiles {
     fluid: FrameWriter,
     bodies_pvd: Option<PvdSeries>,
     bodies_csv: Option<CsvWriter>,
+    walls_csv: Option<CsvWriter>,
+    /// The boundary's series, with a frame at every output time when walls move.
+    boundary_pvd: Option<PvdSeries>,
     timeseries: CsvWriter,
     /// Probe name and its file.
     probes: Vec<(String, Probe)>,
@@ -92,12 +100,16 @@ impl RunFiles {
         write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
         let vtk = sim.case.output.vtk;
         let has_bodies = !sim.case.bodies.is_empty();
+        let walls_move = sim.case.has_moving_walls();
+        let mut boundary_pvd = None;
         if vtk {
             create_dir(&dir.join("fluid"))?;
             create_dir(&dir.join("boundary"))?;
             write_boundary(&dir.join("boundary/boundary_000000.vtu"), &sim.boundary)?;
-            PvdSeries::new(dir.join("boundary.pvd"))
-                .push(0.0, "boundary/boundary_000000.vtu".into())?;
+            let mut pvd = PvdSeries::new(dir.join("boundary.pvd"));
+            pvd.push(0.0, "boundary/boundary_000000.vtu".into())?;
+            // Moving walls are drawn again at every output time, from the first.
+            boundary_pvd = walls_move.then_some(pvd);
             if has_bodies {
                 create_dir(&dir.join("bodies"))?;
             }
@@ -121,6 +133,12 @@ impl RunFiles {
             } else {
                 None
             },
+            walls_csv: if sim.wall_loads().is_empty() {
+                None
+            } else {
+                Some(CsvWriter::create(&dir.join(WALLS_CSV), WALLS_HEADER)?)
+            },
+            boundary_pvd,
             timeseries: CsvWriter::create(&dir.join(TIMESERIES), Diagnostics::HEADER)?,
             vtk,
             frames: 0,
@@ -159,15 +177,27 @@ impl RunFiles {
         let gauges_len = (!sim.case.gauges.is_empty())
             .then(|| length(GAUGES_CSV))
             .transpose()?;
+        let walls_len = (!sim.wall_loads().is_empty())
+            .then(|| length(WALLS_CSV))
+            .transpose()?;
+        let walls_move = sim.case.has_moving_walls();
 
         write_atomic(&dir.join("case.toml"), resolved_case.as_bytes())?;
         let fluid_pvd = PvdSeries::with_entries(dir.join("fluid.pvd"), state.fluid_frames.clone());
         let bodies_pvd = (has_bodies && vtk)
             .then(|| PvdSeries::with_entries(dir.join("bodies.pvd"), state.body_frames.clone()));
+        let boundary_pvd = (walls_move && vtk).then(|| {
+            PvdSeries::with_entries(dir.join("boundary.pvd"), state.boundary_frames.clone())
+        });
         if vtk {
             fluid_pvd.rewrite()?;
             remove_frames_from(dir, "fluid", "fluid_", state.frames)?;
             create_dir(&dir.join("fluid"))?;
+            if let Some(p) = &boundary_pvd {
+                p.rewrite()?;
+                // Frame k of the boundary is the output k's; the first is the start's.
+                remove_frames_from(dir, "boundary", "boundary_", state.frames.max(1))?;
+            }
             if let Some(p) = &bodies_pvd {
                 p.rewrite()?;
                 remove_frames_from(dir, "bodies", "bodies_", state.frames)?;
@@ -196,6 +226,10 @@ impl RunFiles {
             bodies_csv: bodies_len
                 .map(|n| CsvWriter::append(&dir.join(BODIES_CSV), n))
                 .transpose()?,
+            walls_csv: walls_len
+                .map(|n| CsvWriter::append(&dir.join(WALLS_CSV), n))
+                .transpose()?,
+            boundary_pvd,
             timeseries: CsvWriter::append(&dir.join(TIMESERIES), ts_len)?,
             vtk,
             frames: state.frames,
@@ -235,6 +269,32 @@ impl RunFiles {
                 ))?;
             }
         }
+        if let Some(csv) = &mut self.walls_csv {
+            for w in sim.wall_loads() {
+                csv.row(&format!(
+                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+                    sim.time,
+                    w.name,
+                    w.reference.x,
+                    w.reference.y,
+                    w.angle,
+                    w.velocity.x,
+                    w.velocity.y,
+                    w.angular_velocity,
+                    w.force.x,
+                    w.force.y,
+                    w.moment
+                ))?;
+            }
+        }
+        // The start's boundary frame is written with the case; the later ones here.
+        if let Some(pvd) = &mut self.boundary_pvd
+            && self.frames > 0
+        {
+            let name = format!("boundary/boundary_{:06}.vtu", self.frames);
+            write_boundary(&self.dir.join(&name), &sim.boundary)?;
+            pvd.push(sim.time, name)?;
+        }
         if let Some(pvd) = &mut self.bodies_pvd {
             let name = format!("bodies/bodies_{:06}.vtu", self.frames);
             write_bodies(&self.dir.join(&name), sim)?;
@@ -266,6 +326,9 @@ impl RunFiles {
         if let Some(b) = &self.bodies_csv {
             csv_lengths.push((BODIES_CSV.to_string(), b.len()));
         }
+        if let Some(w) = &self.walls_csv {
+            csv_lengths.push((WALLS_CSV.to_string(), w.len()));
+        }
         for (name, p) in &self.probes {
             csv_lengths.push((format!("probes/{name}.csv"), p.len()));
         }
@@ -278,6 +341,11 @@ impl RunFiles {
             fluid_frames,
             body_frames: self
                 .bodies_pvd
+                .as_ref()
+                .map(|p| p.entries().to_vec())
+                .unwrap_or_default(),
+            boundary_frames: self
+                .boundary_pvd
                 .as_ref()
                 .map(|p| p.entries().to_vec())
                 .unwrap_or_default(),

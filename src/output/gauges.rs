@@ -1,11 +1,13 @@
 //! Wave gauges: the free-surface elevation above each gauge's still level, measured from
-//! the fluid (see [`crate::passes::surface`]), written to `gauges.csv` as
+//! the fluid (see [`crate::passes::surface`]) along the vertical, or along a moving tank's
+//! own vertical for a gauge in its frame, written to `gauges.csv` as
 //! `time, <gauge>, ...` (m; empty where the gauge is dry) every `output.gauge_interval`
 //! (the output interval without it). A row is written at the first step at or after each
 //! multiple of the interval, with the time of that step: the steps are not shortened to
 //! land on it, and the time written is the time the surface was measured at.
 
 use crate::error::RunError;
+use crate::math::Vec2;
 use crate::output::csv::CsvWriter;
 use crate::simulation::Simulation;
 use std::path::Path;
@@ -20,6 +22,8 @@ pub struct Gauges {
     xs: Vec<f64>,
     /// The still level of each (m).
     levels: Vec<f64>,
+    /// The wall whose frame each is in, if any.
+    frames: Vec<Option<String>>,
     interval: f64,
     /// The multiple of the interval the next row is due at.
     next: f64,
@@ -55,6 +59,7 @@ impl Gauges {
             .values()
             .map(|g| (g.x, case.gauge_level(g).unwrap_or(f64::NAN)))
             .unzip();
+        let frames = case.gauges.values().map(|g| g.frame.clone()).collect();
         // A new run's first row is due at t = 0; a resumed one's at the first multiple
         // after the time it resumes from (a row due then was written before the checkpoint).
         let next = if fresh {
@@ -65,6 +70,7 @@ impl Gauges {
         Self {
             xs,
             levels,
+            frames,
             interval,
             next,
             csv,
@@ -87,9 +93,17 @@ impl Gauges {
             return Ok(());
         }
         let mut row = format!("{:.9e}", sim.time);
-        for (&x, &level) in self.xs.iter().zip(&self.levels) {
+        for ((&x, &level), frame) in self.xs.iter().zip(&self.levels).zip(&self.frames) {
             row.push(',');
-            if let Some(y) = sim.surface_height(x) {
+            // In a moving wall's frame the gauge's line is the frame's vertical through x.
+            let surface = match frame.as_deref().and_then(|w| sim.wall_frame(w)) {
+                Some(f) => {
+                    let origin = f.to_world(Vec2::new(x, 0.0));
+                    sim.surface_along(origin, f.rotate(Vec2::new(0.0, 1.0)))
+                }
+                None => sim.surface_height(x),
+            };
+            if let Some(y) = surface {
                 row.push_str(&format!("{:.9e}", y - level));
             }
         }

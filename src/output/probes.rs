@@ -1,7 +1,9 @@
 //! Line probes: fields sampled along a line at every output time by SPH interpolation
 //! (Eq. 11) made first-order consistent (see [`Simulation::interpolate`]), and
 //! written to `probes/<name>.csv` as `time, s, x, y, u, v, pressure, density[, temperature]`
-//! (`s` is the distance along the line from its start). A point with no fluid within the
+//! (`s` is the distance along the line from its start). A probe in a moving wall's frame
+//! (`frame = "<wall>"`) moves with it: its `x, y` are the frame's and its `u, v` the
+//! velocity relative to the wall, in the frame's axes. A point with no fluid within the
 //! kernel support (outside the water) gets empty fields.
 
 use crate::case::ProbeSpec;
@@ -15,6 +17,8 @@ use std::path::{Path, PathBuf};
 #[derive(Debug)]
 pub struct Probe {
     points: Vec<Vec2>,
+    /// The wall whose frame the points are in, if any.
+    frame: Option<String>,
     start: Vec2,
     csv: CsvWriter,
     temperature: bool,
@@ -71,6 +75,7 @@ impl Probe {
     fn with(spec: &ProbeSpec, csv: CsvWriter, temperature: bool) -> Self {
         Self {
             points: spec.points(),
+            frame: spec.frame.clone(),
             start: Vec2::new(spec.from[0], spec.from[1]),
             csv,
             temperature,
@@ -89,9 +94,25 @@ impl Probe {
 
     /// Samples the fields now and appends one row per point.
     pub fn write(&mut self, sim: &mut Simulation) -> Result<(), RunError> {
-        let samples = sim.interpolate(&self.points);
-        for (p, s) in self.points.iter().zip(&samples) {
-            let row = format_row(sim.time, (p - self.start).norm(), *p, s, self.temperature);
+        let frame = self.frame.as_deref().and_then(|w| sim.wall_frame(w));
+        let Some(f) = frame else {
+            let samples = sim.interpolate(&self.points);
+            for (p, s) in self.points.iter().zip(&samples) {
+                let row = format_row(sim.time, (p - self.start).norm(), *p, s, self.temperature);
+                self.csv.row(&row)?;
+            }
+            return Ok(());
+        };
+        // In a moving wall's frame: sampled where the points are now, written at their
+        // place in the frame, the velocity relative to the wall in the frame's axes.
+        let world: Vec<Vec2> = self.points.iter().map(|&q| f.to_world(q)).collect();
+        let samples = sim.interpolate(&world);
+        for ((q, p), s) in self.points.iter().zip(&world).zip(samples) {
+            let s = s.map(|mut s| {
+                s.velocity = f.unrotate(s.velocity - f.velocity_at(*p));
+                s
+            });
+            let row = format_row(sim.time, (q - self.start).norm(), *q, &s, self.temperature);
             self.csv.row(&row)?;
         }
         Ok(())

@@ -12,6 +12,7 @@
 //! particles summing to less than ½.
 
 use crate::kernel::Kernel;
+use crate::math::Vec2;
 use crate::particles::Fluid;
 
 /// Steps of the downward search, in units of the kernel support: fine enough never to
@@ -21,15 +22,28 @@ const SEARCH_STEP: f64 = 0.125;
 /// The surface height at `x` (m), to 10⁻⁶ of the support; `None` where no fluid is within
 /// the support of the line (a dry gauge).
 pub fn surface_height<K: Kernel>(k: K, f: &Fluid, x: f64) -> Option<f64> {
+    surface_along(k, f, Vec2::new(x, 0.0), Vec2::new(0.0, 1.0))
+}
+
+/// The surface's distance from `origin` along the line through it in the direction of
+/// the unit vector `up` (a gauge on a tilted tank, in the tank's frame); `None` where no
+/// fluid is within the support of the line. For a vertical line through `(x, 0)` it is
+/// [`surface_height`] to the bit: the heights and distances are computed as they would be.
+pub fn surface_along<K: Kernel>(k: K, f: &Fluid, origin: Vec2, up: Vec2) -> Option<f64> {
     let support = k.support();
-    // The particles within the support of the line: (their height, their horizontal
-    // distance squared, their volume).
+    let across = Vec2::new(up.y, -up.x);
+    // The particles within the support of the line: (their height along it, their
+    // distance from it squared, their volume).
     let near: Vec<(f64, f64, f64)> = f
         .pos
         .iter()
         .zip(f.mass.iter().zip(&f.rho))
-        .filter(|(p, _)| (p.x - x).abs() < support)
-        .map(|(p, (m, rho))| (p.y, (p.x - x) * (p.x - x), m / rho))
+        .map(|(p, mr)| {
+            let d = p - origin;
+            (d.dot(&up), d.dot(&across), mr)
+        })
+        .filter(|(_, side, _)| side.abs() < support)
+        .map(|(height, side, (m, rho))| (height, side * side, m / rho))
         .collect();
     let colour = |y: f64| -> f64 {
         near.iter()

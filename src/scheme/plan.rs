@@ -66,6 +66,8 @@ pub struct Scheme {
     pub wall: RepulsiveWall,
     /// Acoustic time-step constant.
     pub cfl: f64,
+    /// The largest step allowed (`time.max_dt`; infinite without it).
+    pub max_dt: f64,
     /// Force time-step constant.
     pub force_factor: f64,
     /// Viscous time-step constant.
@@ -178,6 +180,7 @@ impl Scheme {
             tensile_control: s.tensile_instability_control,
             mixed: false,
             cfl: case.time.cfl,
+            max_dt: case.time.max_dt.unwrap_or(f64::INFINITY),
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,
             shifting: s.shifting.as_ref().map(|sh| sh.coefficient()),
@@ -280,7 +283,11 @@ impl Scheme {
             Some(e) if e.diffusivity > 0.0 => self.viscous_factor * self.h * self.h / e.diffusivity,
             _ => f64::INFINITY,
         };
-        acoustic.min(force).min(viscous).min(thermal)
+        acoustic
+            .min(force)
+            .min(viscous)
+            .min(thermal)
+            .min(self.max_dt)
     }
 }
 

@@ -22,6 +22,10 @@ impl Simulation {
                 self.solids.place(k, origin, angle);
             }
         }
+        if self.faces.moves() {
+            self.coupling.wall_frames(&mut self.frames);
+            self.faces.place(&self.frames);
+        }
         let scan = HealthScan::of(&self.fluid.pos, &self.fluid.rho, &self.faces, &self.solids);
         let plan = self.health_plan;
         let (t, step, h) = (self.time, self.step, &mut self.health);

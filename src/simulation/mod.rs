@@ -9,7 +9,7 @@ use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
 use crate::diagnostics::{self, StepScan, check_state};
 use crate::error::{CaseError, RunError};
-use crate::health::faces::WallFaces;
+use crate::health::faces::WallFaceSet;
 use crate::health::solids::BodySolids;
 use crate::health::{Health, HealthPlan};
 use crate::integrator::{final_kick, kick_drift_predict};
@@ -23,7 +23,7 @@ use crate::scheme::dispatch::{self, Evaluation, PassBuffers, Shift};
 use std::time::Instant;
 
 pub use crate::passes::interpolation::Sample;
-pub use queries::ESTIMATED_RATE;
+pub use queries::{ESTIMATED_RATE, WallLoad};
 mod checkpoint;
 mod health;
 mod queries;
@@ -58,6 +58,9 @@ pub struct Simulation {
     /// Compute `reactions` every step, on every boundary particle (the walls' too), with or
     /// without bodies.
     pub compute_reactions: bool,
+    /// Compute the walls' reactions at the next evaluation: it ends on an output time
+    /// (the walls' loads are written then, not integrated between).
+    walls_due: bool,
     /// Bodies held in place (during settling).
     bodies_frozen: bool,
     coupling: Box<dyn Coupling>,
@@ -75,7 +78,9 @@ pub struct Simulation {
     pub health: Health,
     health_plan: HealthPlan,
     /// The walls' faces and the bodies' solids the penetration is measured against.
-    faces: WallFaces,
+    faces: WallFaceSet,
+    /// The moving walls' frames, filled by the coupling each step.
+    frames: Vec<crate::coupling::WallFrame>,
     solids: BodySolids,
     /// The bodies' poses, filled by the coupling each step.
     poses: Vec<(Vec2, f64)>,
@@ -126,10 +131,11 @@ impl Simulation {
             BoundaryModel::Adami => (f64::from(case.dummy_layers()) - 0.5) * dx,
             BoundaryModel::MonaghanKos => 2.0 * scheme.h,
         };
-        let faces = WallFaces::of(&walls, dx, thickness);
+        let moving = case.moving_walls(&walls);
+        let faces = WallFaceSet::of(&walls, &moving, dx, thickness);
         let solids = BodySolids::of(&bodies);
         let poses = vec![(Vec2::zeros(), 0.0); bodies.len()];
-        let coupling: Box<dyn Coupling> = if bodies.is_empty() {
+        let coupling: Box<dyn Coupling> = if bodies.is_empty() && moving.is_empty() {
             Box::new(NoBodies)
         } else {
             Box::new(RapierCoupling::new(&case, &walls, &bodies, &boundary))
@@ -162,6 +168,7 @@ impl Simulation {
             lost: 0,
             reactions: Vec::new(),
             compute_reactions: false,
+            walls_due: true,
             bodies_frozen: false,
             coupling,
             walls,
@@ -175,6 +182,7 @@ impl Simulation {
             health: Health::default(),
             health_plan,
             faces,
+            frames: Vec::new(),
             solids,
             poses,
             damping,
@@ -229,9 +237,14 @@ impl Simulation {
             Rates::Stale
         });
         lap(&mut t, &mut self.phases.neighbour_search);
-        let wanted = self.compute_reactions || self.coupling.needs_reactions();
-        // Without `compute_reactions`, only the coupling reads them: the bodies'.
-        let bodies_only = !self.compute_reactions;
+        let every = self.compute_reactions || self.walls_due;
+        let wanted = every || self.coupling.needs_reactions();
+        if !wanted {
+            // None are current: an output's walls' loads are not to be read later.
+            self.reactions.clear();
+        }
+        // Between output times only the coupling reads them: the bodies'.
+        let bodies_only = !every;
         let ev = Evaluation {
             nb: Neighbours {
                 grid: &self.grid,
@@ -324,6 +337,8 @@ impl Simulation {
     /// Advances by one step of at most `max_dt` (to land on output times exactly).
     pub fn advance(&mut self, max_dt: f64) -> Result<(), RunError> {
         let dt = self.dt.min(max_dt);
+        // A step that lands on the time asked for (an output's) ends with the walls' loads.
+        self.walls_due = self.dt >= max_dt;
         let kick_density = self.scheme.density == DensityForm::Continuity;
         let mut t = Instant::now();
         kick_drift_predict(&mut self.fluid, dt, kick_density);

@@ -5,7 +5,7 @@
 use super::Simulation;
 use crate::case::LoadedCase;
 use crate::case::{Precision, WallGeometry};
-use crate::coupling::BodyState;
+use crate::coupling::{BodyState, WallFrame};
 use crate::diagnostics::Diagnostics;
 use crate::error::CaseError;
 use crate::kernel::Kernel;
@@ -19,6 +19,27 @@ use crate::scheme::{Scheme, dispatch};
 /// Performance: 9-11 M for the dam break on two threads, 4.5 M for the floating box with its
 /// dummy walls), the lower one, for every case.
 pub const ESTIMATED_RATE: f64 = 4.0e6;
+
+/// The fluid's load on one wall, and where the wall is.
+#[derive(Debug, Clone)]
+pub struct WallLoad {
+    /// Its name in the case.
+    pub name: String,
+    /// Whether it is a gate removed after settling.
+    pub settling_only: bool,
+    /// The point the moment is taken about, where it is now (m).
+    pub reference: Vec2,
+    /// The wall's angle (rad, 0 for a fixed wall).
+    pub angle: f64,
+    /// The velocity of the reference point (m/s).
+    pub velocity: Vec2,
+    /// Rate of turn (rad/s).
+    pub angular_velocity: f64,
+    /// The fluid's force on the wall (N/m).
+    pub force: Vec2,
+    /// Its moment about `reference` (N·m/m).
+    pub moment: f64,
+}
 
 impl Simulation {
     /// The number of steps to the end time at the first time step: the estimate behind
@@ -55,6 +76,18 @@ impl Simulation {
             }
         }
         dispatch::with_kernel(&self.scheme, At(self, x))
+    }
+
+    /// The free surface's distance from `origin` along the unit vector `up` (see
+    /// [`passes::surface::surface_along`]); `None` where the line is dry.
+    pub fn surface_along(&self, origin: Vec2, up: Vec2) -> Option<f64> {
+        struct At<'a>(&'a Simulation, Vec2, Vec2);
+        impl dispatch::KernelFn<Option<f64>> for At<'_> {
+            fn call<K: Kernel>(self, k: K) -> Option<f64> {
+                passes::surface::surface_along(k, &self.0.fluid, self.1, self.2)
+            }
+        }
+        dispatch::with_kernel(&self.scheme, At(self, origin, up))
     }
 
     /// Pressure from the current (full-step) density, for output.
@@ -97,9 +130,73 @@ impl Simulation {
         self.coupling.bodies()
     }
 
-    /// The walls' geometry.
+    /// The walls' geometry (at t = 0: a moving wall is there in its own frame).
     pub fn walls(&self) -> &[WallGeometry] {
         &self.walls
+    }
+
+    /// The moving walls' frames now, in case order (empty when no wall moves).
+    pub fn wall_frames(&self) -> Vec<WallFrame> {
+        let mut out = Vec::new();
+        self.coupling.wall_frames(&mut out);
+        out
+    }
+
+    /// The frame of wall `name`, if it moves.
+    pub fn wall_frame(&self, name: &str) -> Option<WallFrame> {
+        let owner = self.walls.iter().position(|w| w.name == name)? as u32;
+        self.wall_frames().into_iter().find(|f| f.owner == owner)
+    }
+
+    /// The fluid's load on every wall present (settling-only gates are gone after
+    /// settling), in case order, from the reactions of the last evaluation: those of a
+    /// step that landed on an output time, or of the initial state. The moment is taken
+    /// about the wall's reference point: a moving wall's pivot, otherwise the centre of
+    /// its bounding box, carried with the wall.
+    pub fn wall_loads(&self) -> Vec<WallLoad> {
+        let frames = self.wall_frames();
+        let moving = self.case.moving_walls(&self.walls);
+        let mut loads: Vec<WallLoad> = self
+            .walls
+            .iter()
+            .enumerate()
+            .map(|(k, w)| {
+                let frame = frames.iter().find(|f| f.owner == k as u32);
+                let local = moving
+                    .iter()
+                    .find(|m| m.owner == k as u32)
+                    .map_or_else(|| w.centre(), |m| m.reference);
+                let (reference, angle, velocity, angular_velocity) = match frame {
+                    Some(f) => {
+                        let p = f.to_world(local);
+                        (p, f.state.angle, f.velocity_at(p), f.state.angular_velocity)
+                    }
+                    None => (local, 0.0, Vec2::zeros(), 0.0),
+                };
+                WallLoad {
+                    name: w.name.clone(),
+                    settling_only: w.settling_only,
+                    reference,
+                    angle,
+                    velocity,
+                    angular_velocity,
+                    force: Vec2::zeros(),
+                    moment: 0.0,
+                }
+            })
+            .collect();
+        let b = &self.boundary;
+        for (k, r) in self.reactions.iter().enumerate().take(b.len()) {
+            let Some(l) = loads.get_mut(b.owner[k] as usize) else {
+                continue;
+            };
+            let arm = b.pos[k] - l.reference;
+            l.force += r;
+            l.moment += arm.x * r.y - arm.y * r.x;
+        }
+        // Output is written from t = 0, after any settling: the gates are gone by then.
+        loads.retain(|l| !l.settling_only);
+        loads
     }
 
     /// Fluid particles inside a body or a solid wall, and the first of them.
@@ -119,8 +216,16 @@ impl Simulation {
             .chain(
                 self.walls
                     .iter()
-                    .filter(|w| w.solid)
-                    .map(|w| (w.shape.clone(), w.pose)),
+                    .enumerate()
+                    .filter(|(_, w)| w.solid)
+                    .map(|(k, w)| {
+                        // A moving wall's shape sits in its frame, which is now elsewhere.
+                        let pose = match self.wall_frames().iter().find(|f| f.owner == k as u32) {
+                            Some(f) => Pose::new(to_parry(f.state.origin), f.state.angle) * w.pose,
+                            None => w.pose,
+                        };
+                        (w.shape.clone(), pose)
+                    }),
             )
             .collect();
         let inside: Vec<Vec2> = self

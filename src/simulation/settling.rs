@@ -61,6 +61,7 @@ impl Simulation {
         self.step = 0;
         self.bodies_frozen = false;
         self.coupling.set_time(0.0);
+        self.walls_due = true;
         self.evaluate();
         self.dt = self.next_dt();
         self.health = crate::health::Health::starting(self.dt);

@@ -13,6 +13,7 @@ pub mod cavity;
 mod channel;
 mod heat;
 pub mod reference;
+mod sloshing;
 mod spin_down;
 mod taylor_green;
 mod waves;
@@ -164,6 +165,7 @@ pub const NAMES: &[&str] = &[
     "vortex_spin_down",
     "wave_flume",
     "wavemaker_file",
+    "sloshing",
 ];
 
 /// Runs the validation of case `name` (its file in `cases_dir`).
@@ -186,6 +188,7 @@ pub fn validate(name: &str, level: Level, cases_dir: &Path) -> Result<Report, Er
         "vortex_spin_down" => spin_down::validate(&ctx),
         "wave_flume" => waves::flume(&ctx),
         "wavemaker_file" => waves::measured_signal(&ctx),
+        "sloshing" => sloshing::validate(&ctx),
         _ => return Err(Error::Unknown(name.to_string())),
     }?;
     report.wall_time = started.elapsed().as_secs_f64();
@@ -263,6 +266,17 @@ impl Context {
             ),
             measure: "depth / dx, every step of the run".into(),
             error: sim.health.max_wall_penetration,
+            target: Some(0.0),
+        }
+    }
+
+    /// [`Context::walls_row`] of a run that is over, from its deepest penetration (dx).
+    fn walls_row_of(&self, label: &str, depth: f64) -> Row {
+        Row {
+            case: label.to_string(),
+            quantity: "deepest fluid particle beyond a wall face".into(),
+            measure: "depth / dx, every step of the run".into(),
+            error: depth,
             target: Some(0.0),
         }
     }

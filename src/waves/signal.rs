@@ -107,6 +107,27 @@ impl Signal {
     }
 }
 
+impl Signal {
+    /// The signal and its first and second time derivatives at `t` (zero derivatives
+    /// outside the samples, where it holds its ends).
+    pub fn derivatives(&self, t: f64) -> [f64; 3] {
+        let n = self.t.len();
+        if t <= self.t[0] {
+            return [self.v[0], 0.0, 0.0];
+        }
+        if t >= self.t[n - 1] {
+            return [self.v[n - 1], 0.0, 0.0];
+        }
+        let i = self.t.partition_point(|&s| s <= t) - 1;
+        let h = self.t[i + 1] - self.t[i];
+        let a = (self.t[i + 1] - t) / h;
+        let b = 1.0 - a;
+        let slope = (self.v[i + 1] - self.v[i]) / h
+            + ((1.0 - 3.0 * a * a) * self.m[i] + (3.0 * b * b - 1.0) * self.m[i + 1]) * h / 6.0;
+        [self.value(t), slope, a * self.m[i] + b * self.m[i + 1]]
+    }
+}
+
 /// The second derivatives of the natural cubic spline through `(t, v)`: the tridiagonal
 /// system of the continuity of the first derivative at the inner samples, with zero at
 /// the ends, solved by the Thomas algorithm.
@@ -163,6 +184,33 @@ mod tests {
             let e = (s.value(t) - libm::sin(w * t)).abs();
             assert!(e < 2.0 * bound, "t = {t}: {e} > {bound}");
         }
+    }
+
+    /// The spline's derivatives are the derivatives of what it interpolates: a cubic's
+    /// (whose natural-spline error vanishes only where its second derivative is zero at
+    /// the ends, so the check stays inside) within the spline's error, and finite
+    /// differences of the spline itself to their truncation error.
+    #[test]
+    fn the_derivatives_are_the_splines_own() {
+        let mut text = String::from("t,x\n");
+        for k in 0..=100 {
+            let t = k as f64 * 0.02;
+            text.push_str(&format!("{t},{}\n", libm::sin(3.0 * t)));
+        }
+        let s = Signal::parse(&text, None).unwrap();
+        for k in 10..90 {
+            let t = k as f64 * 0.0213;
+            let [v, d1, d2] = s.derivatives(t);
+            assert_eq!(v, s.value(t));
+            let e = 1e-5;
+            let fd1 = (s.value(t + e) - s.value(t - e)) / (2.0 * e);
+            assert!((d1 - fd1).abs() < 1e-7, "{d1} {fd1}");
+            // Against the sine: the spline's first and second derivatives converge as h³
+            // and h² (here ~1e-5 and ~2e-3 of their amplitudes, 3 and 9).
+            assert!((d1 - 3.0 * libm::cos(3.0 * t)).abs() < 3e-3, "{t}");
+            assert!((d2 + 9.0 * libm::sin(3.0 * t)).abs() < 9e-2, "{t}");
+        }
+        assert_eq!(s.derivatives(-1.0), [0.0, 0.0, 0.0]);
     }
 
     #[test]
