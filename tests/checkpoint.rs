@@ -250,6 +250,30 @@ fn a_paddle_signal_a_damping_zone_and_gauges_resume_to_the_same_bytes() {
     std::fs::remove_dir_all(&reference).unwrap();
 }
 
+/// A moving tank resumes to the same bytes: its walls' frames at every output
+/// (`boundary.pvd` listing one each, cut to the checkpoint), `walls.csv`, and its probe
+/// and gauges in the tank's frame.
+#[test]
+fn a_moving_tank_with_probes_and_gauges_in_its_frame_resumes_to_the_same_bytes() {
+    let sets = [
+        "time.end=1.5",
+        "time.checkpoint_interval=0.5",
+        "discretization.dx=0.04",
+    ];
+    let name = "sloshing";
+    let reference = fresh_dir("sloshing-reference");
+    let r = run(&case(name), &reference, &sets);
+    assert_eq!(code(&r), Some(0), "{}", stderr(&r));
+    let walls = std::fs::read_to_string(reference.join("walls.csv")).unwrap();
+    assert!(walls.starts_with("time,wall,x,y,angle,"), "{walls}");
+    assert_eq!(walls.lines().count(), 1 + 31, "a row at every output");
+    let pvd = std::fs::read_to_string(reference.join("boundary.pvd")).unwrap();
+    assert_eq!(pvd.matches("<DataSet").count(), 31, "{pvd}");
+    interrupted_and_resumed(name, &sets, &reference, "TERM", 143);
+    killed_and_resumed(name, &sets, &reference);
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
 /// A copy of `from` (a finished run's folder) to `to`.
 fn copy_dir(from: &Path, to: &Path) {
     let _ = std::fs::remove_dir_all(to);

@@ -169,3 +169,29 @@ fn a_measured_paddle_signal_makes_the_measured_waves() {
         2
     );
 }
+
+/// The sloshing tank at dx = 0.02 m: the free decay's period against the first mode's at
+/// two depths, the response to sways at and away from resonance against linear theory,
+/// no fluid through the moving walls on either wall model and the mass exact, the tank
+/// moving at constant velocity against the tank at rest (round-off) and the tilt under a
+/// uniform acceleration (`sphfsi::validation` and docs/sloshing.md for the targets).
+#[test]
+fn a_moving_tank_sloshes_at_its_modes_and_its_frames_hold() {
+    let report = quick("sloshing");
+    assert_targets(&report, |_| true);
+    let rows = |what: &str| {
+        report
+            .rows
+            .iter()
+            .filter(|r| r.quantity.contains(what))
+            .count()
+    };
+    assert_eq!(rows("free decay's period"), 2, "two depths");
+    assert_eq!(
+        rows("against linear theory"),
+        2,
+        "at and away from resonance"
+    );
+    assert_eq!(rows("deepest fluid particle"), 4, "both wall models");
+    assert_eq!(rows("surface slope"), 2, "gauges and centre of mass");
+}

@@ -135,7 +135,8 @@ impl Case {
             // a wall, as a wavemaker's paddle reaches into the floor to seal it.
             let dynamic = self.bodies[&b.name].kind == BodyKind::Dynamic;
             for w in walls.iter().filter(|_| dynamic) {
-                if parry2d_f64::query::intersection_test(&b.pose, &*b.shape, &w.pose, &*w.shape)
+                let (shape, pose) = w.collider();
+                if parry2d_f64::query::intersection_test(&b.pose, &*b.shape, &pose, &*shape)
                     .map(|i| i.intersecting)
                     .unwrap_or(false)
                 {

@@ -28,6 +28,23 @@ pub struct WallGeometry {
     pub settling_only: bool,
 }
 
+impl WallGeometry {
+    /// The shape a body meets (rapier's collider, the overlap check): a tank is hollow,
+    /// its closed outline, where `shape` is the solid cuboid whose surface its particles
+    /// sample and the fluid is projected on.
+    pub fn collider(&self) -> (SharedShape, Pose) {
+        if self.solid || !self.closed || self.shape.as_cuboid().is_none() {
+            return (self.shape.clone(), self.pose);
+        }
+        let mut verts: Vec<_> = self.outline.iter().map(|&p| to_parry(p)).collect();
+        verts.push(verts[0]);
+        (
+            SharedShape::new(Polyline::new(verts, None)),
+            Pose::identity(),
+        )
+    }
+}
+
 impl std::fmt::Debug for WallGeometry {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("WallGeometry")

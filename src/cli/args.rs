@@ -198,12 +198,18 @@ pub enum Command {
         /// Read bodies.csv's rows of this body.
         #[arg(long, value_name = "NAME")]
         body: Option<String>,
-        /// Read probes/NAME.csv at one output time (with --at).
+        /// Read walls.csv's rows of this wall (the fluid's force and moment on it).
+        #[arg(long, value_name = "NAME")]
+        wall: Option<String>,
+        /// Read probes/NAME.csv at one output time (with --at) or one point (with --point).
         #[arg(long, value_name = "NAME")]
         probe: Option<String>,
         /// The probe's output time nearest T (s).
         #[arg(long, value_name = "T", allow_hyphen_values = true)]
         at: Option<f64>,
+        /// The probe's point nearest the distance S along its line (m): a time series.
+        #[arg(long, value_name = "S", allow_hyphen_values = true)]
+        point: Option<f64>,
         /// Read gauges.csv: the columns are gauge names (the elevation, m), drawn with the
         /// case's wave theory where it has a wavemaker.
         #[arg(long)]

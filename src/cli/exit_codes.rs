@@ -27,9 +27,9 @@ pub const RENDER: &str = "Exit codes:
 
 pub const PLOT: &str = "Exit codes:
   0    the plot is written
-  2    bad input: no run's output folder (no case.toml), an unknown column, body or probe,
-       --probe without --at or an --at outside the probe's times, columns of different
-       units, a bad --size, or a target that cannot be written";
+  2    bad input: no run's output folder (no case.toml), an unknown column, body, wall or
+       probe, --probe without --at or --point, an --at outside the probe's times, columns
+       of different units, a bad --size, or a target that cannot be written";
 
 pub const SWEEP: &str = "Exit codes:
   0    every run is done (or the plan was printed)

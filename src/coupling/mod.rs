@@ -58,6 +58,14 @@ impl WallFrame {
         self.unrotate(p - self.state.origin)
     }
 
+    /// The acceleration of the wall's material at the world's point `p` (m/s²).
+    pub fn acceleration_at(&self, p: Vec2) -> Vec2 {
+        let r = p - self.state.origin;
+        let k = &self.state;
+        k.acceleration + k.angular_acceleration * Vec2::new(-r.y, r.x)
+            - k.angular_velocity * k.angular_velocity * r
+    }
+
     /// The velocity of the wall's material at the world's point `p` (m/s).
     pub fn velocity_at(&self, p: Vec2) -> Vec2 {
         let r = p - self.state.origin;

@@ -85,8 +85,9 @@ impl RapierCoupling {
         let moving = case.moving_walls(walls);
         let mut moving_walls = Vec::new();
         for w in walls.iter().filter(|w| !w.settling_only) {
-            let c = ColliderBuilder::new(w.shape.clone())
-                .position(w.pose)
+            let (shape, pose) = w.collider();
+            let c = ColliderBuilder::new(shape)
+                .position(pose)
                 .friction(0.5)
                 .build();
             let parent = match moving.iter().find(|m| m.name == w.name) {

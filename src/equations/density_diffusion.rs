@@ -6,6 +6,11 @@
 //! - Fourtakas et al. (2019): `Δρ^H_ji = ρ0 g·(x_j - x_i)/c0²`, the hydrostatic density
 //!   difference between the two particles, so that a fluid at rest under gravity does not
 //!   diffuse (here linearised in `g z / c0²`, which is below the Mach-number error of WCSPH).
+//!   In a moving tank the water at rest in it stands under `g − a`, `a` the tank's
+//!   acceleration, and the hydrostatic part is taken under that
+//!   ([`DensityDiffusion::in_frame`]): under `g` alone the diffusion would act on the
+//!   hydrostatic density the tank's acceleration sets up and move water across the tank
+//!   (it steepened a tank's tilt under uniform acceleration by 5 %, docs/sloshing.md).
 
 use crate::math::{F8, Real, Vec2, Xy};
 use serde::{Deserialize, Serialize};
@@ -27,11 +32,18 @@ pub struct DensityDiffusion<T = f64> {
     pub coefficient: T,
     /// `ρ0 g / c0²` (kg/m⁴): zero for Molteni–Colagrossi.
     pub hydrostatic: Xy<T>,
+    /// `ρ0 / c0²` for Fourtakas, zero for Molteni–Colagrossi: what turns a body force
+    /// into `hydrostatic`.
+    pub compliance: T,
 }
 
 impl DensityDiffusion {
     /// Builds the term for `δ`, smoothing length `h`, sound speed `c0`.
     pub fn new(model: DiffusionModel, delta: f64, h: f64, c0: f64, rho0: f64, g: Vec2) -> Self {
+        let compliance = match model {
+            DiffusionModel::MolteniColagrossi => 0.0,
+            DiffusionModel::Fourtakas => rho0 / (c0 * c0),
+        };
         let hydrostatic = match model {
             DiffusionModel::MolteniColagrossi => Vec2::zeros(),
             DiffusionModel::Fourtakas => rho0 * g / (c0 * c0),
@@ -39,7 +51,14 @@ impl DensityDiffusion {
         Self {
             coefficient: 2.0 * delta * h * c0,
             hydrostatic: hydrostatic.into(),
+            compliance,
         }
+    }
+
+    /// The hydrostatic part taken in a frame accelerating at `a` (a moving tank, whose
+    /// water at rest in it stands under `g − a`), for gravity `g`.
+    pub fn in_frame(&mut self, g: Vec2, a: Vec2) {
+        self.hydrostatic = (self.compliance * (g - a)).into();
     }
 
     /// No diffusion.
@@ -47,6 +66,7 @@ impl DensityDiffusion {
         Self {
             coefficient: 0.0,
             hydrostatic: Xy::new(0.0, 0.0),
+            compliance: 0.0,
         }
     }
 
@@ -55,6 +75,7 @@ impl DensityDiffusion {
         DensityDiffusion {
             coefficient: F8::c(self.coefficient),
             hydrostatic: Xy::new(F8::c(self.hydrostatic.x), F8::c(self.hydrostatic.y)),
+            compliance: F8::c(self.compliance),
         }
     }
 }

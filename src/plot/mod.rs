@@ -60,13 +60,27 @@ pub enum PlotError {
         known: Vec<String>,
     },
     /// `--probe` without `--at`.
-    #[error("--probe {0} needs --at T: the output time whose profile to plot")]
+    #[error(
+        "--probe {0} needs --at T (the output time whose profile to plot) or --point S (the \
+         point whose time series to plot)"
+    )]
     ProbeWithoutAt(String),
+    /// `--at` and `--point` together.
+    #[error("--at draws a probe's profile at one time, --point one point's time series; give one")]
+    AtAndPoint,
+    /// A wall the case does not have.
+    #[error("the case has no wall `{name}`; {}", known_list("walls", known))]
+    UnknownWall {
+        /// The wall asked for.
+        name: String,
+        /// The case's walls.
+        known: Vec<String>,
+    },
     /// `--at` without `--probe`.
-    #[error("--at is the output time of a probe's profile; give --probe NAME with it")]
+    #[error("--at and --point pick a probe's rows; give --probe NAME with them")]
     AtWithoutProbe,
-    /// Two of `--body`, `--probe` and `--gauges` together.
-    #[error("--body, --probe and --gauges read different files; give one of them")]
+    /// Two of `--body`, `--wall`, `--probe` and `--gauges` together.
+    #[error("--body, --wall, --probe and --gauges read different files; give one of them")]
     BodyAndProbe,
     /// `--at` outside the probe file's times.
     #[error("--at {at}: {} has output times from {first} s to {last} s", path.display())]
@@ -135,10 +149,14 @@ pub struct Options {
     pub vs: Option<String>,
     /// `bodies.csv`'s rows of this body.
     pub body: Option<String>,
+    /// `walls.csv`'s rows of this wall.
+    pub wall: Option<String>,
     /// This probe's file.
     pub probe: Option<String>,
     /// The probe's output time nearest this (s).
     pub at: Option<f64>,
+    /// The probe's point nearest this distance along its line (m).
+    pub point: Option<f64>,
     /// `gauges.csv`: the columns are gauge names.
     pub gauges: bool,
     /// The PNG [default: `DIR/plots/<name>.png`].
@@ -303,16 +321,24 @@ fn source_of(opts: &Options) -> Result<Source, PlotError> {
             _ => Err(PlotError::BodyAndProbe),
         };
     }
-    match (&opts.body, &opts.probe, opts.at) {
-        (Some(_), Some(_), _) => Err(PlotError::BodyAndProbe),
-        (_, Some(p), None) => Err(PlotError::ProbeWithoutAt(p.clone())),
-        (_, None, Some(_)) => Err(PlotError::AtWithoutProbe),
-        (Some(b), None, None) => Ok(Source::Body(b.clone())),
-        (None, Some(p), Some(at)) => Ok(Source::Probe {
+    if let Some(w) = &opts.wall {
+        return match (&opts.body, &opts.probe, opts.at.or(opts.point)) {
+            (None, None, None) => Ok(Source::Wall(w.clone())),
+            _ => Err(PlotError::BodyAndProbe),
+        };
+    }
+    match (&opts.body, &opts.probe, opts.at, opts.point) {
+        (Some(_), Some(_), _, _) => Err(PlotError::BodyAndProbe),
+        (_, Some(_), Some(_), Some(_)) => Err(PlotError::AtAndPoint),
+        (_, Some(p), None, None) => Err(PlotError::ProbeWithoutAt(p.clone())),
+        (_, None, Some(_), _) | (_, None, _, Some(_)) => Err(PlotError::AtWithoutProbe),
+        (Some(b), None, None, None) => Ok(Source::Body(b.clone())),
+        (None, Some(p), Some(at), None) => Ok(Source::Probe {
             name: p.clone(),
             at,
         }),
-        (None, None, None) => Ok(Source::Timeseries),
+        (None, Some(p), None, Some(s)) => Ok(Source::ProbePoint { name: p.clone(), s }),
+        (None, None, None, None) => Ok(Source::Timeseries),
     }
 }
 
@@ -422,8 +448,9 @@ fn stem(source: &Source, vs: &str, columns: &[String], time: Option<f64>) -> Str
     match source {
         Source::Timeseries => {}
         Source::Gauges => parts.push("gauges".into()),
-        Source::Body(b) => parts.push(b.clone()),
+        Source::Body(b) | Source::Wall(b) => parts.push(b.clone()),
         Source::Probe { name, .. } => parts.push(name.clone()),
+        Source::ProbePoint { name, s } => parts.push(format!("{name}_s{s}")),
     }
     parts.extend(columns.iter().cloned());
     if vs != source.default_vs() {
@@ -452,6 +479,10 @@ fn title(case: &Case, source: &Source, vs: &str, columns: &[String], time: Optio
         Source::Timeseries => format!("{}: {what}", case.name),
         Source::Gauges => format!("{}: surface elevation at gauges {what}", case.name),
         Source::Body(b) => format!("{}, body {b}: {what}", case.name),
+        Source::Wall(w) => format!("{}, wall {w}: {what}", case.name),
+        Source::ProbePoint { name, s } => {
+            format!("{}, probe {name} at s = {s} m: {what}", case.name)
+        }
         Source::Probe { name, .. } => format!(
             "{}, probe {name} at t = {} s: {what}",
             case.name,

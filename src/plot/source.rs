@@ -13,6 +13,8 @@ pub enum Source {
     Timeseries,
     /// `bodies.csv`, the rows of this body.
     Body(String),
+    /// `walls.csv`, the rows of this wall.
+    Wall(String),
     /// `gauges.csv`, every row: one column of elevation (m) per gauge.
     Gauges,
     /// `probes/<name>.csv`, the rows of the output time nearest `at`.
@@ -22,6 +24,14 @@ pub enum Source {
         /// The time asked for (s).
         at: f64,
     },
+    /// `probes/<name>.csv`, the rows of the point nearest `s` along the line: a time
+    /// series.
+    ProbePoint {
+        /// The probe.
+        name: String,
+        /// The distance asked for (m).
+        s: f64,
+    },
 }
 
 impl Source {
@@ -30,8 +40,11 @@ impl Source {
         match self {
             Source::Timeseries => "timeseries.csv".into(),
             Source::Body(_) => "bodies.csv".into(),
+            Source::Wall(_) => "walls.csv".into(),
             Source::Gauges => crate::output::gauges::GAUGES_CSV.into(),
-            Source::Probe { name, .. } => format!("probes/{name}.csv"),
+            Source::Probe { name, .. } | Source::ProbePoint { name, .. } => {
+                format!("probes/{name}.csv")
+            }
         }
     }
 
@@ -78,7 +91,15 @@ pub fn read(dir: &Path, case: &Case, source: &Source) -> Result<Table, PlotError
                 known: case.bodies.keys().cloned().collect(),
             });
         }
-        Source::Probe { name, .. } if !case.probes.contains_key(name) => {
+        Source::Wall(name) if !case.walls.contains_key(name) => {
+            return Err(PlotError::UnknownWall {
+                name: name.clone(),
+                known: case.walls.keys().cloned().collect(),
+            });
+        }
+        Source::Probe { name, .. } | Source::ProbePoint { name, .. }
+            if !case.probes.contains_key(name) =>
+        {
             return Err(PlotError::UnknownProbe {
                 name: name.clone(),
                 known: case.probes.keys().cloned().collect(),
@@ -95,16 +116,17 @@ pub fn read(dir: &Path, case: &Case, source: &Source) -> Result<Table, PlotError
             "its header does not start with `time`",
         ));
     }
-    let body_col = header.iter().position(|h| *h == "body");
+    // The text column naming each row's body or wall.
+    let body_col = header.iter().position(|h| *h == "body" || *h == "wall");
     let body = match source {
-        Source::Body(name) => Some(name.as_str()),
+        Source::Body(name) | Source::Wall(name) => Some(name.as_str()),
         _ => None,
     };
     let mut table = Table {
         path: path.clone(),
         columns: header
             .iter()
-            .filter(|h| **h != "body")
+            .filter(|h| **h != "body" && **h != "wall")
             .map(|h| h.to_string())
             .collect(),
         rows: Vec::new(),
@@ -131,6 +153,7 @@ pub fn read(dir: &Path, case: &Case, source: &Source) -> Result<Table, PlotError
     if table.rows.is_empty() {
         let what = match source {
             Source::Body(name) => format!("no row of body `{name}` yet"),
+            Source::Wall(name) => format!("no row of wall `{name}` yet"),
             _ => "no row yet".into(),
         };
         return Err(PlotError::bad(&path, what));
@@ -138,7 +161,28 @@ pub fn read(dir: &Path, case: &Case, source: &Source) -> Result<Table, PlotError
     if let Source::Probe { at, .. } = source {
         select_time(&mut table, *at)?;
     }
+    if let Source::ProbePoint { s, .. } = source {
+        select_point(&mut table, *s);
+    }
     Ok(table)
+}
+
+/// Keeps the rows of the probe's point nearest the distance `s` along its line.
+fn select_point(table: &mut Table, s: f64) {
+    let along = table.column("s");
+    let nearest = along
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .min_by(|a, b| (a - s).abs().total_cmp(&(b - s).abs()))
+        .unwrap_or(f64::NAN);
+    let rows = std::mem::take(&mut table.rows);
+    table.rows = rows
+        .into_iter()
+        .zip(along)
+        .filter(|(_, v)| *v == nearest)
+        .map(|(r, _)| r)
+        .collect();
 }
 
 /// Keeps the rows of the output time nearest `at`, which must lie within the file's times.

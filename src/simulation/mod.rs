@@ -81,11 +81,29 @@ pub struct Simulation {
     faces: WallFaceSet,
     /// The moving walls' frames, filled by the coupling each step.
     frames: Vec<crate::coupling::WallFrame>,
+    /// The tank the fluid is in, when every wall moves together: its owner and the point
+    /// (in its frame) whose acceleration the density diffusion's hydrostatic part takes.
+    tank: Option<(u32, Vec2)>,
     solids: BodySolids,
     /// The bodies' poses, filled by the coupling each step.
     poses: Vec<(Vec2, f64)>,
     /// The absorbing zones.
     damping: Vec<DampingZone>,
+}
+
+/// The tank the fluid is in: when every wall present in the run moves, all with one
+/// motion, that motion's frame is the fluid's at rest (its first wall's owner and
+/// reference point). Otherwise (fixed walls, a moving paddle or lid among them) the
+/// fluid's frame is the world's.
+fn tank_of(walls: &[WallGeometry], moving: &[crate::case::MovingWall]) -> Option<(u32, Vec2)> {
+    let first = moving.first()?;
+    let key = format!("{:?}", first.motion);
+    let together = moving.iter().all(|m| format!("{:?}", m.motion) == key);
+    let all = walls
+        .iter()
+        .filter(|w| !w.settling_only)
+        .all(|w| moving.iter().any(|m| m.name == w.name));
+    (together && all).then_some((first.owner, first.reference))
 }
 
 impl Simulation {
@@ -132,6 +150,7 @@ impl Simulation {
             BoundaryModel::MonaghanKos => 2.0 * scheme.h,
         };
         let moving = case.moving_walls(&walls);
+        let tank = tank_of(&walls, &moving);
         let faces = WallFaceSet::of(&walls, &moving, dx, thickness);
         let solids = BodySolids::of(&bodies);
         let poses = vec![(Vec2::zeros(), 0.0); bodies.len()];
@@ -183,6 +202,7 @@ impl Simulation {
             health_plan,
             faces,
             frames: Vec::new(),
+            tank,
             solids,
             poses,
             damping,
@@ -237,6 +257,14 @@ impl Simulation {
             Rates::Stale
         });
         lap(&mut t, &mut self.phases.neighbour_search);
+        if let Some((owner, reference)) = self.tank {
+            self.coupling.wall_frames(&mut self.frames);
+            if let Some(f) = self.frames.iter().find(|f| f.owner == owner) {
+                let a = f.acceleration_at(f.to_world(reference));
+                let g = self.scheme.gravity;
+                self.scheme.diffusion.in_frame(g, a);
+            }
+        }
         let every = self.compute_reactions || self.walls_due;
         let wanted = every || self.coupling.needs_reactions();
         if !wanted {

@@ -55,8 +55,22 @@ struct Slosh {
     particles: usize,
 }
 
+/// The fluid's mass, summed in the order of the particles' ids (their storage order
+/// changes with the cells they are in; the sum must not).
+fn mass(s: &Simulation) -> f64 {
+    let mut m: Vec<(u32, f64)> = s
+        .fluid
+        .id
+        .iter()
+        .copied()
+        .zip(s.fluid.mass.iter().copied())
+        .collect();
+    m.sort_by_key(|e| e.0);
+    m.iter().map(|e| e.1).sum()
+}
+
 fn run(ctx: &Context, mut sim: Simulation) -> Result<Slosh, Error> {
-    let mass0: f64 = sim.fluid.mass.iter().sum();
+    let mass0 = mass(&sim);
     let mut record = Record::default();
     let mut read = |s: &Simulation| {
         let origin = s
@@ -74,7 +88,7 @@ fn run(ctx: &Context, mut sim: Simulation) -> Result<Slosh, Error> {
     Ok(Slosh {
         record,
         penetration: sim.health.max_wall_penetration,
-        mass: (mass0, sim.fluid.mass.iter().sum()),
+        mass: (mass0, mass(&sim)),
         particles: sim.fluid.len(),
     })
 }
@@ -339,7 +353,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
     }
 
     rows.push(galilean(ctx, &quick, dx)?);
-    rows.push(tilt(ctx, &quick, g, c, t1, dx)?);
+    rows.extend(tilt(ctx, &quick, g, c, t1, dx)?);
     Ok(Report {
         rows,
         plots,
@@ -445,12 +459,21 @@ fn galilean(ctx: &Context, quick: &[&str], dx: f64) -> Result<Row, Error> {
     })
 }
 
-/// A tank under uniform acceleration, reached over three periods of the first mode: the
-/// surface's slope from the water's centre of mass in the tank's frame, averaged over two
-/// periods after one more, against `a/g`. For a plane surface of slope s,
-/// `x_c = −s L² (1 + g h/2c²) / (12 h)`, h the mean depth (the factor: the fluid's
-/// compression under its own weight, which puts more mass under the higher side).
-fn tilt(ctx: &Context, quick: &[&str], g: f64, c: f64, t1: f64, dx: f64) -> Result<Row, Error> {
+/// A tank under uniform acceleration, reached over three periods of the first mode,
+/// averaged over two periods after one more, against `tan θ = a/g`, read two ways: the
+/// case's two gauges in the tank's frame (the surface itself, a support from each side
+/// wall), and the water's centre of mass in the tank's frame (the whole surface's first
+/// moment). For a plane surface of slope s, `x_c = −s L² (1 + g h/2c²) / (12 h)`, h the
+/// mean depth (the factor: the fluid's compression under its own weight, which puts more
+/// mass under the higher side).
+fn tilt(
+    ctx: &Context,
+    quick: &[&str],
+    g: f64,
+    c: f64,
+    t1: f64,
+    dx: f64,
+) -> Result<[Row; 2], Error> {
     let a = 0.05 * g;
     let ramp = 3.0 * t1;
     let (from, to) = (ramp + t1, ramp + 3.0 * t1);
@@ -461,18 +484,60 @@ fn tilt(ctx: &Context, quick: &[&str], g: f64, c: f64, t1: f64, dx: f64) -> Resu
     })?;
     let rho0 = sim.scheme().rho0;
     let h = sim.fluid.mass.iter().sum::<f64>() / (rho0 * WIDTH);
-    let slosh = run(ctx, sim)?;
-    let w = slosh.record.window(from, to);
-    let mean = w.eta.iter().sum::<f64>() / w.eta.len() as f64;
-    let slope = -12.0 * h * mean / (WIDTH * WIDTH * (1.0 + g * h / (2.0 * c * c)));
+    let gauge = |name: &str| sim.case.gauges.get(name).map(|g| g.x);
+    let (Some(xl), Some(xr)) = (gauge("left"), gauge("right")) else {
+        return Err(Error::Mismatch {
+            case: ctx.name.clone(),
+            key: "gauges.left and gauges.right".into(),
+            actual: 0.0,
+            expected: 2.0,
+        });
+    };
+    // The gauges' difference, in the tank's frame, every step of the window.
+    let mut differences = Vec::new();
+    let mut com = Vec::new();
+    let mut sim = sim;
+    let read = |s: &Simulation, differences: &mut Vec<f64>, com: &mut Vec<f64>| {
+        if s.time < from {
+            return;
+        }
+        let Some(f) = s.wall_frame("tank") else {
+            return;
+        };
+        let up = f.rotate(crate::math::Vec2::new(0.0, 1.0));
+        let level = |x: f64| {
+            s.surface_along(f.to_world(crate::math::Vec2::new(x, 0.0)), up)
+                .unwrap_or(f64::NAN)
+        };
+        differences.push(level(xl) - level(xr));
+        let n = s.fluid.len() as f64;
+        com.push(s.fluid.pos.iter().map(|p| p.x).sum::<f64>() / n - f.state.origin.x - 0.5 * WIDTH);
+    };
+    let mut next = from;
+    sim.advance_to(to, |s| {
+        // Every hundredth of a period is plenty for a mean over two.
+        if s.time >= next {
+            read(s, &mut differences, &mut com);
+            next = s.time + 0.01 * t1;
+        }
+    })
+    .map_err(|e| ctx.run_error(e))?;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let by_gauges = mean(&differences) / (xr - xl);
+    let by_mass = -12.0 * h * mean(&com) / (WIDTH * WIDTH * (1.0 + g * h / (2.0 * c * c)));
     let expected = a / g;
-    Ok(Row {
-        case: format!("{} accelerating at {:.4} m/s² (dx = {dx} m)", ctx.name, a),
+    let case = format!("{} accelerating at {:.4} m/s² (dx = {dx} m)", ctx.name, a);
+    let row = |how: &str, slope: f64| Row {
+        case: case.clone(),
         quantity: format!(
-            "surface slope against a/g = {expected:.3}, mean over {from:.2}–{to:.2} s"
+            "surface slope from {how} against a/g = {expected:.3}, mean over {from:.2}–{to:.2} s"
         ),
         measure: "|tan θ − a/g| / (a/g)".into(),
-        error: (slope - expected).abs() / expected,
+        error: (slope.abs() - expected).abs() / expected,
         target: Some(TILT),
-    })
+    };
+    Ok([
+        row("the gauges (x = 0.05, 0.95 m)", by_gauges),
+        row("the centre of mass", by_mass),
+    ])
 }

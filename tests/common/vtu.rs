@@ -65,3 +65,18 @@ fn quoted<'a>(s: &'a str, key: &str) -> Option<&'a str> {
 fn attr<T: std::str::FromStr>(s: &str, key: &str) -> Option<T> {
     quoted(s, key)?.parse().ok()
 }
+
+/// The points of a `.vtu` file, read with vtkio (as a reader of the format would).
+#[allow(dead_code)]
+pub fn read_points(path: &std::path::Path) -> Vec<[f64; 3]> {
+    use vtkio::model::{DataSet, Piece};
+    let vtk = vtkio::Vtk::import(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        panic!("{} is not an unstructured grid", path.display());
+    };
+    let Some(Piece::Inline(piece)) = pieces.into_iter().next() else {
+        panic!("{} holds no inline piece", path.display());
+    };
+    let xyz: Vec<f64> = piece.points.cast_into().expect("numeric points");
+    xyz.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+}
