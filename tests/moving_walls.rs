@@ -141,6 +141,27 @@ frame = "tank"
     for r in &gauges {
         assert!(r[1].abs() < 0.1 * 0.02, "t = {}: elevation {}", r[0], r[1]);
     }
+    // The sensor's record and the wall's load plot; the pictures draw the moving walls.
+    let o = out.to_str().unwrap();
+    for args in [
+        vec!["plot", o, "pressure", "--probe", "side", "--point", "0.2"],
+        vec!["plot", o, "fluid_fx", "fluid_fy", "--wall", "tank"],
+        vec!["render", o, "--every", "10"],
+    ] {
+        let r = sphfsi(&args);
+        assert!(r.status.success(), "{args:?}: {}", String::from_utf8_lossy(&r.stderr));
+    }
+    assert!(out.join("plots/side_s0.2_pressure.png").is_file());
+    assert!(out.join("plots/tank_fluid_fx_fluid_fy.png").is_file());
+    assert!(out.join("render/fluid_000010.png").is_file());
+    // The wall's vertical force is the water's weight (ρ g h L = 3924 N/m), within the
+    // hydrostatic accuracy of 2 %.
+    let walls = rows(&out.join("walls.csv"));
+    let fy = walls.last().unwrap()[9];
+    assert!((fy + 3924.0).abs() < 0.02 * 3924.0, "{fy}");
+    let unknown = sphfsi(&["plot", o, "fluid_fx", "--wall", "lid"]);
+    assert_eq!(unknown.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("no wall `lid`"));
 }
 
 /// A tank rolled about a pivot by a measured angle (`paddle = "flap"`, a spline through

@@ -321,6 +321,29 @@ pub(super) fn validate_bodies(
                 "period must be positive",
             ));
         }
+        match &b.motion {
+            Some(MotionSpec::Oscillation {
+                cycles: Some(n), ..
+            }) if !(n.is_finite() && *n > 0.0) => {
+                return Err(invalid(
+                    text,
+                    origin,
+                    &format!("{key}.motion"),
+                    format!("cycles must be positive, got {n}"),
+                ));
+            }
+            Some(MotionSpec::UniformAcceleration { ramp, .. })
+                if !(ramp.is_finite() && *ramp >= 0.0) =>
+            {
+                return Err(invalid(
+                    text,
+                    origin,
+                    &format!("{key}.motion"),
+                    format!("ramp must be zero or positive, got {ramp} s"),
+                ));
+            }
+            _ => {}
+        }
         if !(b.friction >= 0.0 && b.friction.is_finite()) {
             return Err(invalid(
                 text,

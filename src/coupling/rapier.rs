@@ -371,7 +371,10 @@ impl Coupling for RapierCoupling {
         }
         // The velocities before the step, in a buffer kept between steps (no allocation).
         self.poses_before.clone_from(&self.poses);
-        self.world.step();
+        // Moving walls alone need no rapier step: their poses are their motions'.
+        if !self.bodies.is_empty() {
+            self.world.step();
+        }
         self.time = t_next;
         self.refresh_poses();
         self.place_walls(t_next, true);

@@ -240,6 +240,15 @@ impl RunFiles {
     pub fn frame(&mut self, sim: &mut Simulation) -> Result<(), RunError> {
         sim.refresh_pressure();
         self.timeseries.row(&sim.diagnostics().csv_row())?;
+        // The start's boundary frame is written with the case; the later ones here, before
+        // the fluid's, whose picture (`run --render`) draws the walls of its time.
+        if let Some(pvd) = &mut self.boundary_pvd
+            && self.frames > 0
+        {
+            let name = format!("boundary/boundary_{:06}.vtu", self.frames);
+            write_boundary(&self.dir.join(&name), &sim.boundary)?;
+            pvd.push(sim.time, name)?;
+        }
         if self.vtk {
             let name = format!("fluid/fluid_{:06}.vtu", self.frames);
             let path = self.dir.join(&name);
@@ -286,14 +295,6 @@ impl RunFiles {
                     w.moment
                 ))?;
             }
-        }
-        // The start's boundary frame is written with the case; the later ones here.
-        if let Some(pvd) = &mut self.boundary_pvd
-            && self.frames > 0
-        {
-            let name = format!("boundary/boundary_{:06}.vtu", self.frames);
-            write_boundary(&self.dir.join(&name), &sim.boundary)?;
-            pvd.push(sim.time, name)?;
         }
         if let Some(pvd) = &mut self.bodies_pvd {
             let name = format!("bodies/bodies_{:06}.vtu", self.frames);

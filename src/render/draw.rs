@@ -139,6 +139,14 @@ pub struct Dots<'a> {
     pub radius: f32,
 }
 
+/// Draws wall particles at `points` in the walls' grey.
+pub fn dots(pix: &mut Pixmap, view: &View, points: &[[f32; 2]], radius: f32) {
+    for &p in points {
+        let (x, y) = view.px(p);
+        disc(pix, x, y, radius, WALL);
+    }
+}
+
 /// What stays the same in every frame: the background with the walls and the colour bar.
 pub fn background(
     w: u32,

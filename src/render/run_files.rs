@@ -19,8 +19,34 @@ pub struct BoundaryPoints {
 /// from `dir/boundary/boundary_000000.vtu`; `walls` is the number of walls of the case,
 /// whose owners come first. A folder without the file has no walls to draw.
 pub fn boundary(dir: &Path, walls: usize) -> Result<BoundaryPoints, RenderError> {
+    boundary_frame(dir, 0, walls)
+}
+
+/// The file of the boundary at output `k`: written at every output when walls move.
+pub fn boundary_path(dir: &Path, k: usize) -> std::path::PathBuf {
+    dir.join("boundary").join(format!("boundary_{k:06}.vtu"))
+}
+
+/// The number of the last boundary frame in `dir/boundary` (0 without any).
+pub fn last_boundary_frame(dir: &Path) -> usize {
+    std::fs::read_dir(dir.join("boundary"))
+        .into_iter()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            name.strip_prefix("boundary_")?
+                .strip_suffix(".vtu")?
+                .parse::<usize>()
+                .ok()
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// [`boundary`] at output `k` (an empty set where the run wrote no such frame).
+pub fn boundary_frame(dir: &Path, k: usize, walls: usize) -> Result<BoundaryPoints, RenderError> {
     use vtkio::model::{DataSet, IOBuffer};
-    let path = dir.join("boundary").join("boundary_000000.vtu");
+    let path = boundary_path(dir, k);
     if !path.is_file() {
         return Ok(BoundaryPoints::default());
     }

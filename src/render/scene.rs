@@ -30,6 +30,9 @@ pub(crate) struct Scene {
     radius: f32,
     dx: f64,
     bodies: Vec<(String, crate::case::BodyShape)>,
+    /// When walls move: the run's folder, the number of walls and the dots' radius (px),
+    /// to draw each frame's walls where they are.
+    moving_walls: Option<(std::path::PathBuf, usize, f32)>,
     field: Field,
     flow: Option<Flow>,
 }
@@ -92,6 +95,10 @@ impl Scene {
         let mut start = Vec::new();
         file.positions(&mut start)?;
         let boundary = run_files::boundary(dir, info.walls)?;
+        // Moving walls are drawn in every frame where they are, from the boundary's frames.
+        let moving_walls = run_files::boundary_path(dir, 1)
+            .is_file()
+            .then(|| (dir.to_path_buf(), info.walls));
         let (lo, hi) = match range {
             RangeSource::Given(r) => r,
             RangeSource::Frames(frames) => auto_range(field, extremes(frames, field)?),
@@ -110,8 +117,15 @@ impl Scene {
         let caption = field.caption();
         let layout = Layout::new(h, &caption, &draw::tick_labels(lo, hi));
         let plot_w = (w as f64 - layout.strip as f64).max(w as f64 / 2.0);
+        // A moving tank's view holds it at its last frame too.
+        let last = match &moving_walls {
+            Some((d, n)) => {
+                run_files::boundary_frame(d, run_files::last_boundary_frame(d), *n)?.all
+            }
+            None => Vec::new(),
+        };
         let view = View::fit(
-            start.iter().chain(&boundary.all).copied(),
+            start.iter().chain(&boundary.all).chain(&last).copied(),
             info.dx,
             plot_w,
             h as f64,
@@ -121,7 +135,11 @@ impl Scene {
         let radius = ((0.5 * info.dx * view.s) as f32).max(0.7);
         let wall_radius = (0.3 * info.dx * view.s).max(0.7) as f32;
         let walls = draw::Dots {
-            points: &boundary.walls,
+            points: if moving_walls.is_some() {
+                &[]
+            } else {
+                &boundary.walls
+            },
             radius: wall_radius,
         };
         let background = draw::background(w, h, layout, &view, walls, &scale, &caption)
@@ -161,6 +179,7 @@ impl Scene {
             radius,
             dx: info.dx,
             bodies: info.bodies,
+            moving_walls: moving_walls.map(|(d, n)| (d, n, wall_radius)),
             field,
             flow,
         })
@@ -240,6 +259,22 @@ impl Scene {
         file.positions(&mut pos)?;
         file.field(self.field, &mut val)?;
         pix.data_mut().copy_from_slice(self.background.data());
+        if let Some((dir, walls, radius)) = &self.moving_walls {
+            // Output k's fluid frame is `fluid_<k>`: its walls are `boundary_<k>`.
+            let k = frame
+                .stem()
+                .rsplit('_')
+                .next()
+                .and_then(|n| n.parse::<usize>().ok())
+                .unwrap_or(0);
+            let here = run_files::boundary_frame(dir, k, *walls)?;
+            let points = if here.walls.is_empty() {
+                run_files::boundary(dir, *walls)?.walls
+            } else {
+                here.walls
+            };
+            draw::dots(pix, &self.view, &points, *radius);
+        }
         for (&p, &v) in pos.iter().zip(&val) {
             let (x, y) = self.view.px(p);
             draw::disc(pix, x, y, self.radius, self.scale.colour(v));
