@@ -149,7 +149,11 @@ frame = "tank"
         vec!["render", o, "--every", "10"],
     ] {
         let r = sphfsi(&args);
-        assert!(r.status.success(), "{args:?}: {}", String::from_utf8_lossy(&r.stderr));
+        assert!(
+            r.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&r.stderr)
+        );
     }
     assert!(out.join("plots/side_s0.2_pressure.png").is_file());
     assert!(out.join("plots/tank_fluid_fx_fluid_fy.png").is_file());
@@ -265,5 +269,18 @@ density = 2500.0
     assert!(
         bodies.last().unwrap()[3] > 0.2,
         "the box rose with the tank"
+    );
+}
+
+/// `sphfsi check` names each moving wall, its motion, its reference point and the box it
+/// sweeps over the run (which the default domain covers).
+#[test]
+fn check_tells_what_a_moving_wall_sweeps() {
+    let o = sphfsi(&["check", "cases/sloshing.toml"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("moving wall `tank`: oscillation, moments about (0.5, 0.5) m; it sweeps [-0.0100, 1.0100] × [0.0000, 1.0000] m"),
+        "{out}"
     );
 }

@@ -140,6 +140,18 @@ impl MotionSpec {
         }
     }
 
+    /// The motion's `type`, as the case writes it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            MotionSpec::Constant { .. } => "constant",
+            MotionSpec::UniformAcceleration { .. } => "uniform_acceleration",
+            MotionSpec::Oscillation { .. } => "oscillation",
+            MotionSpec::Piston(_) => "piston",
+            MotionSpec::Flap(_) => "flap",
+            MotionSpec::File(_) => "file",
+        }
+    }
+
     /// The point a rotation turns about, where the motion names one.
     pub fn pivot(&self) -> Option<[f64; 2]> {
         match self {

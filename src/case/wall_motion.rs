@@ -84,11 +84,20 @@ impl Case {
             return None;
         }
         let (mut lo, mut hi) = (Vec2::repeat(f64::INFINITY), Vec2::repeat(f64::NEG_INFINITY));
-        for m in &moving {
-            for (_, p) in self.sweep(&walls[m.owner as usize], &m.motion) {
-                lo = lo.inf(&p);
-                hi = hi.sup(&p);
-            }
+        for (a, b) in moving.iter().filter_map(|m| self.swept_by_wall(walls, m)) {
+            lo = lo.inf(&a);
+            hi = hi.sup(&b);
+        }
+        Some((lo, hi))
+    }
+
+    /// The box moving wall `m`'s outline sweeps from t = 0 to `time.end`.
+    pub fn swept_by_wall(&self, walls: &[WallGeometry], m: &MovingWall) -> Option<(Vec2, Vec2)> {
+        let wall = walls.get(m.owner as usize)?;
+        let (mut lo, mut hi) = (Vec2::repeat(f64::INFINITY), Vec2::repeat(f64::NEG_INFINITY));
+        for (_, p) in self.sweep(wall, &m.motion) {
+            lo = lo.inf(&p);
+            hi = hi.sup(&p);
         }
         Some((lo, hi))
     }

@@ -115,12 +115,32 @@ pub fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
         steps * n as f64,
         count(steps * n as f64 / rate)
     );
-    for (name, b) in &c.bodies {
-        if let Some(sphfsi::case::MotionSpec::File(f)) = &b.motion
+    // Every moving wall: its motion, where its pivot is, and the box it sweeps.
+    for m in c.moving_walls(sim.walls()) {
+        let (lo, hi) = c
+            .swept_by_wall(sim.walls(), &m)
+            .unwrap_or((m.reference, m.reference));
+        println!(
+            "moving wall `{}`: {}, moments about ({}, {}) m; it sweeps [{:.4}, {:.4}] × [{:.4}, {:.4}] m to t = {} s",
+            m.name,
+            c.walls[&m.name].motion().map_or("fixed", |s| s.kind()),
+            m.reference.x,
+            m.reference.y,
+            lo.x,
+            hi.x,
+            lo.y,
+            hi.y,
+            c.time.end
+        );
+    }
+    let walls = c.walls.iter().map(|(n, w)| (n, w.motion()));
+    let bodies = c.bodies.iter().map(|(n, b)| (n, b.motion.as_ref()));
+    for (name, motion) in bodies.chain(walls) {
+        if let Some(sphfsi::case::MotionSpec::File(f)) = motion
             && let Some(s) = &f.signal
         {
             println!(
-                "paddle      `{name}`: {:?} signal from {}, to t = {} s",
+                "signal      `{name}`: {:?} signal from {}, to t = {} s",
                 f.paddle,
                 f.path,
                 s.end()
@@ -128,7 +148,7 @@ pub fn cmd_check(path: &Path, set: &[String]) -> ExitCode {
             if s.end() < c.time.end {
                 println!(
                     "warning     `{name}`: the signal ends at {} s, before time.end = {} s: \
-                     the paddle holds its last position after it",
+                     it holds its last position after it",
                     s.end(),
                     c.time.end
                 );
