@@ -44,11 +44,14 @@ pub struct Diagnostics {
     pub momentum_x: f64,
     /// `Σ m v`, y component (kg/s per metre of depth).
     pub momentum_y: f64,
+    /// The mass of the particles that left the domain (kg/m): with `fluid_mass`, the
+    /// initial mass.
+    pub escaped_mass: f64,
 }
 
 impl Diagnostics {
     /// CSV header, in field order.
-    pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max,momentum_x,momentum_y";
+    pub const HEADER: &'static str = "time,step,dt,particles,fluid_mass,kinetic_energy,potential_energy,max_speed,front_x,column_height,rho_min,rho_max,p_max,momentum_x,momentum_y,escaped_mass";
 
     /// Measures `fluid`.
     pub fn measure(fluid: &Fluid, gravity: Vec2, dx: f64) -> Self {
@@ -87,7 +90,7 @@ impl Diagnostics {
     /// The CSV row, in [`Diagnostics::HEADER`] order.
     pub fn csv_row(&self) -> String {
         format!(
-            "{:.9e},{},{:.6e},{},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+            "{:.9e},{},{:.6e},{},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.12e}",
             self.time,
             self.step,
             self.dt,
@@ -102,7 +105,8 @@ impl Diagnostics {
             self.rho_max,
             self.p_max,
             self.momentum_x,
-            self.momentum_y
+            self.momentum_y,
+            self.escaped_mass
         )
     }
 }

@@ -118,3 +118,57 @@ fn particles_inside_a_body_or_beyond_a_wall_count_their_depth() {
     );
     assert!((w[0].value - 2.0).abs() < 0.1, "{w:?}");
 }
+
+/// Splash is not a leak: the main job's water that goes over its open tank's 4 m walls
+/// (from about 2 s) is `escaped`, counted in `summary.json` and `timeseries.csv`, and
+/// warns of nothing; at every output time the mass in the domain plus the escaped mass
+/// is the initial mass to round-off (n ε of the sum, n the particles). The dam break,
+/// whose water stays in, keeps its mass the same way.
+#[test]
+fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
+    for (case, end, escapes) in [
+        ("dam_break_floating_box", "time.end=3.0", true),
+        ("dam_break", "time.end=1.0", false),
+    ] {
+        let dir = fresh_dir(&format!("budget-{case}"));
+        let out = run(case, &dir, &[end, "output.vtk=false"]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let s = summary(&dir);
+        let warned: Vec<&str> = s["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w["quantity"].as_str().unwrap())
+            .collect();
+        assert!(!warned.contains(&"escaped_particles"), "{case}: {s}");
+        let escaped = s["escaped_particles"].as_u64().unwrap();
+        assert_eq!(escaped > 0, escapes, "{case}: {escaped} escaped");
+        let text = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+        let mut lines = text.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+        let (m, e, n) = (col("fluid_mass"), col("escaped_mass"), col("particles"));
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+            .collect();
+        let initial = rows[0][m];
+        for r in &rows {
+            let tolerance = r[n] * f64::EPSILON * initial;
+            assert!(
+                (r[m] + r[e] - initial).abs() <= tolerance,
+                "{case} at t = {}: {} + {} against {initial}",
+                r[0],
+                r[m],
+                r[e]
+            );
+        }
+        // The CSV holds 13 significant digits.
+        let last = s["escaped_mass"].as_f64().unwrap();
+        assert!((rows.last().unwrap()[e] - last).abs() <= 1e-12 * initial, "{last}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -161,7 +161,7 @@ fn main_job_at_half_dx_keeps_fluid_out_of_the_box_with_flat_memory() {
     println!(
         "dx = {DX} m: {} fluid particles ({} lost from the domain), {} boundary, {} steps to t = {} s, {wall:.0} s wall ({} s in the run)",
         summary["fluid_particles"],
-        summary["lost_particles"],
+        summary["escaped_particles"],
         summary["boundary_particles"],
         summary["steps"],
         summary["end_time"],
@@ -189,7 +189,7 @@ fn main_job_at_half_dx_keeps_fluid_out_of_the_box_with_flat_memory() {
             // holds every particle.
             let dx: f64 = DX.parse().unwrap();
             let start = summary["fluid_particles"].as_u64().unwrap()
-                + summary["lost_particles"].as_u64().unwrap();
+                + summary["escaped_particles"].as_u64().unwrap();
             assert_eq!(pts.len() as u64, start, "particles in the first frame");
             assert!(
                 (-dx..=0.0).contains(&depth),

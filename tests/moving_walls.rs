@@ -202,7 +202,7 @@ fn a_tank_rolled_by_a_measured_angle_about_its_pivot_turns_rigidly() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = summary(&out);
     assert!(s.contains("\"max_wall_penetration\": 0.0"), "{s}");
-    assert!(s.contains("\"lost_particles\": 0"), "{s}");
+    assert!(s.contains("\"escaped_particles\": 0"), "{s}");
     for r in rows(&out.join("walls.csv")) {
         // time, wall, x, y, angle: about the pivot, which stays.
         let exact = -0.05 * libm::sin(std::f64::consts::TAU * r[0]);

@@ -26,10 +26,15 @@ pub struct HealthSpec {
     /// face, in dx (default 0.5).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_penetration: Option<f64>,
-    /// Fluid particles that may leave the domain before a warning (default 0: the first
-    /// one warns).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lost_particles: Option<u64>,
+    /// Fluid particles that may leave the domain over an open side (splash over a rim)
+    /// before a warning; without it splash never warns. (A particle through a wall is a
+    /// leak: `wall_penetration`.)
+    #[serde(
+        default,
+        alias = "lost_particles",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub escaped_particles: Option<u64>,
 }
 
 impl HealthSpec {

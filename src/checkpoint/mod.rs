@@ -44,6 +44,8 @@ pub struct SimState<'a> {
     pub removed: usize,
     /// Fluid particles that left the domain.
     pub lost: usize,
+    /// Their mass (kg/m).
+    pub escaped_mass: f64,
     /// Simulated time (s).
     pub time: f64,
     /// Steps taken.

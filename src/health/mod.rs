@@ -26,8 +26,8 @@ pub enum Quantity {
     DensitySpread,
     /// Share of the fluid particles closer than the pair distance to another.
     ClosePairs,
-    /// Fluid particles that left the domain.
-    LostParticles,
+    /// Fluid particles that left the domain over an open side (splash, not a leak).
+    EscapedParticles,
     /// The time step as a fraction of the first one.
     TimeStep,
     /// Deepest a fluid particle's centre stood beyond a wall or body face, in dx.
@@ -40,7 +40,7 @@ impl Quantity {
         match self {
             Quantity::DensitySpread => "density_spread",
             Quantity::ClosePairs => "close_pairs",
-            Quantity::LostParticles => "lost_particles",
+            Quantity::EscapedParticles => "escaped_particles",
             Quantity::TimeStep => "time_step",
             Quantity::WallPenetration => "wall_penetration",
         }
@@ -63,9 +63,9 @@ impl Quantity {
                 100.0 * value,
                 100.0 * limit
             ),
-            Quantity::LostParticles => {
-                format!("{value} fluid particles left the domain (limit {limit})")
-            }
+            Quantity::EscapedParticles => format!(
+                "{value} fluid particles left the domain over an open side (limit {limit}, health.escaped_particles)"
+            ),
             Quantity::TimeStep => {
                 format!("the time step fell to {value:.3} of the first step's (limit {limit:.3})")
             }

@@ -52,8 +52,9 @@ pub struct HealthPlan {
     pub time_step_fraction: f64,
     /// Deepest penetration beyond a face (dx).
     pub wall_penetration: f64,
-    /// Lost particles allowed.
-    pub lost_particles: u64,
+    /// Particles that may escape over an open side before a warning (infinite: splash is
+    /// not a failure).
+    pub escaped_particles: f64,
     /// Stop at the first warning.
     pub stop_on_warning: bool,
 }
@@ -75,7 +76,7 @@ impl HealthPlan {
             pair_share: h.pair_share.unwrap_or(PAIR_SHARE),
             time_step_fraction: h.time_step_fraction.unwrap_or(TIME_STEP_FRACTION),
             wall_penetration: h.wall_penetration.unwrap_or(WALL_PENETRATION),
-            lost_particles: h.lost_particles.unwrap_or(0),
+            escaped_particles: h.escaped_particles.map_or(f64::INFINITY, |n| n as f64),
             stop_on_warning: case.time.stop_on_warning,
         }
     }

@@ -26,8 +26,10 @@ pub struct Summary {
     pub dx: f64,
     /// Sound speed (m/s).
     pub sound_speed: f64,
-    /// Fluid particles removed because they left the domain (splashes).
-    pub lost_particles: usize,
+    /// Fluid particles removed because they left the domain over an open side (splash).
+    pub escaped_particles: usize,
+    /// Their mass (kg/m): the fluid's mass in the domain plus this is the initial mass.
+    pub escaped_mass: f64,
     /// Simulated time reached (s).
     pub end_time: f64,
     /// Steps taken.

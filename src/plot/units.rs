@@ -8,7 +8,7 @@ pub fn units(column: &str) -> Option<&'static str> {
         // timeseries.csv (src/diagnostics.rs)
         "time" | "dt" => "s",
         "step" | "particles" => "",
-        "fluid_mass" => "kg/m",
+        "fluid_mass" | "escaped_mass" => "kg/m",
         "kinetic_energy" | "potential_energy" => "J/m",
         "max_speed" => "m/s",
         "front_x" | "column_height" => "m",

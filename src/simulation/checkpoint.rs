@@ -21,6 +21,7 @@ impl Simulation {
             reactions: Cow::Borrowed(&self.reactions),
             removed: self.removed,
             lost: self.lost,
+            escaped_mass: self.escaped_mass,
             time: self.time,
             step: self.step,
             dt: self.dt,
@@ -56,6 +57,7 @@ impl Simulation {
         self.reactions = state.reactions.into_owned();
         self.removed = state.removed;
         self.lost = state.lost;
+        self.escaped_mass = state.escaped_mass;
         self.time = state.time;
         self.step = state.step;
         self.dt = state.dt;

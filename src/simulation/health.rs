@@ -48,9 +48,9 @@ impl Simulation {
         );
         let lost = self.lost as f64;
         h.observe(
-            Quantity::LostParticles,
+            Quantity::EscapedParticles,
             lost,
-            plan.lost_particles as f64,
+            plan.escaped_particles,
             t,
             step,
         );

@@ -41,8 +41,12 @@ pub struct Simulation {
     pub boundary: Boundary,
     /// Fluid particles removed at start-up (inside or too close to a wall).
     pub removed: usize,
-    /// Fluid particles removed during the run because they left the domain.
+    /// Fluid particles removed during the run because they left the domain: escaped, over
+    /// an open wall's rim or through an open side (a particle that crosses a wall or body
+    /// face on its way is a leak, which the health monitor's penetration reports).
     pub lost: usize,
+    /// Their mass (kg/m): the fluid's mass in the domain plus this is the initial mass.
+    pub escaped_mass: f64,
     /// Simulated time (s).
     pub time: f64,
     /// Steps taken.
@@ -185,6 +189,7 @@ impl Simulation {
             dt: 0.0,
             domain: (domain_min, domain_max),
             lost: 0,
+            escaped_mass: 0.0,
             reactions: Vec::new(),
             compute_reactions: false,
             walls_due: true,
@@ -464,6 +469,11 @@ impl Simulation {
             .collect();
         let initial = self.fluid.len() + self.lost;
         self.lost += self.fluid.len() - keep.len();
+        // In storage order, which depends on positions only: the same sum on any thread count.
+        self.escaped_mass += (0..self.fluid.len())
+            .filter(|&i| escaped(&self.fluid.pos[i]))
+            .map(|i| self.fluid.mass[i])
+            .sum::<f64>();
         let (id, p, v) = (
             self.fluid.id[first],
             self.fluid.pos[first],

@@ -248,6 +248,7 @@ impl Simulation {
         d.time = self.time;
         d.step = self.step;
         d.dt = self.dt;
+        d.escaped_mass = self.escaped_mass;
         d
     }
 }

@@ -122,6 +122,7 @@ pub fn folder_row(p: &Prepared, i: usize, out: &Path) -> Row {
     row.steps = s["steps"].as_u64();
     row.particles = s["fluid_particles"].as_u64();
     row.max_wall_penetration = s["max_wall_penetration"].as_f64();
+    row.escaped_particles = s["escaped_particles"].as_u64();
     row.warnings = s["warnings"].as_array().map(|w| warning_cell(w));
     if row.status == Status::Done {
         row.metrics = p

@@ -63,6 +63,8 @@ pub struct Row {
     pub particles: Option<u64>,
     /// Deepest penetration beyond a wall or body face (dx).
     pub max_wall_penetration: Option<f64>,
+    /// Fluid particles that left the domain over an open side (splash).
+    pub escaped_particles: Option<u64>,
     /// The health warnings: their count and quantities (`2: density_spread
     /// wall_penetration`), empty for none.
     pub warnings: Option<String>,
@@ -80,6 +82,7 @@ impl Row {
             steps: None,
             particles: None,
             max_wall_penetration: None,
+            escaped_particles: None,
             warnings: None,
             metrics: vec![None; n_metrics],
         }
@@ -117,6 +120,7 @@ pub fn table(sweep: &Sweep, runs: &[RunPlan], rows: &[Row]) -> String {
             "steps",
             "particles",
             "max_wall_penetration",
+            "escaped_particles",
             "warnings",
         ]
         .map(String::from),
@@ -134,6 +138,7 @@ pub fn table(sweep: &Sweep, runs: &[RunPlan], rows: &[Row]) -> String {
         cells.push(opt(&row.steps));
         cells.push(opt(&row.particles));
         cells.push(opt(&row.max_wall_penetration));
+        cells.push(opt(&row.escaped_particles));
         cells.push(row.warnings.clone().unwrap_or_default());
         cells.extend(row.metrics.iter().map(opt));
         cells.push(row.status.message().to_string());
