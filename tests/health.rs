@@ -168,7 +168,10 @@ fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
         }
         // The CSV holds 13 significant digits.
         let last = s["escaped_mass"].as_f64().unwrap();
-        assert!((rows.last().unwrap()[e] - last).abs() <= 1e-12 * initial, "{last}");
+        assert!(
+            (rows.last().unwrap()[e] - last).abs() <= 1e-12 * initial,
+            "{last}"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -14,7 +14,7 @@ pub const SUMMARY_CLOCK: [&str; 4] = [
 
 /// The fields of `summary.json` every run has: a renamed one would drop out of the
 /// comparison.
-const SUMMARY_RUN: [&str; 11] = [
+const SUMMARY_RUN: [&str; 12] = [
     "status",
     "steps",
     "end_time",
@@ -22,7 +22,8 @@ const SUMMARY_RUN: [&str; 11] = [
     "fluid_particles",
     "boundary_particles",
     "removed_particles",
-    "lost_particles",
+    "escaped_particles",
+    "escaped_mass",
     "max_wall_penetration",
     "time_of_max_wall_penetration",
     "warnings",
