@@ -146,6 +146,7 @@ frame = "tank"
     for args in [
         vec!["plot", o, "pressure", "--probe", "side", "--point", "0.2"],
         vec!["plot", o, "fluid_fx", "fluid_fy", "--wall", "tank"],
+        vec!["plot", o, "fluid_moment", "--wall", "tank"],
         vec!["render", o, "--every", "10"],
     ] {
         let r = sphfsi(&args);

@@ -1,7 +1,7 @@
 //! The units of every column a run writes, as its writers document them. The run is 2D:
 //! masses, energies, momenta and forces are per metre of depth.
 
-/// The units of `column` of `timeseries.csv`, `bodies.csv` or a probe's file; `None` for
+/// The units of `column` of `timeseries.csv`, `bodies.csv`, `walls.csv` or a probe's file; `None` for
 /// a column none of them has. A count (`step`, `particles`) has no units (`""`).
 pub fn units(column: &str) -> Option<&'static str> {
     Some(match column {
@@ -15,13 +15,13 @@ pub fn units(column: &str) -> Option<&'static str> {
         "rho_min" | "rho_max" => "kg/m³",
         "p_max" => "Pa",
         "momentum_x" | "momentum_y" => "kg/s",
-        // bodies.csv (src/output/files.rs)
+        // bodies.csv and walls.csv (src/output/files.rs)
         "x" | "y" => "m",
         "angle" => "rad",
         "vx" | "vy" => "m/s",
         "omega" => "rad/s",
         "fluid_fx" | "fluid_fy" => "N/m",
-        "fluid_torque" => "N·m/m",
+        "fluid_torque" | "fluid_moment" => "N·m/m",
         // probes/<name>.csv (src/output/probes.rs)
         "s" => "m",
         "u" | "v" => "m/s",
