@@ -11,34 +11,11 @@
 //! `BENCH_STEPS=n` steps per block (default 100), `BENCH_BLOCKS=n` blocks each (default
 //! 5), `BENCH_SET="key=value;..."` case overrides (e.g. `discretization.dx=0.02`).
 
-use sphfsi::{Case, Simulation};
+mod common;
+
+use common::{block, env_or};
+use sphfsi::Simulation;
 use std::path::Path;
-use std::time::Instant;
-
-fn env_or(var: &str, default: u64) -> u64 {
-    std::env::var(var)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
-}
-
-fn build(text: &str, sets: &[String]) -> Simulation {
-    let loaded = Case::from_text(text, "sloshing", sets).expect("case loads");
-    let mut sim = Simulation::new(&loaded).expect("case builds");
-    for _ in 0..20 {
-        sim.advance(f64::INFINITY).expect("no divergence");
-    }
-    sim
-}
-
-/// Seconds per step over `steps` steps.
-fn block(sim: &mut Simulation, steps: u64) -> f64 {
-    let t = Instant::now();
-    for _ in 0..steps {
-        sim.advance(f64::INFINITY).expect("no divergence");
-    }
-    t.elapsed().as_secs_f64() / steps as f64
-}
 
 fn main() {
     if std::env::args().any(|a| a == "--list") {
@@ -53,14 +30,7 @@ fn main() {
         .filter(|l| !l.starts_with("motion = "))
         .map(|l| format!("{l}\n"))
         .collect();
-    let sets: Vec<String> = std::env::var("BENCH_SET")
-        .map(|s| {
-            s.split(';')
-                .filter(|s| !s.is_empty())
-                .map(str::to_string)
-                .collect()
-        })
-        .unwrap_or_default();
+    let sets = common::overrides();
     let gliding = fixed
         .replace(
             "fluid_side = \"inside\"\n",
@@ -71,9 +41,15 @@ fn main() {
             "max = [1.0, 0.5]\nvelocity = [0.5, 0.0]\n",
         );
     let mut sims = [
-        ("tank fixed", build(&fixed, &sets)),
-        ("tank gliding at 0.5 m/s", build(&gliding, &sets)),
-        ("tank swaying (the case)", build(&text, &sets)),
+        ("tank fixed", common::build(&fixed, "sloshing", &sets, 20)),
+        (
+            "tank gliding at 0.5 m/s",
+            common::build(&gliding, "sloshing", &sets, 20),
+        ),
+        (
+            "tank swaying (the case)",
+            common::build(&text, "sloshing", &sets, 20),
+        ),
     ];
     let n = sims[0].1.fluid.len() as f64;
     let mut times = vec![Vec::new(); sims.len()];

@@ -11,34 +11,11 @@
 //! `BENCH_STEPS=n` steps per block (default 40), `BENCH_BLOCKS=n` blocks each (default 5),
 //! `BENCH_SET="key=value;..."` case overrides (e.g. `discretization.dx=0.02`).
 
-use sphfsi::{Case, Simulation};
+mod common;
+
+use common::{block, env_or};
 use std::path::Path;
 use std::time::Instant;
-
-fn env_or(var: &str, default: u64) -> u64 {
-    std::env::var(var)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
-}
-
-fn build(text: &str, sets: &[String]) -> Simulation {
-    let loaded = Case::from_text(text, "floating_box_waves", sets).expect("case loads");
-    let mut sim = Simulation::new(&loaded).expect("case builds");
-    for _ in 0..3 {
-        sim.advance(f64::INFINITY).expect("no divergence");
-    }
-    sim
-}
-
-/// Seconds per step over `steps` steps.
-fn block(sim: &mut Simulation, steps: u64) -> f64 {
-    let t = Instant::now();
-    for _ in 0..steps {
-        sim.advance(f64::INFINITY).expect("no divergence");
-    }
-    t.elapsed().as_secs_f64() / steps as f64
-}
 
 fn main() {
     if std::env::args().any(|a| a == "--list") {
@@ -49,16 +26,9 @@ fn main() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/floating_box_waves.toml");
     let text = std::fs::read_to_string(&path).expect("the case");
     let zoned = format!("{text}\n[damping.beach]\nx = [8.0, 12.0]\n");
-    let sets: Vec<String> = std::env::var("BENCH_SET")
-        .map(|s| {
-            s.split(';')
-                .filter(|s| !s.is_empty())
-                .map(str::to_string)
-                .collect()
-        })
-        .unwrap_or_default();
-    let mut plain = build(&text, &sets);
-    let mut with_zone = build(&zoned, &sets);
+    let sets = common::overrides();
+    let mut plain = common::build(&text, "floating_box_waves", &sets, 3);
+    let mut with_zone = common::build(&zoned, "floating_box_waves", &sets, 3);
     let (mut t_plain, mut t_zone) = (Vec::new(), Vec::new());
     for _ in 0..blocks {
         t_plain.push(block(&mut plain, steps));

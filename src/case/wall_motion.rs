@@ -44,7 +44,7 @@ impl WallGeometry {
     }
 }
 
-/// The rotation of `q` by the angle whose cosine and sine are `c`, `s`.
+/// `q` turned by `angle` (rad, counter-clockwise).
 fn turned(q: Vec2, angle: f64) -> Vec2 {
     let (s, c) = libm::sincos(angle);
     Vec2::new(c * q.x - s * q.y, s * q.x + c * q.y)

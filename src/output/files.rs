@@ -262,38 +262,20 @@ impl RunFiles {
         }
         if let Some(csv) = &mut self.bodies_csv {
             for b in sim.bodies() {
-                csv.row(&format!(
-                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+                let pose = (b.position, b.angle, b.velocity, b.angular_velocity);
+                csv.row(&rigid_row(
                     sim.time,
-                    b.name,
-                    b.position.x,
-                    b.position.y,
-                    b.angle,
-                    b.velocity.x,
-                    b.velocity.y,
-                    b.angular_velocity,
-                    b.fluid_force.x,
-                    b.fluid_force.y,
-                    b.fluid_torque
+                    &b.name,
+                    pose,
+                    b.fluid_force,
+                    b.fluid_torque,
                 ))?;
             }
         }
         if let Some(csv) = &mut self.walls_csv {
             for w in sim.wall_loads() {
-                csv.row(&format!(
-                    "{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
-                    sim.time,
-                    w.name,
-                    w.reference.x,
-                    w.reference.y,
-                    w.angle,
-                    w.velocity.x,
-                    w.velocity.y,
-                    w.angular_velocity,
-                    w.force.x,
-                    w.force.y,
-                    w.moment
-                ))?;
+                let pose = (w.reference, w.angle, w.velocity, w.angular_velocity);
+                csv.row(&rigid_row(sim.time, &w.name, pose, w.force, w.moment))?;
             }
         }
         if let Some(pvd) = &mut self.bodies_pvd {
@@ -393,4 +375,19 @@ impl Reopen {
             Reopen::Write(e) => Ok(e),
         }
     }
+}
+
+/// A row of `bodies.csv` or `walls.csv`: time, name, the point's position, the angle,
+/// the point's velocity, the rate of turn, and the fluid's force and moment.
+fn rigid_row(
+    time: f64,
+    name: &str,
+    (p, angle, v, omega): (crate::math::Vec2, f64, crate::math::Vec2, f64),
+    force: crate::math::Vec2,
+    moment: f64,
+) -> String {
+    format!(
+        "{time:.9e},{name},{:.9e},{:.9e},{angle:.9e},{:.9e},{:.9e},{omega:.9e},{:.9e},{:.9e},{moment:.9e}",
+        p.x, p.y, v.x, v.y, force.x, force.y
+    )
 }

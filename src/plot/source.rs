@@ -169,20 +169,27 @@ pub fn read(dir: &Path, case: &Case, source: &Source) -> Result<Table, PlotError
 
 /// Keeps the rows of the probe's point nearest the distance `s` along its line.
 fn select_point(table: &mut Table, s: f64) {
-    let along = table.column("s");
-    let nearest = along
+    keep_nearest(table, "s", s, f64::NAN);
+}
+
+/// Keeps the rows whose `column` holds the finite value nearest `target` (`otherwise`
+/// without any), and returns that value.
+fn keep_nearest(table: &mut Table, column: &str, target: f64, otherwise: f64) -> f64 {
+    let values = table.column(column);
+    let nearest = values
         .iter()
         .copied()
         .filter(|v| v.is_finite())
-        .min_by(|a, b| (a - s).abs().total_cmp(&(b - s).abs()))
-        .unwrap_or(f64::NAN);
+        .min_by(|a, b| (a - target).abs().total_cmp(&(b - target).abs()))
+        .unwrap_or(otherwise);
     let rows = std::mem::take(&mut table.rows);
     table.rows = rows
         .into_iter()
-        .zip(along)
+        .zip(values)
         .filter(|(_, v)| *v == nearest)
         .map(|(r, _)| r)
         .collect();
+    nearest
 }
 
 /// Keeps the rows of the output time nearest `at`, which must lie within the file's times.
@@ -204,19 +211,6 @@ fn select_time(table: &mut Table, at: f64) -> Result<(), PlotError> {
             last,
         });
     }
-    let nearest = times
-        .iter()
-        .copied()
-        .filter(|t| t.is_finite())
-        .min_by(|a, b| (a - at).abs().total_cmp(&(b - at).abs()))
-        .unwrap_or(first);
-    let rows = std::mem::take(&mut table.rows);
-    table.rows = rows
-        .into_iter()
-        .zip(times)
-        .filter(|(_, t)| *t == nearest)
-        .map(|(r, _)| r)
-        .collect();
-    table.time = Some(nearest);
+    table.time = Some(keep_nearest(table, "time", at, first));
     Ok(())
 }

@@ -203,6 +203,7 @@ impl Simulation {
     pub fn fluid_inside_solids(&self) -> (usize, Option<Vec2>) {
         use crate::math::to_parry;
         use parry2d_f64::math::Pose;
+        let frames = self.wall_frames();
         let shapes: Vec<(parry2d_f64::shape::SharedShape, Pose)> = self
             .bodies()
             .iter()
@@ -220,7 +221,7 @@ impl Simulation {
                     .filter(|(_, w)| w.solid)
                     .map(|(k, w)| {
                         // A moving wall's shape sits in its frame, which is now elsewhere.
-                        let pose = match self.wall_frames().iter().find(|f| f.owner == k as u32) {
+                        let pose = match frames.iter().find(|f| f.owner == k as u32) {
                             Some(f) => Pose::new(to_parry(f.state.origin), f.state.angle) * w.pose,
                             None => w.pose,
                         };

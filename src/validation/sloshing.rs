@@ -18,8 +18,8 @@
 //!
 //! The response is read from the water's centre of mass in the tank's frame, an integral
 //! of the surface (`x_c = Σ_n −2 L β_n / (n² π² h)` for the odd modes' amplitudes `β_n`)
-//! that needs no surface detection; it is smoothed over two acoustic crossings of the
-//! tank (`2L/c`), which the tank's impulsive start sets ringing.
+//! that needs no surface detection; it is smoothed over two acoustic round trips across
+//! the tank (`4L/c`), which the tank's impulsive start sets ringing.
 
 use super::{Context, Error, Report, Row};
 use crate::output::plot::{Plot, Series};
@@ -214,6 +214,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
     let dx_full = ctx.load(&[])?.case.discretization.dx;
     drop(base);
     let label = |what: &str| format!("{}{what} (dx = {dx} m)", ctx.name);
+    // Two round trips of sound across the tank.
     let acoustic = 2.0 * 2.0 * WIDTH / c;
     let mut rows = Vec::new();
     let mut plots = Vec::new();
