@@ -313,6 +313,11 @@ pub struct OutputSpec {
     /// Time between the rows of `gauges.csv` (s); `time.output_interval` without it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gauge_interval: Option<f64>,
+    /// Average the fluid's load on each wall over every step of an output interval
+    /// (`walls.csv`'s `mean_` and `peak_` columns); off, the walls' reactions are computed
+    /// only at the output steps, and those columns repeat the sample.
+    #[serde(default = "yes")]
+    pub average_wall_loads: bool,
 }
 
 impl Default for OutputSpec {
@@ -320,6 +325,7 @@ impl Default for OutputSpec {
         Self {
             vtk: true,
             gauge_interval: None,
+            average_wall_loads: true,
         }
     }
 }

@@ -18,11 +18,11 @@ use super::Checkpoint;
 use std::path::{Path, PathBuf};
 
 const MAGIC: &[u8; 12] = b"SPHFSI-CKPT\n";
-/// The layout of [`Checkpoint`]. 5: the state says whether it was taken during the settling
-/// phase (a signal there writes a checkpoint too); rapier's world in insertion-ordered maps
-/// (its `enhanced-determinism`) and the state continued on IEEE-only arithmetic
-/// (docs/determinism.md).
-pub const FORMAT: u32 = 6;
+/// The layout of [`Checkpoint`], bumped whenever it changes (a file of another layout is
+/// refused, not misread). Its state includes the settling phase's flag, rapier's world in
+/// insertion-ordered maps (its `enhanced-determinism`, docs/determinism.md) and the
+/// bodies' and walls' load windows of the output interval under way.
+pub const FORMAT: u32 = 7;
 /// The program's version, which must match to resume.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 

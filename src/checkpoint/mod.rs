@@ -17,6 +17,7 @@ use crate::health::Health;
 use crate::math::Vec2;
 use crate::particles::{Boundary, Fluid};
 use crate::profile::PhaseTimes;
+use crate::simulation::loads::Loads;
 use serde::{Deserialize, Serialize};
 use std::borrow::Cow;
 
@@ -61,6 +62,8 @@ pub struct SimState<'a> {
     /// Taken during the settling phase: the clock is the settling phase's, the
     /// settling-only walls are still there and the bodies are held; a resume goes on settling.
     pub settling: bool,
+    /// The bodies' and walls' load windows of the output interval under way.
+    pub loads: Cow<'a, Loads>,
 }
 
 /// What the output writers of a run had written at a checkpoint.

@@ -111,6 +111,9 @@ pub trait Coupling: Send {
     /// Each body's frame origin (m) and angle (rad), in case-file order, into `out` (one
     /// slot a body): what the health monitor places the solids at, without allocating.
     fn poses(&self, out: &mut [(Vec2, f64)]);
+    /// Each body's fluid force and torque (about its centre of mass) of the last
+    /// [`Coupling::transmit_forces`], in case-file order, into `out` (one slot a body).
+    fn fluid_loads(&self, out: &mut [(Vec2, f64)]);
     /// The moving walls' frames now, in case order, into `out` (cleared first).
     fn wall_frames(&self, out: &mut Vec<WallFrame>);
     /// Resets the coupling's clock (after settling), and puts the moving walls in their
@@ -139,6 +142,7 @@ impl Coupling for NoBodies {
         Vec::new()
     }
     fn poses(&self, _out: &mut [(Vec2, f64)]) {}
+    fn fluid_loads(&self, _out: &mut [(Vec2, f64)]) {}
     fn wall_frames(&self, out: &mut Vec<WallFrame>) {
         out.clear();
     }

@@ -415,6 +415,12 @@ impl Coupling for RapierCoupling {
         }
     }
 
+    fn fluid_loads(&self, out: &mut [(Vec2, f64)]) {
+        for (b, slot) in self.bodies.iter().zip(out) {
+            *slot = (b.force, b.torque);
+        }
+    }
+
     fn wall_frames(&self, out: &mut Vec<WallFrame>) {
         out.clear();
         for w in &self.walls {

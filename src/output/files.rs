@@ -14,12 +14,18 @@ use crate::error::RunError;
 use crate::simulation::Simulation;
 use std::path::{Path, PathBuf};
 
-/// Columns of `bodies.csv`.
-pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque";
+/// Columns of `bodies.csv`: the body's pose and rates, and the fluid's force and torque
+/// (about the centre of mass) three ways: sampled at the output time, impulse-averaged over
+/// the output interval (`mean_`: `∫F dt / Δt`), and the value of largest magnitude over it
+/// (`peak_`).
+pub const BODIES_HEADER: &str = "time,body,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_torque,\
+mean_fx,mean_fy,mean_torque,peak_fx,peak_fy,peak_torque";
 
 /// Columns of `walls.csv`: where each wall's reference point is (its pivot, or the centre
-/// of its bounding box), its angle and rates, and the fluid's force and moment about it.
-pub const WALLS_HEADER: &str = "time,wall,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_moment";
+/// of its bounding box), its angle and rates, and the fluid's force and moment about it,
+/// sampled, impulse-averaged and peak as in [`BODIES_HEADER`].
+pub const WALLS_HEADER: &str = "time,wall,x,y,angle,vx,vy,omega,fluid_fx,fluid_fy,fluid_moment,\
+mean_fx,mean_fy,mean_moment,peak_fx,peak_fy,peak_moment";
 
 const TIMESERIES: &str = "timeseries.csv";
 const BODIES_CSV: &str = "bodies.csv";
@@ -261,23 +267,21 @@ impl RunFiles {
                 .fluid_frame(path, name, sim.time, &sim.fluid, poses)?;
         }
         if let Some(csv) = &mut self.bodies_csv {
-            for b in sim.bodies() {
+            for (b, (mean, peak)) in sim.bodies().iter().zip(sim.body_load_windows()) {
                 let pose = (b.position, b.angle, b.velocity, b.angular_velocity);
-                csv.row(&rigid_row(
-                    sim.time,
-                    &b.name,
-                    pose,
-                    b.fluid_force,
-                    b.fluid_torque,
-                ))?;
+                let sample = (b.fluid_force, b.fluid_torque);
+                csv.row(&rigid_row(sim.time, &b.name, pose, [sample, mean, peak]))?;
             }
         }
         if let Some(csv) = &mut self.walls_csv {
             for w in sim.wall_loads() {
                 let pose = (w.reference, w.angle, w.velocity, w.angular_velocity);
-                csv.row(&rigid_row(sim.time, &w.name, pose, w.force, w.moment))?;
+                let loads = [(w.force, w.moment), w.mean, w.peak];
+                csv.row(&rigid_row(sim.time, &w.name, pose, loads))?;
             }
         }
+        // The next interval's loads start after this output.
+        sim.reset_load_windows();
         if let Some(pvd) = &mut self.bodies_pvd {
             let name = format!("bodies/bodies_{:06}.vtu", self.frames);
             write_bodies(&self.dir.join(&name), sim)?;
@@ -378,16 +382,22 @@ impl Reopen {
 }
 
 /// A row of `bodies.csv` or `walls.csv`: time, name, the point's position, the angle,
-/// the point's velocity, the rate of turn, and the fluid's force and moment.
+/// the point's velocity, the rate of turn, and the fluid's force and moment sampled,
+/// averaged and peak.
 fn rigid_row(
     time: f64,
     name: &str,
     (p, angle, v, omega): (crate::math::Vec2, f64, crate::math::Vec2, f64),
-    force: crate::math::Vec2,
-    moment: f64,
+    loads: [(crate::math::Vec2, f64); 3],
 ) -> String {
-    format!(
-        "{time:.9e},{name},{:.9e},{:.9e},{angle:.9e},{:.9e},{:.9e},{omega:.9e},{:.9e},{:.9e},{moment:.9e}",
-        p.x, p.y, v.x, v.y, force.x, force.y
-    )
+    use std::fmt::Write;
+    let mut row = format!(
+        "{time:.9e},{name},{:.9e},{:.9e},{angle:.9e},{:.9e},{:.9e},{omega:.9e}",
+        p.x, p.y, v.x, v.y
+    );
+    for (f, m) in loads {
+        // Writing into a String cannot fail.
+        let _ = write!(row, ",{:.9e},{:.9e},{m:.9e}", f.x, f.y);
+    }
+    row
 }

@@ -20,8 +20,9 @@ pub fn units(column: &str) -> Option<&'static str> {
         "angle" => "rad",
         "vx" | "vy" => "m/s",
         "omega" => "rad/s",
-        "fluid_fx" | "fluid_fy" => "N/m",
-        "fluid_torque" | "fluid_moment" => "N·m/m",
+        "fluid_fx" | "fluid_fy" | "mean_fx" | "mean_fy" | "peak_fx" | "peak_fy" => "N/m",
+        "fluid_torque" | "fluid_moment" | "mean_torque" | "mean_moment" | "peak_torque"
+        | "peak_moment" => "N·m/m",
         // probes/<name>.csv (src/output/probes.rs)
         "s" => "m",
         "u" | "v" => "m/s",

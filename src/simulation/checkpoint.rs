@@ -29,6 +29,7 @@ impl Simulation {
             phases: self.phases,
             health: Cow::Borrowed(&self.health),
             settling: self.bodies_frozen,
+            loads: Cow::Borrowed(&self.loads.windows),
         }
     }
 
@@ -64,6 +65,13 @@ impl Simulation {
         self.phases = state.phases;
         self.health = state.health.into_owned();
         self.bodies_frozen = state.settling;
+        let loads = state.loads.into_owned();
+        if loads.bodies.len() != self.loads.windows.bodies.len()
+            || loads.walls.len() != self.loads.windows.walls.len()
+        {
+            return Err("its bodies' and walls' loads are not the case's".into());
+        }
+        self.loads.windows = loads;
         // The particles are in cell order already: the sorts only rebuild the indices.
         self.boundary_index = Default::default();
         self.fluid_index = Default::default();

@@ -26,6 +26,7 @@ pub use crate::passes::interpolation::Sample;
 pub use queries::{ESTIMATED_RATE, WallLoad};
 mod checkpoint;
 mod health;
+pub mod loads;
 mod queries;
 mod settling;
 
@@ -62,8 +63,8 @@ pub struct Simulation {
     /// Compute `reactions` every step, on every boundary particle (the walls' too), with or
     /// without bodies.
     pub compute_reactions: bool,
-    /// Compute the walls' reactions at the next evaluation: it ends on an output time
-    /// (the walls' loads are written then, not integrated between).
+    /// Compute the walls' reactions at the next evaluation: it ends on an output time.
+    /// (With `output.average_wall_loads`, the default, they are computed every step.)
     walls_due: bool,
     /// Bodies held in place (during settling).
     bodies_frozen: bool,
@@ -93,6 +94,8 @@ pub struct Simulation {
     poses: Vec<(Vec2, f64)>,
     /// The absorbing zones.
     damping: Vec<DampingZone>,
+    /// The bodies' and walls' loads over the output interval.
+    loads: loads::LoadTracker,
 }
 
 /// The tank the fluid is in: when every wall present in the run moves, all with one
@@ -178,6 +181,18 @@ impl Simulation {
             })
             .collect();
         let damping = case.damping.values().map(DampingZone::new).collect();
+        let local_refs = walls
+            .iter()
+            .enumerate()
+            .map(|(k, w)| {
+                moving
+                    .iter()
+                    .find(|m| m.owner == k as u32)
+                    .map_or_else(|| w.centre(), |m| m.reference)
+            })
+            .collect();
+        let average = case.output.average_wall_loads;
+        let loads = loads::LoadTracker::new(bodies.len(), local_refs, average);
         let mut sim = Simulation {
             case,
             scheme,
@@ -211,6 +226,7 @@ impl Simulation {
             solids,
             poses,
             damping,
+            loads,
         };
         sim.sort_boundary();
         sim.evaluate();
@@ -270,7 +286,9 @@ impl Simulation {
                 self.scheme.diffusion.in_frame(g, a);
             }
         }
-        let every = self.compute_reactions || self.walls_due;
+        // Averaged, the walls' loads are needed every step of an output interval; sampled,
+        // at its last.
+        let every = self.compute_reactions || self.walls_due || self.loads.averages_walls();
         let wanted = every || self.coupling.needs_reactions();
         if !wanted {
             // None are current: an output's walls' loads are not to be read later.
@@ -381,6 +399,12 @@ impl Simulation {
         }
         lap(&mut t, &mut self.phases.integration);
         if !self.bodies_frozen {
+            // The loads of the last evaluation are the ones the coupling applies over the
+            // step: the output interval's windows take them now.
+            self.coupling.fluid_loads(self.loads.body_slots());
+            self.coupling.wall_frames(&mut self.frames);
+            self.loads
+                .add_step(&self.boundary, &self.reactions, &self.frames, dt);
             self.coupling.step(dt);
             lap(&mut t, &mut self.phases.rigid_coupling);
         }
@@ -440,6 +464,12 @@ impl Simulation {
             lap(&mut t, &mut self.phases.health);
         }
         Ok(())
+    }
+
+    /// Starts a new output interval of the bodies' and walls' load windows (after an
+    /// output is written).
+    pub fn reset_load_windows(&mut self) {
+        self.loads.windows.reset();
     }
 
     /// Advances until `t_end` (landing on it exactly), calling `each_step` after every step.

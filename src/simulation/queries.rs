@@ -3,6 +3,7 @@
 //! and validation use to compare schemes on one state.
 
 use super::Simulation;
+use super::loads::{place_references, sum_wall_reactions};
 use crate::case::LoadedCase;
 use crate::case::{Precision, WallGeometry};
 use crate::coupling::{BodyState, WallFrame};
@@ -39,6 +40,11 @@ pub struct WallLoad {
     pub force: Vec2,
     /// Its moment about `reference` (N·m/m).
     pub moment: f64,
+    /// The impulse-averaged force and moment over the output interval (see
+    /// [`super::loads`]).
+    pub mean: (Vec2, f64),
+    /// The force components and the moment of largest magnitude over the interval.
+    pub peak: (Vec2, f64),
 }
 
 impl Simulation {
@@ -155,24 +161,27 @@ impl Simulation {
     /// its bounding box, carried with the wall.
     pub fn wall_loads(&self) -> Vec<WallLoad> {
         let frames = self.wall_frames();
-        let moving = self.case.moving_walls(&self.walls);
+        let mut refs = Vec::new();
+        place_references(&self.loads.local_refs, &frames, &mut refs);
+        let mut sums = vec![(Vec2::zeros(), 0.0); refs.len()];
+        sum_wall_reactions(&self.boundary, &self.reactions, &refs, &mut sums);
         let mut loads: Vec<WallLoad> = self
             .walls
             .iter()
             .enumerate()
             .map(|(k, w)| {
-                let frame = frames.iter().find(|f| f.owner == k as u32);
-                let local = moving
-                    .iter()
-                    .find(|m| m.owner == k as u32)
-                    .map_or_else(|| w.centre(), |m| m.reference);
-                let (reference, angle, velocity, angular_velocity) = match frame {
-                    Some(f) => {
-                        let p = f.to_world(local);
-                        (p, f.state.angle, f.velocity_at(p), f.state.angular_velocity)
-                    }
-                    None => (local, 0.0, Vec2::zeros(), 0.0),
-                };
+                let reference = refs[k];
+                let (angle, velocity, angular_velocity) =
+                    match frames.iter().find(|f| f.owner == k as u32) {
+                        Some(f) => (
+                            f.state.angle,
+                            f.velocity_at(reference),
+                            f.state.angular_velocity,
+                        ),
+                        None => (0.0, Vec2::zeros(), 0.0),
+                    };
+                let (force, moment) = sums[k];
+                let (mean, peak) = self.loads.windows.walls[k].mean_and_peak(force, moment);
                 WallLoad {
                     name: w.name.clone(),
                     settling_only: w.settling_only,
@@ -180,23 +189,28 @@ impl Simulation {
                     angle,
                     velocity,
                     angular_velocity,
-                    force: Vec2::zeros(),
-                    moment: 0.0,
+                    force,
+                    moment,
+                    mean,
+                    peak,
                 }
             })
             .collect();
-        let b = &self.boundary;
-        for (k, r) in self.reactions.iter().enumerate().take(b.len()) {
-            let Some(l) = loads.get_mut(b.owner[k] as usize) else {
-                continue;
-            };
-            let arm = b.pos[k] - l.reference;
-            l.force += r;
-            l.moment += arm.x * r.y - arm.y * r.x;
-        }
         // Output is written from t = 0, after any settling: the gates are gone by then.
         loads.retain(|l| !l.settling_only);
         loads
+    }
+
+    /// Each body's impulse-averaged fluid force and torque over the output interval so
+    /// far, and the peaks, in case order (see [`super::loads`]): `(mean, peak)`, each
+    /// `(force, torque)`; the sample's own values where the interval is empty (t = 0).
+    pub fn body_load_windows(&self) -> Vec<((Vec2, f64), (Vec2, f64))> {
+        self.coupling
+            .bodies()
+            .iter()
+            .zip(&self.loads.windows.bodies)
+            .map(|(b, w)| w.mean_and_peak(b.fluid_force, b.fluid_torque))
+            .collect()
     }
 
     /// Fluid particles inside a body or a solid wall, and the first of them.

@@ -62,6 +62,7 @@ impl Simulation {
         self.bodies_frozen = false;
         self.coupling.set_time(0.0);
         self.walls_due = true;
+        self.loads.windows.reset();
         self.evaluate();
         self.dt = self.next_dt();
         self.health = crate::health::Health::starting(self.dt);
