@@ -276,7 +276,9 @@ fn a_killed_sweep_resumes_to_the_uninterrupted_table() {
     // Four resolutions: two triples of neighbours for each of the three metrics.
     let conv = std::fs::read_to_string(whole.join("convergence.csv")).unwrap();
     assert_eq!(conv.lines().count(), 1 + 3 * 2, "{conv}");
-    assert!(conv.starts_with("metric,group,dx1,dx2,dx3,f1,f2,f3,observed_order\nke_final,"));
+    assert!(
+        conv.starts_with("metric,group,dx1,dx2,dx3,f1,f2,f3,observed_order,f3_minus_f2\nke_final,")
+    );
 }
 
 fn plan_folders(file: &Path, shard: Option<&str>) -> Vec<String> {

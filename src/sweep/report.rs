@@ -93,14 +93,16 @@ pub fn plots(p: &Prepared, rows: &[Row]) -> Vec<Plot> {
 /// `convergence.csv` where `discretization.dx` is varied: for each metric and each three
 /// neighbouring resolutions dx1 > dx2 > dx3, the observed order
 /// p = ln(|f1 − f2| / |f2 − f3|) / ln(dx1 / dx2) (exact for a constant ratio dx1/dx2 =
-/// dx2/dx3). `None` without a dx axis.
+/// dx2/dx3), and `f3 − f2`, the difference between the two finer runs (the two finest in
+/// the last row of a group: what a user compares with the accuracy wanted). `None`
+/// without a dx axis.
 pub fn convergence(p: &Prepared, rows: &[Row]) -> Option<String> {
     let a = p
         .sweep
         .axes
         .iter()
         .position(|x| x.key == "discretization.dx")?;
-    let mut out = String::from("metric,group,dx1,dx2,dx3,f1,f2,f3,observed_order\n");
+    let mut out = String::from("metric,group,dx1,dx2,dx3,f1,f2,f3,observed_order,f3_minus_f2\n");
     for (m, metric) in p.sweep.metrics.iter().enumerate() {
         for (group, mut pts) in groups(p, rows, m, a) {
             pts.reverse();
@@ -113,8 +115,9 @@ pub fn convergence(p: &Prepared, rows: &[Row]) -> Option<String> {
                     String::new()
                 };
                 out.push_str(&format!(
-                    "{},\"{group}\",{d1},{d2},{d3},{f1},{f2},{f3},{order}\n",
-                    metric.name
+                    "{},\"{group}\",{d1},{d2},{d3},{f1},{f2},{f3},{order},{}\n",
+                    metric.name,
+                    f3 - f2
                 ));
             }
         }
