@@ -120,14 +120,15 @@ fn particles_inside_a_body_or_beyond_a_wall_count_their_depth() {
 }
 
 /// Splash is not a leak: the main job's water that goes over its open tank's 4 m walls
-/// (from about 2 s) is `escaped`, counted in `summary.json` and `timeseries.csv`, and
-/// warns of nothing; at every output time the mass in the domain plus the escaped mass
-/// is the initial mass to round-off (n ε of the sum, n the particles). The dam break,
-/// whose water stays in, keeps its mass the same way.
+/// is `escaped`, counted in `summary.json` and `timeseries.csv`, and warns of nothing;
+/// at every output time the mass in the domain plus the escaped mass is the initial mass
+/// to round-off (n ε of the sum, n the particles). The dam break, whose water stays in,
+/// keeps its mass the same way. The main job, run to its end as shipped, has no warning
+/// at all.
 #[test]
 fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
     for (case, end, escapes) in [
-        ("dam_break_floating_box", "time.end=3.0", true),
+        ("dam_break_floating_box", "time.end=6.2", true),
         ("dam_break", "time.end=1.0", false),
     ] {
         let dir = fresh_dir(&format!("budget-{case}"));
@@ -145,6 +146,10 @@ fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
             .map(|w| w["quantity"].as_str().unwrap())
             .collect();
         assert!(!warned.contains(&"escaped_particles"), "{case}: {s}");
+        if case == "dam_break_floating_box" {
+            assert!(warned.is_empty(), "the main job warns: {s}");
+            assert_eq!(s["max_wall_penetration"].as_f64(), Some(0.0), "{s}");
+        }
         let escaped = s["escaped_particles"].as_u64().unwrap();
         assert_eq!(escaped > 0, escapes, "{case}: {escaped} escaped");
         let text = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
@@ -174,4 +179,53 @@ fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
         );
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+/// The pairing instability is the bulk's, and the monitor still sees it: the main job with
+/// the cubic spline in place of its Wendland kernel pairs particles with a full support
+/// under the surge, beyond 1 % of the fluid by t = 0.5 s (the droplets of a splash, with
+/// cut supports, do not count).
+#[test]
+fn the_cubic_splines_pairing_in_the_bulk_warns() {
+    let dir = fresh_dir("cubic-pairs");
+    let sets = [
+        "time.end=0.5",
+        "output.vtk=false",
+        "discretization.kernel=\"cubic_spline\"",
+    ];
+    let out = run("dam_break_floating_box", &dir, &sets);
+    assert!(out.status.success());
+    let s = summary(&dir);
+    let pairs = s["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|w| w["quantity"] == "close_pairs");
+    assert!(pairs.is_some(), "no close_pairs warning: {s}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Shifting beside repulsive walls: their particles are one row on the face, left out of
+/// the concentration, so the shift loses its component into the wall. The main job on
+/// repulsive walls with Sun's shifting through the surge's first impact: no fluid
+/// particle's centre ever beyond a face (without the guard, 2.5 dx by t = 0.15 s).
+#[test]
+fn shifting_does_not_push_the_fluid_into_repulsive_walls() {
+    let dir = fresh_dir("shift-repulsive");
+    let sets = [
+        "time.end=0.4",
+        "output.vtk=false",
+        "boundary.model=\"monaghan_kos\"",
+        "scheme.shifting.model=\"sun\"",
+    ];
+    let out = run("dam_break_floating_box", &dir, &sets);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&dir);
+    let depth = s["max_wall_penetration"].as_f64().unwrap();
+    assert!(depth == 0.0, "max_wall_penetration {depth} dx: {s}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

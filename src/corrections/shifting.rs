@@ -49,6 +49,25 @@ pub fn shift(coefficient: f64, h: f64, speed: f64, dt: f64, grad_c: Vec2, div_r:
     down_gradient(coefficient * h * speed * dt, 0.2 * h, grad_c, div_r)
 }
 
+/// `shift` without its component into a repulsive wall: `wall_normal` is the sum of the
+/// normals (pointing into the fluid) of the wall particles within the support, weighted by
+/// the kernel, zero away from walls. Repulsive particles are one row on the face, not a
+/// continuation of the fluid's lattice, so they are left out of the concentration; near a
+/// wall the fluid's concentration then falls towards the face, and the shift would push
+/// particles into it. The tangential part, which regularises the rows along the wall, and
+/// a part away from the wall are kept. Dummy walls need no guard: their particles count in
+/// the concentration.
+#[inline(always)]
+pub fn off_the_wall(shift: Vec2, wall_normal: Vec2) -> Vec2 {
+    let along = shift.dot(&wall_normal);
+    let n2 = wall_normal.norm_squared();
+    if along < 0.0 && n2 > 0.0 {
+        shift - wall_normal * (along / n2)
+    } else {
+        shift
+    }
+}
+
 /// The packing coefficient `β` of [`packing_shift`]: an explicit diffusion of the particle
 /// positions with diffusivity `β h²` per iteration, stable for `β` well below 0.5.
 pub const PACKING_COEFFICIENT: f64 = 0.1;

@@ -1,7 +1,7 @@
 //! The particle-shifting pass: the concentration gradient and the divergence of position
 //! of every particle, from which [`crate::corrections::shifting`] makes its shift.
 
-use crate::corrections::shifting::concentration_terms;
+use crate::corrections::shifting::{concentration_terms, off_the_wall};
 use crate::kernel::Kernel;
 use crate::math::Vec2;
 use crate::neighbors::iter::{Neighbours, for_each_fluid_neighbour, for_each_wall_neighbour};
@@ -12,7 +12,8 @@ use rayon::prelude::*;
 
 /// Particle shifting (see [`crate::corrections::shifting`]): the shift of every particle,
 /// `shift(i, ∇C_i, ∇·r_i)`, into `out`. Dummy particles count in the concentration, so a wall
-/// does not draw the fluid towards it. The flow's shifting and the settling phase's packing
+/// does not draw the fluid towards it; near repulsive walls the shift loses its component
+/// into the wall ([`off_the_wall`]). The flow's shifting and the settling phase's packing
 /// differ only in `shift`.
 pub fn shifting_pass<K: Kernel, W: WallModel>(
     k: K,
@@ -47,7 +48,13 @@ pub fn shifting_pass<K: Kernel, W: WallModel>(
                 grad_c += g;
                 div_r += dv;
             });
+            *d = shift(i, grad_c, div_r);
+        } else {
+            let mut normal = Vec2::zeros();
+            for_each_wall_neighbour(nb, &boundary.pos, pos[i], s2, |w, _, _, r, _| {
+                normal += boundary.normal[w] * k.w(r);
+            });
+            *d = off_the_wall(shift(i, grad_c, div_r), normal);
         }
-        *d = shift(i, grad_c, div_r);
     });
 }

@@ -64,7 +64,7 @@ impl Simulation {
         );
     }
 
-    /// At an output time: the share of the fluid particles in close pairs.
+    /// At an output time: the share of the fluid particles in close pairs in the bulk.
     pub fn watch_output(&mut self) {
         let mut t = Instant::now();
         let nb = Neighbours {
@@ -74,7 +74,10 @@ impl Simulation {
         };
         let dx = self.health_plan.dx;
         let reach = self.health_plan.pair_distance * dx;
-        let (share, _) = pairs::close_pairs(nb, &self.fluid.pos, reach);
+        let support = 2.0 * self.scheme.h;
+        // The bulk: at least half the start lattice's neighbours.
+        let bulk = pairs::lattice_neighbours(dx, support).div_ceil(2);
+        let (share, _) = pairs::close_pairs(nb, &self.fluid.pos, reach, support, bulk);
         let limit = self.health_plan.pair_share;
         let (time, step) = (self.time, self.step);
         self.health
