@@ -137,6 +137,8 @@ fn bodies_only_reactions_equal_the_bodies_share_of_all_reactions() {
             format!("boundary.model={model}"),
             "discretization.dx=0.04".to_string(),
             format!("settling.packing={}", model == "adami"),
+            // Sampled wall loads: between outputs only the bodies' reactions are computed.
+            "output.average_wall_loads=false".to_string(),
         ];
         let o: Vec<&str> = o.iter().map(|s| s.as_str()).collect();
         let mut all = common::settled("floating_box_still_water", &o);
