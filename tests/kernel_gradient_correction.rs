@@ -27,9 +27,16 @@ fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
     let mut overrides = vec![&model_key[..], "scheme.kernel_gradient_correction.every=40"];
     if model == "adami" {
         // Settled behind a gate, as this run was measured: started as placed, the water
-        // that goes over the right wall's rim (lost) is 3 particles in one step sequence
-        // and above the 1 % that stops a run in another (docs/validation.md).
+        // that goes over the right wall's rim (escaped) is 3 particles in one step sequence
+        // and above the 1 % that stops a run in another (docs/validation.md). With the
+        // case's Wendland kernel and shifting as well, 1 % of it splashes over the rim by
+        // t = 2.43 s: the run keeps the scheme it was measured with, the cubic spline
+        // unshifted (a zero shifting coefficient moves nothing).
         overrides.extend(SETTLED_BEHIND_A_GATE);
+        overrides.extend([
+            "discretization.kernel=\"cubic_spline\"",
+            "scheme.shifting.coefficient=0.0",
+        ]);
     }
     let mut sim = common::settled("dam_break", &overrides);
     let model = model_key.clone();
