@@ -108,7 +108,7 @@ fn the_averaged_force_on_a_held_box_is_its_buoyancy() {
     for k in 1..=20 {
         sim.advance_to(k as f64 * interval, |_| {}).unwrap();
         sampled.push(sim.bodies()[0].fluid_force.y);
-        averaged.push(sim.body_load_windows()[0].0.0.y);
+        averaged.push(sim.body_load_windows(&sim.bodies())[0].0.0.y);
         sim.reset_load_windows();
     }
     let buoyancy = 1000.0 * 9.81 * 0.4 * 0.2;

@@ -181,28 +181,39 @@ fn splash_over_an_open_tank_is_escaped_and_the_mass_budget_closes() {
     }
 }
 
+/// The `summary.json` of the main job run to its end with `sets` (no frames), the run
+/// required to complete; its folder removed.
+fn main_job_summary(name: &str, sets: &[&str]) -> serde_json::Value {
+    let dir = fresh_dir(name);
+    let mut all = vec!["output.vtk=false"];
+    all.extend_from_slice(sets);
+    let out = run("dam_break_floating_box", &dir, &all);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    s
+}
+
 /// The pairing instability is the bulk's, and the monitor still sees it: the main job with
 /// the cubic spline in place of its Wendland kernel pairs particles with a full support
 /// under the surge, beyond 1 % of the fluid by t = 0.5 s (the droplets of a splash, with
 /// cut supports, do not count).
 #[test]
 fn the_cubic_splines_pairing_in_the_bulk_warns() {
-    let dir = fresh_dir("cubic-pairs");
-    let sets = [
-        "time.end=0.5",
-        "output.vtk=false",
-        "discretization.kernel=\"cubic_spline\"",
-    ];
-    let out = run("dam_break_floating_box", &dir, &sets);
-    assert!(out.status.success());
-    let s = summary(&dir);
+    let s = main_job_summary(
+        "cubic-pairs",
+        &["time.end=0.5", "discretization.kernel=\"cubic_spline\""],
+    );
     let pairs = s["warnings"]
         .as_array()
         .unwrap()
         .iter()
         .find(|w| w["quantity"] == "close_pairs");
     assert!(pairs.is_some(), "no close_pairs warning: {s}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Shifting beside repulsive walls: their particles are one row on the face, left out of
@@ -211,21 +222,14 @@ fn the_cubic_splines_pairing_in_the_bulk_warns() {
 /// particle's centre ever beyond a face (without the guard, 2.5 dx by t = 0.15 s).
 #[test]
 fn shifting_does_not_push_the_fluid_into_repulsive_walls() {
-    let dir = fresh_dir("shift-repulsive");
-    let sets = [
-        "time.end=0.4",
-        "output.vtk=false",
-        "boundary.model=\"monaghan_kos\"",
-        "scheme.shifting.model=\"sun\"",
-    ];
-    let out = run("dam_break_floating_box", &dir, &sets);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let s = main_job_summary(
+        "shift-repulsive",
+        &[
+            "time.end=0.4",
+            "boundary.model=\"monaghan_kos\"",
+            "scheme.shifting.model=\"sun\"",
+        ],
     );
-    let s = summary(&dir);
     let depth = s["max_wall_penetration"].as_f64().unwrap();
     assert!(depth == 0.0, "max_wall_penetration {depth} dx: {s}");
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -267,7 +267,8 @@ impl RunFiles {
                 .fluid_frame(path, name, sim.time, &sim.fluid, poses)?;
         }
         if let Some(csv) = &mut self.bodies_csv {
-            for (b, (mean, peak)) in sim.bodies().iter().zip(sim.body_load_windows()) {
+            let bodies = sim.bodies();
+            for (b, (mean, peak)) in bodies.iter().zip(sim.body_load_windows(&bodies)) {
                 let pose = (b.position, b.angle, b.velocity, b.angular_velocity);
                 let sample = (b.fluid_force, b.fluid_torque);
                 csv.row(&rigid_row(sim.time, &b.name, pose, [sample, mean, peak]))?;

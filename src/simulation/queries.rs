@@ -204,9 +204,9 @@ impl Simulation {
     /// Each body's impulse-averaged fluid force and torque over the output interval so
     /// far, and the peaks, in case order (see [`super::loads`]): `(mean, peak)`, each
     /// `(force, torque)`; the sample's own values where the interval is empty (t = 0).
-    pub fn body_load_windows(&self) -> Vec<((Vec2, f64), (Vec2, f64))> {
-        self.coupling
-            .bodies()
+    /// `bodies` are [`Simulation::bodies`] (the caller has them already: they allocate).
+    pub fn body_load_windows(&self, bodies: &[BodyState]) -> Vec<((Vec2, f64), (Vec2, f64))> {
+        bodies
             .iter()
             .zip(&self.loads.windows.bodies)
             .map(|(b, w)| w.mean_and_peak(b.fluid_force, b.fluid_torque))
