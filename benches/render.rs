@@ -27,6 +27,7 @@ fn run_case(name: &str, overrides: &[&str], out: &Path) {
         force: true,
         render: None,
         on_warning: None,
+        on_step: None,
     };
     run(&loaded, &opts).expect("the run completes");
 }

@@ -35,6 +35,10 @@ pub enum CaseError {
         origin: String,
         /// The parser's message, which names the line and the key.
         message: String,
+        /// The dotted key the parser stopped at, where it is a key's (or its value's).
+        key: Option<String>,
+        /// Its 1-based line, where known.
+        line: Option<usize>,
     },
     /// A `--set KEY=VALUE` that cannot be applied.
     #[error("--set {assignment}: {message}")]
@@ -64,6 +68,29 @@ pub enum CaseError {
         /// What is wrong.
         message: String,
     },
+}
+
+impl CaseError {
+    /// The dotted key the error is about, where it names one (`discretization.dx`).
+    pub fn key(&self) -> Option<&str> {
+        match self {
+            CaseError::Parse { key, .. } => key.as_deref(),
+            CaseError::Invalid { key, .. } => Some(key),
+            CaseError::Override { assignment, .. } => {
+                Some(assignment.split('=').next().unwrap_or("").trim())
+            }
+            _ => None,
+        }
+    }
+
+    /// The 1-based line of the case text the error is at, where known.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            CaseError::Parse { line, .. } | CaseError::Invalid { line, .. } => *line,
+            CaseError::NotText { line, .. } => Some(*line),
+            _ => None,
+        }
+    }
 }
 
 /// Why a run stopped before its end time.
@@ -108,6 +135,17 @@ pub enum RunError {
         step: u64,
         /// The signal's number.
         signal: i32,
+    },
+    /// The program driving the run (a Python callback) asked it to stop: it ends as an
+    /// interrupted one does, with a checkpoint (exit code 1).
+    #[error("stopped at t = {time:.6} s (step {step}) by the step hook: {message}")]
+    Stopped {
+        /// Simulated time (s).
+        time: f64,
+        /// Step number.
+        step: u64,
+        /// Why.
+        message: String,
     },
     /// Writing output failed.
     #[error("cannot write {path}: {message}")]
@@ -154,11 +192,12 @@ impl RunError {
     }
 
     /// The process's exit code for this error: 3 diverged, 4 output not written, 128 +
-    /// the signal when interrupted.
+    /// the signal when interrupted, 1 stopped by the step hook.
     pub fn exit_code(&self) -> u8 {
         match self {
             RunError::Diverged { .. } | RunError::Unhealthy { .. } => 3,
             RunError::Output { .. } => 4,
+            RunError::Stopped { .. } => 1,
             RunError::Interrupted { signal, .. } => (128 + signal.clamp(&1, &127)) as u8,
         }
     }

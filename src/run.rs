@@ -49,12 +49,36 @@ pub struct RunOptions {
     pub render: Option<crate::render::Options>,
     /// Told of each health warning when it is first given (the CLI prints it).
     pub on_warning: Option<WarningSink>,
+    /// Called with the simulation at a new run's start (after its first frame) and after
+    /// every `N`-th step (`step % N == 0`), before that step's checkpoint: where a driving
+    /// program (the Python package) looks at the state and sets its own loads on the
+    /// bodies ([`Simulation::set_applied_load`]). An `Err` ends the run as a signal does,
+    /// with a checkpoint ([`RunError::Stopped`]).
+    pub on_step: Option<(StepHook, u64)>,
 }
+
+/// What [`RunOptions::on_step`] calls.
+pub type StepHook = Arc<dyn Fn(&mut Simulation) -> Result<(), String> + Send + Sync>;
 
 /// Where the health monitor's warnings go as they happen.
 pub type WarningSink = Arc<dyn Fn(&Warning) + Send + Sync>;
 
 impl RunOptions {
+    /// Calls the step hook when it is due after the current step.
+    fn step_hook(&self, sim: &mut Simulation, fresh: bool) -> Result<(), RunError> {
+        let Some((hook, every)) = &self.on_step else {
+            return Ok(());
+        };
+        if !(fresh || sim.step.is_multiple_of((*every).max(1))) {
+            return Ok(());
+        }
+        hook(sim).map_err(|message| RunError::Stopped {
+            time: sim.time,
+            step: sim.step,
+            message,
+        })
+    }
+
     fn signal(&self) -> Option<i32> {
         let s = self.interrupt.as_ref()?.load(Ordering::Relaxed);
         (s != 0).then_some(s as i32)
@@ -222,7 +246,8 @@ impl<'a> Loop<'a> {
     fn start(mut self, settled: Result<(), RunError>, opts: &RunOptions) -> Result<Summary, Error> {
         let first = settled
             .and_then(|_| self.files.frame(&mut self.sim))
-            .and_then(|_| self.files.sample_gauges(&self.sim));
+            .and_then(|_| self.files.sample_gauges(&self.sim))
+            .and_then(|_| opts.step_hook(&mut self.sim, true));
         self.drive(first, opts)
     }
 
@@ -278,6 +303,9 @@ impl<'a> Loop<'a> {
                     });
                 }
             }
+            if outcome.is_ok() {
+                outcome = opts.step_hook(&mut self.sim, false);
+            }
             if let (Some(at), Some(c)) = (next_checkpoint, every)
                 && outcome.is_ok()
                 && self.sim.time >= at - tol
@@ -296,7 +324,7 @@ impl<'a> Loop<'a> {
         // simulation is then still settling, and its checkpoint says so); so does a
         // completed run with checkpoints (to go on past its end with `--set time.end`).
         let wants_checkpoint = match &outcome {
-            Err(RunError::Interrupted { .. }) => true,
+            Err(RunError::Interrupted { .. } | RunError::Stopped { .. }) => true,
             Ok(()) => every.is_some(),
             Err(_) => false,
         };
@@ -328,6 +356,7 @@ impl<'a> Loop<'a> {
                 Err(RunError::Diverged { .. }) => "diverged",
                 Err(RunError::Unhealthy { .. }) => "unhealthy",
                 Err(RunError::Interrupted { .. }) => "interrupted",
+                Err(RunError::Stopped { .. }) => "stopped",
                 Err(RunError::Output { .. }) => "failed",
             }
             .to_string(),

@@ -58,9 +58,25 @@ impl Case {
             )
         };
         let text = super::preset::expand(&text);
-        let mut case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
-            origin: origin.clone(),
-            message: e.to_string().trim_end().to_string(),
+        let mut case: Case = toml::from_str(&text).map_err(|e| {
+            let at = e.span().map(|s| s.start);
+            let key = at.and_then(|at| super::locate::key_at(&text, at));
+            // The line the parser read it at when that text is the user's own; else the
+            // key's (or its table's) line in the user's text: an override has no line.
+            let parsed = at.map(|at| text[..at.min(text.len())].matches('\n').count() + 1);
+            let line = if text == source {
+                parsed
+            } else {
+                key.as_deref()
+                    .and_then(|k| super::locate::line_of(&source, k))
+                    .or(parsed)
+            };
+            CaseError::Parse {
+                origin: origin.clone(),
+                message: e.to_string().trim_end().to_string(),
+                key,
+                line,
+            }
         })?;
         case.resolve_fills(&source, &origin)?;
         case.check_array_lengths(&text, &source, &origin)?;

@@ -3,7 +3,8 @@
 
 use crate::error::CaseError;
 
-use toml_edit::{Document, Item};
+use std::ops::Range;
+use toml_edit::{Document, Item, Value};
 
 /// 1-based line of the value at `key` in `text`, or of the deepest parent that exists.
 pub fn line_of(text: &str, key: &str) -> Option<usize> {
@@ -25,6 +26,77 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
         item = next;
     }
     best.map(|offset| text[..offset.min(text.len())].matches('\n').count() + 1)
+}
+
+/// The dotted path (`fluid.blocks.0.max`) of the deepest key whose name or value spans
+/// byte `at` of `text`: what a parser's error at `at` is about.
+pub fn key_at(text: &str, at: usize) -> Option<String> {
+    let doc = Document::parse(text).ok()?;
+    let mut found = None;
+    walk_item(doc.as_item(), at, &mut Vec::new(), &mut found);
+    found
+}
+
+fn spans(s: Option<Range<usize>>, at: usize) -> bool {
+    s.is_some_and(|s| s.contains(&at))
+}
+
+fn walk_item(item: &Item, at: usize, path: &mut Vec<String>, found: &mut Option<String>) {
+    match item {
+        Item::Value(v) => walk_value(v, at, path, found),
+        Item::ArrayOfTables(a) => {
+            for (i, t) in a.iter().enumerate() {
+                path.push(i.to_string());
+                walk_item(&Item::Table(t.clone()), at, path, found);
+                path.pop();
+            }
+        }
+        _ => {
+            let Some(t) = item.as_table_like() else {
+                return;
+            };
+            for (name, _) in t.iter() {
+                let Some((key, value)) = t.get_key_value(name) else {
+                    continue;
+                };
+                path.push(name.to_string());
+                if spans(key.span(), at) || spans(value.span(), at) {
+                    *found = Some(path.join("."));
+                }
+                walk_item(value, at, path, found);
+                path.pop();
+            }
+        }
+    }
+}
+
+fn walk_value(v: &Value, at: usize, path: &mut Vec<String>, found: &mut Option<String>) {
+    match v {
+        Value::Array(a) => {
+            for (i, e) in a.iter().enumerate() {
+                path.push(i.to_string());
+                if spans(e.span(), at) {
+                    *found = Some(path.join("."));
+                }
+                walk_value(e, at, path, found);
+                path.pop();
+            }
+        }
+        Value::InlineTable(t) => {
+            for (name, _) in t.iter() {
+                let Some((key, value)) = t.get_key_value(name) else {
+                    continue;
+                };
+                path.push(name.to_string());
+                if spans(key.span(), at) || spans(value.span(), at) {
+                    *found = Some(path.join("."));
+                }
+                walk_item(value, at, path, found);
+                path.pop();
+            }
+        }
+        _ => {}
+    }
 }
 
 /// Builds [`CaseError::Invalid`] for `key`, with its line in `text`.
@@ -53,5 +125,29 @@ pub(super) fn positive(text: &str, origin: &str, key: &str, v: f64) -> Result<()
             key,
             format!("must be a positive number, got {v}"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_key_at_an_offset_is_found_in_tables_arrays_and_inline_tables() {
+        let text = "[fluid]\ndensity = \"x\"\n[[fluid.blocks]]\nmin = [0.0, 1.0]\n[bodies.box]\nshape = { kind = \"box\", size = 2 }\n";
+        let at = |needle: &str| text.find(needle).unwrap();
+        assert_eq!(key_at(text, at("\"x\"")).as_deref(), Some("fluid.density"));
+        assert_eq!(
+            key_at(text, at("density")).as_deref(),
+            Some("fluid.density")
+        );
+        assert_eq!(
+            key_at(text, at("1.0")).as_deref(),
+            Some("fluid.blocks.0.min.1")
+        );
+        assert_eq!(
+            key_at(text, at("size")).as_deref(),
+            Some("bodies.box.shape.size")
+        );
     }
 }

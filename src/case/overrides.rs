@@ -13,6 +13,10 @@ pub fn apply_overrides(text: &str, overrides: &[String]) -> Result<String, CaseE
             .map_err(|e: toml_edit::TomlError| CaseError::Parse {
                 origin: "case file".into(),
                 message: e.to_string(),
+                key: None,
+                line: e
+                    .span()
+                    .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
             })?;
     for assignment in overrides {
         let err = |message: &str| CaseError::Override {

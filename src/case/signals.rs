@@ -75,6 +75,10 @@ impl Case {
                 .map_err(|e: toml_edit::TomlError| CaseError::Parse {
                     origin: origin.to_string(),
                     message: e.to_string(),
+                    key: None,
+                    line: e
+                        .span()
+                        .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
                 })?;
         for (table, name, path) in rewritten {
             doc[table][&name]["motion"]["path"] = toml_edit::value(path);

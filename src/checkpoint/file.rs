@@ -22,7 +22,7 @@ const MAGIC: &[u8; 12] = b"SPHFSI-CKPT\n";
 /// refused, not misread). Its state includes the settling phase's flag, rapier's world in
 /// insertion-ordered maps (its `enhanced-determinism`, docs/determinism.md) and the
 /// bodies' and walls' load windows of the output interval under way.
-pub const FORMAT: u32 = 7;
+pub const FORMAT: u32 = 8;
 /// The program's version, which must match to resume.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 

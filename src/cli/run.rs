@@ -37,6 +37,7 @@ pub fn cmd_run(
         force,
         render,
         on_warning: Some(print_warning()),
+        on_step: None,
     };
     finish(run(&loaded, &opts), &out_dir, quiet)
 }
@@ -78,6 +79,7 @@ pub fn cmd_resume(dir: &Path, set: &[String], quiet: bool, render: &LiveRender) 
         force: false,
         render,
         on_warning: Some(print_warning()),
+        on_step: None,
     };
     finish(sphfsi::run::resume(found, set, &opts), dir, quiet)
 }

@@ -115,6 +115,7 @@ pub fn cmd_sweep(a: Args) -> ExitCode {
         threads,
         quiet: a.quiet,
         shard,
+        launcher: Vec::new(),
     };
     match runner::run_sweep(&prepared, &opts, &interrupt) {
         Ok(rows) if interrupt.load(Ordering::Relaxed) != 0 => {

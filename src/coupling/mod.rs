@@ -90,6 +90,16 @@ pub struct BodyState {
     pub fluid_force: Vec2,
     /// Torque of the fluid about the centre of mass (N·m/m).
     pub fluid_torque: f64,
+    /// The load a driving program applies on top of the fluid's
+    /// ([`Coupling::set_applied_load`]): force (N/m) and torque about the centre of mass
+    /// (N·m/m).
+    pub applied: (Vec2, f64),
+    /// Mass per unit depth (kg/m), rapier's from the body's density and shape.
+    pub mass: f64,
+    /// Moment of inertia about the centre of mass (kg·m²/m).
+    pub inertia: f64,
+    /// Centre of mass (m).
+    pub centre_of_mass: Vec2,
     /// Index of the body's boundary particles' owner.
     pub owner: u32,
 }
@@ -114,6 +124,11 @@ pub trait Coupling: Send {
     /// Each body's fluid force and torque (about its centre of mass) of the last
     /// [`Coupling::transmit_forces`], in case-file order, into `out` (one slot a body).
     fn fluid_loads(&self, out: &mut [(Vec2, f64)]);
+    /// Sets the load (force in N/m, torque about the centre of mass in N·m/m) that
+    /// body `body` (case-file order) takes on top of the fluid's over every following step,
+    /// until set again: a driving program's own spring, damper or power take-off. False
+    /// when there is no such body or it is not dynamic (a load cannot move it).
+    fn set_applied_load(&mut self, body: usize, load: (Vec2, f64)) -> bool;
     /// The moving walls' frames now, in case order, into `out` (cleared first).
     fn wall_frames(&self, out: &mut Vec<WallFrame>);
     /// Resets the coupling's clock (after settling), and puts the moving walls in their
@@ -143,6 +158,9 @@ impl Coupling for NoBodies {
     }
     fn poses(&self, _out: &mut [(Vec2, f64)]) {}
     fn fluid_loads(&self, _out: &mut [(Vec2, f64)]) {}
+    fn set_applied_load(&mut self, _body: usize, _load: (Vec2, f64)) -> bool {
+        false
+    }
     fn wall_frames(&self, out: &mut Vec<WallFrame>) {
         out.clear();
     }

@@ -36,6 +36,8 @@ struct Body {
     pose0: (Vec2, f64),
     force: Vec2,
     torque: f64,
+    /// The driving program's load, on top of the fluid's ([`Coupling::set_applied_load`]).
+    applied: (Vec2, f64),
 }
 
 /// A wall that moves: a kinematic body for rapier, whose state comes from its motion in
@@ -162,6 +164,7 @@ impl RapierCoupling {
                 pose0: (from_parry(g.pose.translation), spec.angle),
                 force: Vec2::zeros(),
                 torque: 0.0,
+                applied: (Vec2::zeros(), 0.0),
             });
         }
         let handle_of = |name: &Option<String>| {
@@ -352,8 +355,8 @@ impl Coupling for RapierCoupling {
                 BodyKind::Dynamic => {
                     rb.reset_forces(true);
                     rb.reset_torques(true);
-                    rb.add_force(v2(b.force), true);
-                    rb.add_torque(b.torque, true);
+                    rb.add_force(v2(b.force + b.applied.0), true);
+                    rb.add_torque(b.torque + b.applied.1, true);
                 }
                 BodyKind::Kinematic => {
                     if let Some(m) = &b.motion {
@@ -402,6 +405,10 @@ impl Coupling for RapierCoupling {
                     angular_velocity: rb.angvel(),
                     fluid_force: b.force,
                     fluid_torque: b.torque,
+                    applied: b.applied,
+                    mass: rb.mass(),
+                    inertia: rb.mass_properties().local_mprops.principal_inertia(),
+                    centre_of_mass: from_parry(rb.center_of_mass()),
                     owner: b.owner,
                 }
             })
@@ -418,6 +425,16 @@ impl Coupling for RapierCoupling {
     fn fluid_loads(&self, out: &mut [(Vec2, f64)]) {
         for (b, slot) in self.bodies.iter().zip(out) {
             *slot = (b.force, b.torque);
+        }
+    }
+
+    fn set_applied_load(&mut self, body: usize, load: (Vec2, f64)) -> bool {
+        match self.bodies.get_mut(body) {
+            Some(b) if b.kind == BodyKind::Dynamic => {
+                b.applied = load;
+                true
+            }
+            _ => false,
         }
     }
 
@@ -446,6 +463,7 @@ impl Coupling for RapierCoupling {
 
     fn save(&self) -> Vec<u8> {
         let forces: Vec<(Vec2, f64)> = self.bodies.iter().map(|b| (b.force, b.torque)).collect();
+        let applied: Vec<(Vec2, f64)> = self.bodies.iter().map(|b| b.applied).collect();
         let state = (
             &self.world,
             forces,
@@ -453,12 +471,13 @@ impl Coupling for RapierCoupling {
             &self.accelerations,
             &self.poses_before,
             self.time,
+            applied,
         );
         postcard::to_stdvec(&state).expect("the rapier world serialises")
     }
 
     fn restore(&mut self, state: &[u8]) -> Result<(), String> {
-        let (world, forces, poses, accelerations, poses_before, time): Saved =
+        let (world, forces, poses, accelerations, poses_before, time, applied): Saved =
             postcard::from_bytes(state).map_err(|e| format!("its bodies do not decode ({e})"))?;
         if forces.len() != self.bodies.len() || poses.len() != self.poses.len() {
             return Err(format!(
@@ -470,9 +489,10 @@ impl Coupling for RapierCoupling {
         // The solver's and the CCD's workspaces are not part of rapier's serialised world;
         // they are rebuilt by every step.
         self.world = world;
-        for (b, (f, t)) in self.bodies.iter_mut().zip(forces) {
+        for ((b, (f, t)), a) in self.bodies.iter_mut().zip(forces).zip(applied) {
             b.force = f;
             b.torque = t;
+            b.applied = a;
         }
         self.poses = poses;
         self.accelerations = accelerations;
@@ -490,4 +510,5 @@ type Saved = (
     Vec<(Vec2, f64)>,
     Vec<PoseState>,
     f64,
+    Vec<(Vec2, f64)>,
 );

@@ -175,6 +175,46 @@ impl FluidFile {
         self.arrays.iter().map(|a| a.name.as_str())
     }
 
+    /// The point arrays' names and components per point.
+    pub fn arrays(&self) -> Vec<(String, usize)> {
+        self.arrays
+            .iter()
+            .map(|a| (a.name.clone(), a.components))
+            .collect()
+    }
+
+    /// The whole array `name` (or the points' positions for `None`), as f64, component
+    /// after component of each point; its components per point first.
+    pub fn values(&mut self, name: Option<&str>) -> Result<(usize, Vec<f64>), RenderError> {
+        let a = match name {
+            None => self.positions.clone(),
+            Some(name) => match self.arrays.iter().find(|a| a.name == name) {
+                Some(a) => a.clone(),
+                None => {
+                    return Err(RenderError::bad(
+                        &self.path,
+                        format!("the frame has no array `{name}`"),
+                    ));
+                }
+            },
+        };
+        let mut buf = Vec::new();
+        self.block(&a, &mut buf)?;
+        let int = a.kind == "Int32";
+        let values = buf
+            .chunks_exact(4)
+            .map(|b| {
+                let b: [u8; 4] = b.try_into().expect("4 bytes");
+                if int {
+                    f64::from(i32::from_le_bytes(b))
+                } else {
+                    f64::from(f32::from_le_bytes(b))
+                }
+            })
+            .collect();
+        Ok((a.components, values))
+    }
+
     /// The bytes of array `a`, after checking its length against the point count.
     fn block(&mut self, a: &Declared, buf: &mut Vec<u8>) -> Result<(), RenderError> {
         let width = match a.kind.as_str() {

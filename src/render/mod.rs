@@ -33,6 +33,38 @@ use run_files::Trajectories;
 use scene::{FlowAsk, RangeSource, Scene, write_png};
 use std::path::Path;
 
+/// Frame `k` of `fluid.pvd` of the run in `dir` as the PNG bytes `render` would write for
+/// it (its field, size, arrows and streamlines from `opts`); the colour range is
+/// `opts.range`, or else this frame's own extremes.
+pub fn frame_png(dir: &Path, opts: &Options, k: usize) -> Result<Vec<u8>, RenderError> {
+    opts.check()?;
+    let all = frames::list_frames(dir)?;
+    let Some(frame) = all.get(k) else {
+        return Err(RenderError::bad(
+            &dir.join("fluid.pvd"),
+            format!("no frame {k}: the run has {} frames", all.len()),
+        ));
+    };
+    let one = std::slice::from_ref(frame);
+    let range = match opts.range {
+        Some(r) => RangeSource::Given(r),
+        None => RangeSource::Frames(one),
+    };
+    let ask = FlowAsk {
+        arrows: opts.arrows,
+        streamlines: opts.streamlines,
+        speed: if opts.arrows {
+            extremes(one, Field::Speed)?.1
+        } else {
+            0.0
+        },
+    };
+    let scene = Scene::new(dir, &all[0].path, opts.field, opts.size, range, ask)?;
+    let trajectories = Trajectories::read(dir)?;
+    let pix = scene.draw(frame, |name| trajectories.pose(name, frame.time))?;
+    encode::png(&pix).map_err(|e| RenderError::write(&frame.path, std::io::Error::other(e)))
+}
+
 /// Renders the run in `dir` as `opts` asks.
 pub fn render(dir: &Path, opts: &Options) -> Result<Report, RenderError> {
     opts.check()?;

@@ -136,6 +136,40 @@ impl Simulation {
         self.coupling.bodies()
     }
 
+    /// Sets the load (force in N/m, torque about the centre of mass in N·m/m) that the
+    /// dynamic body `name` takes on top of the fluid's over every following step, until set
+    /// again (`(0, 0), 0` removes it). Checkpoints keep it.
+    pub fn set_applied_load(&mut self, name: &str, force: Vec2, torque: f64) -> Result<(), String> {
+        let names: Vec<&String> = self.case.bodies.keys().collect();
+        let Some(k) = names.iter().position(|n| *n == name) else {
+            return Err(format!(
+                "no body `{name}` in the case (its bodies: {})",
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names
+                        .iter()
+                        .map(|n| format!("`{n}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            ));
+        };
+        if !(force.x.is_finite() && force.y.is_finite() && torque.is_finite()) {
+            return Err(format!(
+                "the load on `{name}` is not finite: ({}, {}), {torque}",
+                force.x, force.y
+            ));
+        }
+        if self.coupling.set_applied_load(k, (force, torque)) {
+            Ok(())
+        } else {
+            Err(format!(
+                "body `{name}` is not dynamic: a load cannot move it"
+            ))
+        }
+    }
+
     /// The walls' geometry (at t = 0: a moving wall is there in its own frame).
     pub fn walls(&self) -> &[WallGeometry] {
         &self.walls

@@ -166,6 +166,10 @@ pub struct Options {
     pub quiet: bool,
     /// Only the runs with index % N == K.
     pub shard: Option<(usize, usize)>,
+    /// The program (and its first arguments) that runs one run, given `run ...` or
+    /// `resume ...` after them: empty for this same binary; the Python package gives its
+    /// interpreter and `-m sphfsi`.
+    pub launcher: Vec<std::ffi::OsString>,
 }
 
 /// `(jobs, threads)`: by default runs × threads ≤ cores, one thread a run.
@@ -241,10 +245,15 @@ pub fn run_sweep(
         );
     }
     write_table(p, &opts.out, opts.shard, &sel, &rows)?;
-    let exe = std::env::current_exe().map_err(|e| SweepError::Output {
-        path: "sphfsi".into(),
-        message: format!("cannot find this program to start the runs: {e}"),
-    })?;
+    let exe: Vec<std::ffi::OsString> = if opts.launcher.is_empty() {
+        let me = std::env::current_exe().map_err(|e| SweepError::Output {
+            path: "sphfsi".into(),
+            message: format!("cannot find this program to start the runs: {e}"),
+        })?;
+        vec![me.into_os_string()]
+    } else {
+        opts.launcher.clone()
+    };
     let total = todo.len();
     let queue = Mutex::new(todo);
     let (tx, rx) = mpsc::channel::<(usize, Status)>();
@@ -296,8 +305,15 @@ pub fn run_sweep(
     result.map(|_| rows)
 }
 
+/// A command of the launcher `exe` (its program, then its first arguments).
+fn command(exe: &[std::ffi::OsString]) -> Command {
+    let mut cmd = Command::new(&exe[0]);
+    cmd.args(&exe[1..]);
+    cmd
+}
+
 fn run_child(
-    exe: &Path,
+    exe: &[std::ffi::OsString],
     p: &Prepared,
     i: usize,
     opts: &Options,
@@ -307,7 +323,7 @@ fn run_child(
     // A run a signal stopped (a cluster's time limit) goes on from its checkpoint; if that
     // cannot be resumed, it starts over.
     if resumable(p, i, &dir) {
-        let mut cmd = Command::new(exe);
+        let mut cmd = command(exe);
         cmd.arg("resume")
             .arg(&dir)
             .arg("--threads")
@@ -320,7 +336,7 @@ fn run_child(
     }
     // A summary.json left from another case text must not pass for this run's.
     let _ = std::fs::remove_file(dir.join("summary.json"));
-    let mut cmd = Command::new(exe);
+    let mut cmd = command(exe);
     cmd.arg("run")
         .arg(&p.sweep.base)
         .arg("--out")
@@ -346,7 +362,11 @@ fn resumable(p: &Prepared, i: usize, dir: &Path) -> bool {
 /// Runs `cmd` (a run of this program) and says how it ended, with its exit code. A signal
 /// the sweep gets is passed on to the run (which, given it twice within a second, as from
 /// a terminal's Ctrl-C to the whole group, takes it once).
-fn child_status(mut cmd: Command, exe: &Path, interrupt: &AtomicUsize) -> (Status, Option<i32>) {
+fn child_status(
+    mut cmd: Command,
+    exe: &[std::ffi::OsString],
+    interrupt: &AtomicUsize,
+) -> (Status, Option<i32>) {
     let started = cmd
         .stdin(Stdio::null())
         .stdout(Stdio::null())
@@ -355,7 +375,7 @@ fn child_status(mut cmd: Command, exe: &Path, interrupt: &AtomicUsize) -> (Statu
     let mut child = match started {
         Ok(c) => c,
         Err(e) => {
-            let why = format!("cannot start {}: {e}", exe.display());
+            let why = format!("cannot start {}: {e}", Path::new(&exe[0]).display());
             return (Status::Failed(why), None);
         }
     };
