@@ -126,8 +126,8 @@ class Frames:
 
 class Run:
     """A run's folder, read: ``summary`` (summary.json), the CSV tables (``timeseries``,
-    ``bodies``, ``walls``, ``probes``, ``gauges``: dicts of arrays, or DataFrames when
-    opened with ``pandas=True``), ``frames``, ``case`` and ``render``."""
+    ``bodies``, ``walls``, ``gauges``, and ``probes`` by probe: dicts of arrays, or
+    DataFrames when opened with ``pandas=True``), ``frames``, ``case`` and ``render``."""
 
     def __init__(self, dir: Union[str, "os.PathLike[str]"], pandas: bool = False) -> None:
         self.dir = Path(dir)
@@ -173,9 +173,13 @@ class Run:
         return self.table("walls")
 
     @property
-    def probes(self) -> Union[Table, Any]:
-        """probes.csv: the probes' samples against time."""
-        return self.table("probes")
+    def probes(self) -> Dict[str, Union[Table, Any]]:
+        """Each probe line's samples (probes/<name>.csv) by the probe's name: a block of
+        rows (time, s, x, y, u, v, pressure, density...) per output time."""
+        folder = self.dir / "probes"
+        return {
+            p.stem: read_csv(p, self.pandas) for p in sorted(folder.glob("*.csv"))
+        } if folder.is_dir() else {}
 
     @property
     def gauges(self) -> Union[Table, Any]:

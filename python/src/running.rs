@@ -120,10 +120,7 @@ fn drive(
         })),
         on_step: ask.on_step.map(|f| (hook(f, raised.clone()), ask.every)),
     };
-    let (result, pending) = supervised(py, &interrupt, || match &pool {
-        Some(p) => p.install(|| go(&opts)),
-        None => go(&opts),
-    });
+    let (result, pending) = supervised(py, &interrupt, || pool.install(|| go(&opts)));
     let refused = |e: String| raise(py, "refused", e, None, None, Some(out));
     match result {
         Ok(_) => match pending {

@@ -30,6 +30,7 @@ enum Slot {
 
 struct Inner {
     slot: Slot,
+    /// None for a lent simulation, which cannot step.
     pool: Option<Arc<rayon::ThreadPool>>,
     exports: Vec<Export>,
 }
@@ -53,7 +54,7 @@ impl Inner {
         } = self;
         match slot {
             Slot::Owned(s) => {
-                views::detach_all(s, exports, None);
+                views::detach_all(s, exports);
                 Ok(s)
             }
             Slot::Lent(_) => Err(PyRuntimeError::new_err(
@@ -124,15 +125,7 @@ impl PySimulation {
         let me: Py<PyAny> = slf.clone().into_any().unbind();
         let mut inner = slf.get().lock()?;
         let lent = Self::is_lent(&inner);
-        // Pressure is the equation of state's of the current density: refreshed first, its
-        // live views detached.
-        {
-            let Inner { slot, exports, .. } = &mut *inner;
-            if let Slot::Owned(s) = slot {
-                views::detach_all(s, exports, Some(Field::FluidPressure));
-            }
-        }
-        inner.sim()?.refresh_pressure();
+        inner.sim()?;
         let Inner { slot, exports, .. } = &mut *inner;
         let sim: &Simulation = match slot {
             Slot::Owned(s) => s,
@@ -160,7 +153,11 @@ impl PySimulation {
                 Data::Vectors(&f.acc),
             )?;
             put("density", Field::FluidDensity, Data::Scalars(&f.rho))?;
-            put("pressure", Field::FluidPressure, Data::Scalars(&f.pressure))?;
+            // The equation of state's pressure of the current density, computed here: the
+            // solver's own array holds the last evaluation's (from the half-step density).
+            let eos = &sim.scheme().eos;
+            let p: Vec<f64> = f.rho.iter().map(|&r| eos.pressure(r)).collect();
+            d.set_item("pressure", views::copy(py, Data::Scalars(&p))?)?;
             put("mass", Field::FluidMass, Data::Scalars(&f.mass))?;
         } else {
             let b = &sim.boundary;
@@ -189,7 +186,9 @@ impl PySimulation {
     }
 }
 
-/// Runs `f` on the simulation with the GIL released, in `pool` when one is given.
+/// Runs `f` in `pool`: the solver's loop on one of its workers, whose parallel loops then
+/// start without a hand-over from a thread outside the pool (which costs the main job
+/// several per cent from a Python process: docs/performance.md#python).
 fn in_pool<T: Send>(pool: &Option<Arc<rayon::ThreadPool>>, f: impl FnOnce() -> T + Send) -> T {
     match pool {
         Some(p) => p.install(f),
@@ -197,17 +196,16 @@ fn in_pool<T: Send>(pool: &Option<Arc<rayon::ThreadPool>>, f: impl FnOnce() -> T
     }
 }
 
-/// A pool of `threads` workers (None: rayon's global pool, all cores).
-pub fn pool(threads: Option<usize>) -> PyResult<Option<Arc<rayon::ThreadPool>>> {
-    match threads {
-        None => Ok(None),
-        Some(0) => Err(PyValueError::new_err("threads must be a positive number")),
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map(|p| Some(Arc::new(p)))
-            .map_err(|e| PyRuntimeError::new_err(format!("cannot start {n} threads: {e}"))),
+/// A pool of `threads` workers (None: one a core, or `RAYON_NUM_THREADS`, as the CLI).
+pub fn pool(threads: Option<usize>) -> PyResult<Arc<rayon::ThreadPool>> {
+    if threads == Some(0) {
+        return Err(PyValueError::new_err("threads must be a positive number"));
     }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map(Arc::new)
+        .map_err(|e| PyRuntimeError::new_err(format!("cannot start the threads: {e}")))
 }
 
 #[pymethods]
@@ -217,7 +215,7 @@ impl PySimulation {
     #[new]
     #[pyo3(signature = (case, threads=None))]
     fn new(py: Python<'_>, case: &PyCase, threads: Option<usize>) -> PyResult<Self> {
-        let pool = pool(threads)?;
+        let pool = Some(pool(threads)?);
         let loaded = case.loaded.clone();
         let built = py.detach(|| {
             in_pool(&pool, move || {

@@ -23,7 +23,6 @@ pub enum Field {
     FluidVelocity,
     FluidAcceleration,
     FluidDensity,
-    FluidPressure,
     FluidMass,
     BoundaryPosition,
     BoundaryVelocity,
@@ -45,7 +44,7 @@ pub struct Export {
 /// itself once detached.
 #[pyclass(frozen, module = "sphfsi")]
 pub struct ViewBase {
-    _sim: Py<PyAny>,
+    _sim: Option<Py<PyAny>>,
     _held: Held,
 }
 
@@ -65,7 +64,6 @@ fn detach(sim: &mut Simulation, field: Field) -> Box<dyn Any + Send> {
         Field::FluidVelocity => hand_over(&mut f.vel),
         Field::FluidAcceleration => hand_over(&mut f.acc),
         Field::FluidDensity => hand_over(&mut f.rho),
-        Field::FluidPressure => hand_over(&mut f.pressure),
         Field::FluidMass => hand_over(&mut f.mass),
         Field::BoundaryPosition => hand_over(&mut b.pos),
         Field::BoundaryVelocity => hand_over(&mut b.vel),
@@ -75,13 +73,10 @@ fn detach(sim: &mut Simulation, field: Field) -> Box<dyn Any + Send> {
     }
 }
 
-/// Detaches every vector a live view shows (of `only`, or all), before the simulation
-/// changes them; forgets the views that are gone.
-pub fn detach_all(sim: &mut Simulation, exports: &mut Vec<Export>, only: Option<Field>) {
+/// Detaches every vector a live view shows, before the simulation changes them; forgets
+/// the views.
+pub fn detach_all(sim: &mut Simulation, exports: &mut Vec<Export>) {
     exports.retain(|e| {
-        if only.is_some_and(|f| f != e.field) {
-            return e.held.strong_count() > 0;
-        }
         if let Some(held) = e.held.upgrade() {
             let mut slot = held.lock().expect("a view's lock");
             if slot.is_none() {
@@ -121,7 +116,7 @@ pub fn view<'py>(
     let base = Bound::new(
         py,
         ViewBase {
-            _sim: sim.clone_ref(py),
+            _sim: Some(sim.clone_ref(py)),
             _held: held,
         },
     )?
@@ -129,7 +124,15 @@ pub fn view<'py>(
     // SAFETY: the vector is not reallocated nor freed while the base lives: the
     // simulation lives as long as the base, and hands the vector to the base before any
     // change to it (`detach_all`).
-    Ok(unsafe {
+    Ok(unsafe { borrowed(data, base) })
+}
+
+/// A read-only array of `data`, which `base` keeps alive unchanged.
+///
+/// # Safety
+/// `data` must stay where it is, unchanged, while `base` lives.
+unsafe fn borrowed<'py>(data: Data<'_>, base: Bound<'py, PyAny>) -> Bound<'py, PyAny> {
+    unsafe {
         match data {
             Data::Scalars(v) => {
                 let a = PyArray1::borrow_from_array(&ArrayView1::from(v), base);
@@ -148,28 +151,36 @@ pub fn view<'py>(
                 a.into_any()
             }
         }
-    })
+    }
 }
 
-/// A read-only NumPy copy of `data` (for a simulation borrowed by a callback, whose
-/// vectors live only while it runs).
+/// A read-only NumPy copy of `data` (for a simulation lent to a callback, whose vectors
+/// live only while it runs, and for values computed on the way), which Python cannot make
+/// writable either: its base holds the copy.
 pub fn copy<'py>(py: Python<'py>, data: Data<'_>) -> PyResult<Bound<'py, PyAny>> {
-    Ok(match data {
-        Data::Scalars(v) => {
-            let a = PyArray1::from_slice(py, v);
-            read_only(&a);
-            a.into_any()
-        }
-        Data::Indices(v) => {
-            let a = PyArray1::from_slice(py, v);
-            read_only(&a);
-            a.into_any()
-        }
-        Data::Vectors(v) => {
-            let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
-            let a = PyArray1::from_vec(py, flat).reshape([v.len(), 2])?;
-            read_only(&a);
-            a.into_any()
-        }
-    })
+    fn keep<'py, T: Clone + Send + 'static>(
+        py: Python<'py>,
+        v: &[T],
+        data: impl for<'a> FnOnce(&'a [T]) -> Data<'a>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let owned: Vec<T> = v.to_vec();
+        let (ptr, len) = (owned.as_ptr(), owned.len());
+        let held: Held = Arc::new(Mutex::new(Some(Box::new(owned))));
+        let base = Bound::new(
+            py,
+            ViewBase {
+                _sim: None,
+                _held: held,
+            },
+        )?
+        .into_any();
+        // SAFETY: the Vec's heap buffer moved into the base with it and is never touched
+        // again: it lives, unchanged, as long as the base.
+        Ok(unsafe { borrowed(data(std::slice::from_raw_parts(ptr, len)), base) })
+    }
+    match data {
+        Data::Scalars(v) => keep(py, v, |s| Data::Scalars(s)),
+        Data::Indices(v) => keep(py, v, |s| Data::Indices(s)),
+        Data::Vectors(v) => keep(py, v, |s| Data::Vectors(s)),
+    }
 }

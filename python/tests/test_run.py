@@ -98,3 +98,11 @@ def test_render_gives_a_png_jupyter_shows(python_run):
 def test_a_folder_without_a_run_is_refused(tmp_path):
     with pytest.raises(FileNotFoundError):
         sphfsi.open(tmp_path)
+
+
+def test_tables_come_as_dataframes_when_asked(python_run):
+    pd = pytest.importorskip("pandas")
+    frame = sphfsi.open(python_run.dir, pandas=True).bodies
+    assert isinstance(frame, pd.DataFrame)
+    assert list(frame.columns) == list(python_run.bodies)
+    assert np.array_equal(frame["y"].to_numpy(), python_run.bodies["y"])
