@@ -238,6 +238,25 @@ impl PyCase {
             "estimated_seconds",
             steps * n as f64 / sphfsi::simulation::ESTIMATED_RATE,
         )?;
+        // The scheme, in the words of `sphfsi check`.
+        d.set_item("density_form", format!("{:?}", s.density))?;
+        d.set_item("viscosity_model", format!("{:?}", s.viscosity))?;
+        d.set_item("artificial_alpha", s.artificial_coefficients.alpha)?;
+        d.set_item("xsph_epsilon", s.xsph_epsilon)?;
+        d.set_item(
+            "reinitialisation",
+            s.reinit
+                .map(|(m, every)| format!("{m:?} every {every} steps")),
+        )?;
+        d.set_item("kernel_gradient_correction_every", s.kgc_every)?;
+        d.set_item("diffusion_coefficient", s.diffusion.coefficient)?;
+        d.set_item("shifting_coefficient", s.shifting)?;
+        d.set_item("shifting_reference_speed", s.shifting_speed)?;
+        d.set_item(
+            "transport_background_pressure",
+            s.transport.map(|t| t.background_pressure),
+        )?;
+        d.set_item("mixed_precision", s.mixed)?;
         d.set_item("bodies", c.bodies.keys().cloned().collect::<Vec<_>>())?;
         d.set_item("walls", c.walls.keys().cloned().collect::<Vec<_>>())?;
         Ok(d)
