@@ -91,3 +91,24 @@ def test_an_exception_in_a_callback_stops_the_run_with_a_checkpoint(tmp_path):
     summary = sphfsi.open(tmp_path / "r").summary
     assert summary["status"] == "stopped" and summary["steps"] == 10
     assert summary["checkpoint"]
+
+
+def test_the_gil_is_released_while_a_run_steps(tmp_path):
+    import threading
+
+    case = sphfsi.Case.load(CASES / "dam_break_floating_box.toml", set={"time.end": 0.3})
+    done = threading.Event()
+
+    def go():
+        sphfsi.run(case, out=tmp_path / "r", progress=False)
+        done.set()
+
+    worker = threading.Thread(target=go)
+    worker.start()
+    count = 0
+    while not done.is_set():
+        count += 1  # pure Python: runs only while the run's thread does not hold the GIL
+    worker.join()
+    # Held for the run's second or more, the GIL would let this loop run only between
+    # the run's own returns to Python: a few switch intervals, no more.
+    assert count > 100_000, count
