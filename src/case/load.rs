@@ -63,7 +63,7 @@ impl Case {
             let key = at.and_then(|at| super::locate::key_at(&text, at));
             // The line the parser read it at when that text is the user's own; else the
             // key's (or its table's) line in the user's text: an override has no line.
-            let parsed = at.map(|at| text[..at.min(text.len())].matches('\n').count() + 1);
+            let parsed = at.map(|at| super::locate::line_at(&text, at));
             let line = if text == source {
                 parsed
             } else {

@@ -4,7 +4,7 @@
 use crate::error::CaseError;
 
 use std::ops::Range;
-use toml_edit::{Document, Item, Value};
+use toml_edit::{Document, Item, TableLike, Value};
 
 /// 1-based line of the value at `key` in `text`, or of the deepest parent that exists.
 pub fn line_of(text: &str, key: &str) -> Option<usize> {
@@ -25,7 +25,12 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
         }
         item = next;
     }
-    best.map(|offset| text[..offset.min(text.len())].matches('\n').count() + 1)
+    best.map(|offset| line_at(text, offset))
+}
+
+/// 1-based line of byte `offset` of `text`.
+pub fn line_at(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
 /// The dotted path (`fluid.blocks.0.max`) of the deepest key whose name or value spans
@@ -47,26 +52,30 @@ fn walk_item(item: &Item, at: usize, path: &mut Vec<String>, found: &mut Option<
         Item::ArrayOfTables(a) => {
             for (i, t) in a.iter().enumerate() {
                 path.push(i.to_string());
-                walk_item(&Item::Table(t.clone()), at, path, found);
+                walk_table(t, at, path, found);
                 path.pop();
             }
         }
         _ => {
-            let Some(t) = item.as_table_like() else {
-                return;
-            };
-            for (name, _) in t.iter() {
-                let Some((key, value)) = t.get_key_value(name) else {
-                    continue;
-                };
-                path.push(name.to_string());
-                if spans(key.span(), at) || spans(value.span(), at) {
-                    *found = Some(path.join("."));
-                }
-                walk_item(value, at, path, found);
-                path.pop();
+            if let Some(t) = item.as_table_like() {
+                walk_table(t, at, path, found);
             }
         }
+    }
+}
+
+/// The keys of a table or an inline table.
+fn walk_table(t: &dyn TableLike, at: usize, path: &mut Vec<String>, found: &mut Option<String>) {
+    for (name, _) in t.iter() {
+        let Some((key, value)) = t.get_key_value(name) else {
+            continue;
+        };
+        path.push(name.to_string());
+        if spans(key.span(), at) || spans(value.span(), at) {
+            *found = Some(path.join("."));
+        }
+        walk_item(value, at, path, found);
+        path.pop();
     }
 }
 
@@ -82,19 +91,7 @@ fn walk_value(v: &Value, at: usize, path: &mut Vec<String>, found: &mut Option<S
                 path.pop();
             }
         }
-        Value::InlineTable(t) => {
-            for (name, _) in t.iter() {
-                let Some((key, value)) = t.get_key_value(name) else {
-                    continue;
-                };
-                path.push(name.to_string());
-                if spans(key.span(), at) || spans(value.span(), at) {
-                    *found = Some(path.join("."));
-                }
-                walk_item(value, at, path, found);
-                path.pop();
-            }
-        }
+        Value::InlineTable(t) => walk_table(t, at, path, found),
         _ => {}
     }
 }

@@ -16,7 +16,7 @@ pub fn apply_overrides(text: &str, overrides: &[String]) -> Result<String, CaseE
                 key: None,
                 line: e
                     .span()
-                    .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
+                    .map(|s| crate::case::locate::line_at(text, s.start)),
             })?;
     for assignment in overrides {
         let err = |message: &str| CaseError::Override {

@@ -78,7 +78,7 @@ impl Case {
                     key: None,
                     line: e
                         .span()
-                        .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
+                        .map(|s| crate::case::locate::line_at(text, s.start)),
                 })?;
         for (table, name, path) in rewritten {
             doc[table][&name]["motion"]["path"] = toml_edit::value(path);

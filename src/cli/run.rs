@@ -86,15 +86,7 @@ pub fn cmd_resume(dir: &Path, set: &[String], quiet: bool, render: &LiveRender) 
 
 /// Prints a health warning as the run gives it.
 fn print_warning() -> sphfsi::run::WarningSink {
-    std::sync::Arc::new(|w: &sphfsi::health::Warning| {
-        eprintln!(
-            "warning: t = {:.6} s (step {}): {}: {}",
-            w.time,
-            w.step,
-            w.quantity.name(),
-            w.message
-        );
-    })
+    std::sync::Arc::new(|w: &sphfsi::health::Warning| eprintln!("warning: {}", w.line()))
 }
 
 /// The message and exit code of a run's end.

@@ -97,6 +97,19 @@ pub struct Warning {
     pub time_of_worst: f64,
 }
 
+impl Warning {
+    /// The warning in one line, as the CLI prints it after `warning: `.
+    pub fn line(&self) -> String {
+        format!(
+            "t = {:.6} s (step {}): {}: {}",
+            self.time,
+            self.step,
+            self.quantity.name(),
+            self.message
+        )
+    }
+}
+
 /// What the monitor has seen of the run so far (kept in checkpoints).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Health {

@@ -140,19 +140,15 @@ impl Simulation {
     /// dynamic body `name` takes on top of the fluid's over every following step, until set
     /// again (`(0, 0), 0` removes it). Checkpoints keep it.
     pub fn set_applied_load(&mut self, name: &str, force: Vec2, torque: f64) -> Result<(), String> {
-        let names: Vec<&String> = self.case.bodies.keys().collect();
-        let Some(k) = names.iter().position(|n| *n == name) else {
+        let Some(k) = self.case.bodies.keys().position(|n| n == name) else {
+            let names: Vec<String> = self.case.bodies.keys().map(|n| format!("`{n}`")).collect();
+            let names = if names.is_empty() {
+                "none".to_string()
+            } else {
+                names.join(", ")
+            };
             return Err(format!(
-                "no body `{name}` in the case (its bodies: {})",
-                if names.is_empty() {
-                    "none".to_string()
-                } else {
-                    names
-                        .iter()
-                        .map(|n| format!("`{n}`"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                }
+                "no body `{name}` in the case (its bodies: {names})"
             ));
         };
         if !(force.x.is_finite() && force.y.is_finite() && torque.is_finite()) {
