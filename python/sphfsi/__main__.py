@@ -16,11 +16,6 @@ from ._native import Case, CaseError, RunError
 CODES = {"diverged": 3, "unhealthy": 3, "failed": 4, "refused": 2, "stopped": 1}
 
 
-def _terminate(signum: int, frame: object) -> None:
-    _native.note_signal(signum)
-    raise KeyboardInterrupt
-
-
 def main(argv: Optional[List[str]] = None) -> int:
     p = argparse.ArgumentParser(prog="python -m sphfsi")
     sub = p.add_subparsers(dest="command", required=True)
@@ -37,8 +32,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     stopped_by = [signal.SIGINT]
 
     def on_term(signum: int, frame: object) -> None:
+        # The run stops as on Ctrl-C, its summary naming SIGTERM.
         stopped_by[0] = signum
-        _terminate(signum, frame)
+        _native.note_signal(signum)
+        raise KeyboardInterrupt
 
     signal.signal(signal.SIGTERM, on_term)
     try:

@@ -109,14 +109,9 @@ fn drive(
         interrupt: Some(interrupt.clone()),
         force,
         render: None,
+        // As the CLI prints them.
         on_warning: Some(Arc::new(|w: &sphfsi::health::Warning| {
-            eprintln!(
-                "warning: t = {:.6} s (step {}): {}: {}",
-                w.time,
-                w.step,
-                w.quantity.name(),
-                w.message
-            );
+            eprintln!("warning: {}", w.line())
         })),
         on_step: ask.on_step.map(|f| (hook(f, raised.clone()), ask.every)),
     };
@@ -302,10 +297,9 @@ pub fn sweep(
     let (result, pending) = supervised(py, &interrupt, || {
         runner::run_sweep(&prepared, &opts, &interrupt)
     });
-    let rows = result.map_err(|e| sweep_error(py, &e))?;
+    result.map_err(|e| sweep_error(py, &e))?;
     if let Some(e) = pending {
         return Err(e);
     }
-    let _ = rows;
     Ok(runner::summary_path(&out, None).display().to_string())
 }

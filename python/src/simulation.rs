@@ -453,6 +453,12 @@ fn pair(v: Vec2) -> (f64, f64) {
     (v.x, v.y)
 }
 
+impl PyBody {
+    fn state(&self, py: Python<'_>) -> PyResult<sphfsi::coupling::BodyState> {
+        self.sim.bind(py).get().body_state(&self.name)
+    }
+}
+
 #[pymethods]
 impl PyBody {
     /// The body's name.
@@ -464,79 +470,62 @@ impl PyBody {
     /// Position of the body's frame (m).
     #[getter]
     fn position(&self, py: Python<'_>) -> PyResult<(f64, f64)> {
-        Ok(pair(
-            self.sim.bind(py).get().body_state(&self.name)?.position,
-        ))
+        Ok(pair(self.state(py)?.position))
     }
 
     /// Angle (rad).
     #[getter]
     fn angle(&self, py: Python<'_>) -> PyResult<f64> {
-        Ok(self.sim.bind(py).get().body_state(&self.name)?.angle)
+        Ok(self.state(py)?.angle)
     }
 
     /// Velocity (m/s).
     #[getter]
     fn velocity(&self, py: Python<'_>) -> PyResult<(f64, f64)> {
-        Ok(pair(
-            self.sim.bind(py).get().body_state(&self.name)?.velocity,
-        ))
+        Ok(pair(self.state(py)?.velocity))
     }
 
     /// Angular velocity (rad/s).
     #[getter]
     fn angular_velocity(&self, py: Python<'_>) -> PyResult<f64> {
-        Ok(self
-            .sim
-            .bind(py)
-            .get()
-            .body_state(&self.name)?
-            .angular_velocity)
+        Ok(self.state(py)?.angular_velocity)
     }
 
     /// The fluid's force on the body (N/m), of the last evaluation.
     #[getter]
     fn fluid_force(&self, py: Python<'_>) -> PyResult<(f64, f64)> {
-        Ok(pair(
-            self.sim.bind(py).get().body_state(&self.name)?.fluid_force,
-        ))
+        Ok(pair(self.state(py)?.fluid_force))
     }
 
     /// The fluid's torque about the centre of mass (N·m/m).
     #[getter]
     fn fluid_torque(&self, py: Python<'_>) -> PyResult<f64> {
-        Ok(self.sim.bind(py).get().body_state(&self.name)?.fluid_torque)
+        Ok(self.state(py)?.fluid_torque)
     }
 
     /// The load applied with `apply_force`: (fx, fy, torque).
     #[getter]
     fn applied_force(&self, py: Python<'_>) -> PyResult<(f64, f64, f64)> {
-        let (f, t) = self.sim.bind(py).get().body_state(&self.name)?.applied;
+        let (f, t) = self.state(py)?.applied;
         Ok((f.x, f.y, t))
     }
 
     /// Mass per unit depth (kg/m).
     #[getter]
     fn mass(&self, py: Python<'_>) -> PyResult<f64> {
-        Ok(self.sim.bind(py).get().body_state(&self.name)?.mass)
+        Ok(self.state(py)?.mass)
     }
 
     /// Moment of inertia about the centre of mass (kg·m²/m).
     #[getter]
     fn inertia(&self, py: Python<'_>) -> PyResult<f64> {
-        Ok(self.sim.bind(py).get().body_state(&self.name)?.inertia)
+        Ok(self.state(py)?.inertia)
     }
 
     /// Centre of mass (m).
     #[getter]
     fn centre_of_mass(&self, py: Python<'_>) -> PyResult<(f64, f64)> {
-        Ok(pair(
-            self.sim
-                .bind(py)
-                .get()
-                .body_state(&self.name)?
-                .centre_of_mass,
-        ))
+        Ok(pair(self.state(py)?.centre_of_mass))
     }
 
     /// Puts a load on the body, on top of the fluid's: force (fx, fy) in N/m and a torque
@@ -553,7 +542,7 @@ impl PyBody {
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {
-        match self.sim.bind(py).get().body_state(&self.name) {
+        match self.state(py) {
             Ok(b) => format!(
                 "Body({:?}, position = ({:.6}, {:.6}) m, angle = {:.6} rad)",
                 b.name, b.position.x, b.position.y, b.angle

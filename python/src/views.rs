@@ -74,17 +74,16 @@ fn detach(sim: &mut Simulation, field: Field) -> Box<dyn Any + Send> {
 }
 
 /// Detaches every vector a live view shows, before the simulation changes them; forgets
-/// the views.
+/// the views (those still alive hold their own vectors from now on).
 pub fn detach_all(sim: &mut Simulation, exports: &mut Vec<Export>) {
-    exports.retain(|e| {
+    for e in exports.drain(..) {
         if let Some(held) = e.held.upgrade() {
             let mut slot = held.lock().expect("a view's lock");
             if slot.is_none() {
                 *slot = Some(detach(sim, e.field));
             }
         }
-        false
-    });
+    }
 }
 
 /// What to build a view of: a vector's elements as `cols` numbers each.

@@ -12,7 +12,7 @@ def test_a_sweep_over_the_spacing_runs_each_value_and_gives_the_table(tmp_path):
     assert list(table["status"]) == ["done", "done"], table
     particles = table["particles"]
     assert particles[0] > particles[1]
-    for k, dx in enumerate((0.04, 0.05)):
+    for dx in (0.04, 0.05):
         runs = sorted((tmp_path / "s").glob(f"*{dx}*"))
         assert runs, list((tmp_path / "s").iterdir())
     # Again: nothing is run twice, the table is the same.

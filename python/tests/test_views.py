@@ -70,7 +70,7 @@ def test_a_lent_simulation_cannot_be_stepped_nor_used_after_its_callback(tmp_pat
 
     def look(s):
         kept.append(s)
-        assert s.fluid.positions.flags.owndata or s.fluid.positions.base is not None
+        assert not s.fluid.positions.flags.writeable
         with pytest.raises(RuntimeError):
             s.step()
 
