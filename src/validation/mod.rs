@@ -195,6 +195,14 @@ pub fn validate(name: &str, level: Level, cases_dir: &Path) -> Result<Report, Er
     Ok(report)
 }
 
+/// The case without the walls' load averaging: no validator reads the walls' averaged
+/// loads, and averaging them computes every wall particle's reaction every step (a sixth
+/// of a walled case's time) without changing the flow.
+fn unaveraged(mut loaded: LoadedCase) -> LoadedCase {
+    loaded.case.output.average_wall_loads = false;
+    loaded
+}
+
 /// What a validator needs: the level and where its case file is.
 pub(crate) struct Context {
     level: Level,
@@ -205,7 +213,7 @@ pub(crate) struct Context {
 impl Context {
     /// Loads the case with `overrides` (the quick level's spacing among them).
     fn load(&self, overrides: &[String]) -> Result<LoadedCase, Error> {
-        Ok(Case::load(&self.path, overrides)?)
+        Ok(unaveraged(Case::load(&self.path, overrides)?))
     }
 
     /// Builds the simulation of the case at this level: `quick` are the quick level's
@@ -233,11 +241,11 @@ impl Context {
         let source = self.load(&[])?.source;
         let o = self.overrides(quick, &[]);
         let origin = format!("{} (variant)", self.path.display());
-        Ok(Simulation::new(&Case::from_text(
+        Ok(Simulation::new(&unaveraged(Case::from_text(
             &edit(&source),
             &origin,
             &o,
-        )?)?)
+        )?))?)
     }
 
     /// Maps a run error to this case.

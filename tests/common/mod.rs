@@ -13,10 +13,16 @@ pub fn crate_path(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
 }
 
-/// Loads `cases/<name>.toml` with overrides.
+/// Loads `cases/<name>.toml` with overrides, the walls' loads sampled rather than averaged:
+/// the tests that step a simulation read no wall's averaged load, and averaging computes
+/// every wall particle's reaction every step without changing the flow
+/// (`tests/third_law.rs`). `tests/body_loads.rs` and the CLI's runs average them.
 pub fn load(name: &str, overrides: &[&str]) -> LoadedCase {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    Case::load(&crate_path(&format!("cases/{name}.toml")), &o).expect("case loads")
+    let mut loaded =
+        Case::load(&crate_path(&format!("cases/{name}.toml")), &o).expect("case loads");
+    loaded.case.output.average_wall_loads = false;
+    loaded
 }
 
 /// A settled simulation of `cases/<name>.toml`.
