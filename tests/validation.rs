@@ -66,11 +66,9 @@ fn poiseuille_flow_matches_the_series() {
 
 #[test]
 fn taylor_green_energy_decays_as_exp_2bt() {
-    // The transport velocity's row misses its quick target (10.1 % at 50 x 50, target
-    // 6 %) and is only reported; tests/transport_velocity.rs asserts it at 100 x 100.
-    assert_targets(&quick("taylor_green"), |r| {
-        !r.case.contains("transport velocity")
-    });
+    // Both rows: the transport velocity's quick run is at 64 x 64, the coarsest that
+    // meets its target (at 50 x 50 it is 10.1 % off, target 6 %).
+    assert_targets(&quick("taylor_green"), |_| true);
 }
 
 #[test]

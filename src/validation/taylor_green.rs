@@ -92,7 +92,10 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
         sim.case.time.output_interval,
     );
     let (row, series) = decay(ctx, sim, "")?;
-    let variant = ctx.simulation_of(&quick, with_transport_velocity)?;
+    // The transport velocity at 50 × 50 pairs its particles and misses the quick target
+    // (10 % against 6 %); its quick run is the coarsest of 50², 64², 80² that meets it.
+    let quick_tv = ["discretization.dx=0.015625"];
+    let variant = ctx.simulation_of(&quick_tv, with_transport_velocity)?;
     let (tv_row, tv_series) = decay(ctx, variant, ", transport velocity, R = 0.2")?;
     let steps = (end / dt_out).round().max(1.0) as usize;
     let exact: Vec<(f64, f64)> = (0..=steps)
