@@ -96,7 +96,7 @@ impl CaseError {
 /// Why a run stopped before its end time.
 #[derive(Debug, Error)]
 pub enum RunError {
-    /// A particle reached NaN or left the domain (exit code 3).
+    /// A particle reached NaN or left the domain faster than sound (exit code 3).
     #[error(
         "simulation diverged at t = {time:.6} s (step {step}): fluid particle {particle} {reason} at ({x:.4}, {y:.4}) m"
     )]

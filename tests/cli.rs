@@ -60,7 +60,7 @@ fn run_writes_every_output_and_applies_overrides() {
 #[test]
 fn a_diverging_run_exits_3_and_keeps_its_frames() {
     let out = tmp("diverge");
-    // Gravity upwards: the water falls out of the open top of the tank and leaves the domain.
+    // An acoustic Courant number of 1: beyond the leapfrog's stability, the tank blows up.
     let o = sphfsi(&[
         "run",
         "cases/hydrostatic.toml",
@@ -68,18 +68,13 @@ fn a_diverging_run_exits_3_and_keeps_its_frames() {
         out.to_str().unwrap(),
         "--quiet",
         "--set",
-        "gravity=[0.0, 9.81]",
-        "--set",
-        "settling.duration=0.001",
+        "time.cfl=1",
         "--set",
         "time.output_interval=0.05",
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{stderr}");
-    assert!(
-        stderr.contains("diverged at t = ") && stderr.contains("left the domain"),
-        "{stderr}"
-    );
+    assert!(stderr.contains("diverged at t = "), "{stderr}");
     assert!(!stderr.contains("panicked"));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -95,6 +90,70 @@ fn a_diverging_run_exits_3_and_keeps_its_frames() {
             .count() as u64,
         frames + 1
     );
+}
+
+/// Water leaving the domain is splash however much of it goes: with gravity upwards the
+/// whole tank falls out of its open top, and the run ends as asked, every particle counted
+/// as escaped and the mass budget closed. A particle that leaves faster than the sound
+/// speed is a blow-up (exit 3), not splash.
+#[test]
+fn splash_of_any_amount_is_counted_and_a_supersonic_escape_is_a_blow_up() {
+    let out = tmp("all-splash");
+    let o = sphfsi(&[
+        "run",
+        "cases/hydrostatic.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--set",
+        "gravity=[0.0, 9.81]",
+        "--set",
+        "time.end=1.0",
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "completed");
+    assert_eq!(summary["escaped_particles"], 2500, "{summary}");
+    let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (fm, em) = (col("fluid_mass"), col("escaped_mass"));
+    let rows: Vec<Vec<f64>> = series
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let initial = rows[0][fm];
+    for r in &rows {
+        let budget = r[fm] + r[em];
+        assert!(
+            (budget - initial).abs() <= 1e-12 * initial,
+            "t = {}: {budget} against {initial}",
+            r[0]
+        );
+    }
+    assert_eq!(rows.last().unwrap()[fm], 0.0, "every particle gone");
+    let _ = std::fs::remove_dir_all(&out);
+
+    let out = tmp("supersonic");
+    let o = sphfsi(&[
+        "run",
+        "cases/hydrostatic.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--set",
+        "fluid.blocks.0.velocity=[0.0, 300.0]",
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("left the domain") && stderr.contains("above the sound speed 44.294"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]

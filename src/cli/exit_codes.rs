@@ -6,7 +6,7 @@ pub const RUN: &str = "Exit codes:
   2    bad input: the case file does not parse, has an unknown key, or an impossible value;
        an output folder holding something else (see --force); a checkpoint that cannot be
        resumed (none, damaged, another version's)
-  3    the simulation diverged (NaN, or a particle left the domain); frames written so far are kept
+  3    the simulation diverged (NaN, or a particle left the domain faster than sound); frames written so far are kept
   4    the output could not be written (a full disk, a folder the run may not write to); the
        message names the file; every frame listed so far is complete
   130  interrupted by Ctrl-C (SIGINT), 143 by SIGTERM (a cluster's time limit): the step ends,

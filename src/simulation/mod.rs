@@ -486,48 +486,59 @@ impl Simulation {
     }
 
     /// Removes fluid particles that left the domain (a splash over the rim of an open tank)
-    /// and counts them in `lost`; losing more than 1 % of the initial fluid is a blow-up.
+    /// and counts them in `lost`, however many go: water over a rim or out of an open side
+    /// is the flow's. One that leaves faster than the sound speed is a blow-up: a weakly
+    /// compressible flow is modelled only well below it, and no splash reaches it.
     fn remove_escaped(&mut self) -> Result<(), RunError> {
         let (min, max) = self.domain;
         // Non-finite positions are left for `check_state`, which reports them as divergence.
         let escaped = |p: &Vec2| diagnostics::escaped(*p, min, max);
-        let Some(first) = self.fluid.pos.iter().position(escaped) else {
+        if !self.fluid.pos.iter().any(escaped) {
             return Ok(());
-        };
+        }
+        // The fastest to leave, the first in storage order among equals: the same on any
+        // thread count.
+        let fastest = (0..self.fluid.len())
+            .filter(|&i| escaped(&self.fluid.pos[i]))
+            .fold(None, |best: Option<usize>, i| match best {
+                Some(b) if self.fluid.vel[b].norm_squared() >= self.fluid.vel[i].norm_squared() => {
+                    Some(b)
+                }
+                _ => Some(i),
+            })
+            .expect("one escaped");
+        let (id, p, v) = (
+            self.fluid.id[fastest],
+            self.fluid.pos[fastest],
+            self.fluid.vel[fastest],
+        );
+        let c0 = self.scheme.c0;
+        if v.norm() >= c0 {
+            return Err(RunError::Diverged {
+                time: self.time,
+                step: self.step,
+                particle: id,
+                reason: format!(
+                    "left the domain [{:.3}, {:.3}] × [{:.3}, {:.3}] at {:.3} m/s, above the sound speed {c0:.3} m/s (a blow-up: no splash is that fast)",
+                    min.x,
+                    max.x,
+                    min.y,
+                    max.y,
+                    v.norm(),
+                ),
+                x: p.x,
+                y: p.y,
+            });
+        }
         let keep: Vec<u32> = (0..self.fluid.len() as u32)
             .filter(|&i| !escaped(&self.fluid.pos[i as usize]))
             .collect();
-        let initial = self.fluid.len() + self.lost;
         self.lost += self.fluid.len() - keep.len();
         // In storage order, which depends on positions only: the same sum on any thread count.
         self.escaped_mass += (0..self.fluid.len())
             .filter(|&i| escaped(&self.fluid.pos[i]))
             .map(|i| self.fluid.mass[i])
             .sum::<f64>();
-        let (id, p, v) = (
-            self.fluid.id[first],
-            self.fluid.pos[first],
-            self.fluid.vel[first],
-        );
-        if self.lost as f64 > 0.01 * initial as f64 {
-            return Err(RunError::Diverged {
-                time: self.time,
-                step: self.step,
-                particle: id,
-                reason: format!(
-                    "left the domain [{:.3}, {:.3}] × [{:.3}, {:.3}] with speed {:.3} m/s; {} particles ({:.1} % of the fluid) have left it",
-                    min.x,
-                    max.x,
-                    min.y,
-                    max.y,
-                    v.norm(),
-                    self.lost,
-                    100.0 * self.lost as f64 / initial as f64
-                ),
-                x: p.x,
-                y: p.y,
-            });
-        }
         let lent = Lent {
             u32s: self.fluid_index.scratch(),
             scalars: &mut self.buffers.volume,
