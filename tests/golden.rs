@@ -295,7 +295,10 @@ fn run(cfg: &Config) -> (u64, u64) {
     if cfg.settle {
         overrides.push(short);
     }
-    let loaded = common::load(cfg.case, &overrides);
+    // The CLI's default, which `common::load` turns off: the walls' loads averaged, so
+    // every wall particle's reaction is computed every step and is in the digest.
+    let mut loaded = common::load(cfg.case, &overrides);
+    loaded.case.output.average_wall_loads = true;
     let mut sim = Simulation::new(&loaded).unwrap_or_else(|e| panic!("{}: {e}", cfg.name));
     sim.compute_reactions = cfg.reactions;
     if cfg.settle {
