@@ -1,10 +1,8 @@
 """Ctrl-C in Python: the run stops at the end of a step with its checkpoint, raises
 KeyboardInterrupt, and ``sphfsi.resume`` ends it with the bytes of a run never stopped."""
 
-import signal
 import subprocess
 import sys
-import time
 
 import sphfsi
 from conftest import CASES, assert_same_outputs
@@ -12,11 +10,19 @@ from conftest import CASES, assert_same_outputs
 CASE = CASES / "dam_break_floating_box.toml"
 SETS = {"time.end": 0.6, "time.output_interval": 0.05, "time.checkpoint_interval": 0.05}
 
+# The child presses Ctrl-C on itself (a real SIGINT to its process) at the first step past
+# t = 0.1 s, after its first checkpoint: the interruption lands mid-run however fast the
+# machine is. The hook only reads the time, so the run's bytes are a plain run's.
 SCRIPT = """
-import sys, sphfsi
+import os, signal, sys, sphfsi
 case = sphfsi.Case.load(sys.argv[1], set={sets!r})
+pressed = []
+def press(sim):
+    if sim.time > 0.1 and not pressed:
+        pressed.append(sim.time)
+        os.kill(os.getpid(), signal.SIGINT)
 try:
-    sphfsi.run(case, out=sys.argv[2], threads=1, progress=False)
+    sphfsi.run(case, out=sys.argv[2], threads=1, progress=False, on_step=press)
 except KeyboardInterrupt:
     print("KeyboardInterrupt")
     sys.exit(42)
@@ -32,11 +38,6 @@ def test_ctrl_c_checkpoints_raises_and_resume_gives_the_uninterrupted_bytes(tmp_
         stdout=subprocess.PIPE,
         text=True,
     )
-    deadline = time.time() + 120
-    while not any((out / "checkpoints").glob("*")) and child.poll() is None:
-        assert time.time() < deadline, "no checkpoint within 2 minutes"
-        time.sleep(0.05)
-    child.send_signal(signal.SIGINT)
     stdout, _ = child.communicate(timeout=120)
     assert child.returncode == 42, stdout
     assert "KeyboardInterrupt" in stdout
