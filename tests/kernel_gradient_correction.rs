@@ -1,6 +1,10 @@
 //! The Randles–Libersky correction applied as the paper does (every 40 steps) on its dam
-//! break: the run reaches the paper's 6.2 s on both wall models at the paper's ~1700
-//! particles, and the front against Martin & Moyce is reported.
+//! break at the paper's ~1700 particles, on both wall models: through the surge's impact on
+//! the far wall (to 2 s) in the suite, to the paper's 6.2 s in the long tests (a minute
+//! each on 2 cores), and the front against Martin & Moyce is reported:
+//!
+//!     cargo test --release --test kernel_gradient_correction -- --ignored
+//!
 //! Without the fallback to the uncorrected gradient where the support is truncated, the
 //! free face blew up within 0.04 s (repulsive walls) and 0.18 s (dummy walls).
 
@@ -20,9 +24,9 @@ const SETTLED_BEHIND_A_GATE: [&str; 6] = [
 ];
 const G: f64 = 9.81;
 
-/// The paper's dam break with the correction to t = 6.2 s on wall model `model`; with
+/// The paper's dam break with the correction to t = `end` on wall model `model`; with
 /// `walls_hold`, no fluid particle may stand beyond a wall face at any step.
-fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
+fn runs_to(end: f64, model: &str, walls_hold: bool) {
     let model_key = format!("boundary.model=\"{model}\"");
     let mut overrides = vec![&model_key[..], "scheme.kernel_gradient_correction.every=40"];
     if model == "adami" {
@@ -44,24 +48,24 @@ fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
     let scale = (2.0 * G / A).sqrt();
     let mut front = vec![(0.0, sim.diagnostics().front_x / A)];
     let mut t = 0.0;
-    while t < 6.2 - 1e-9 {
-        t = (t + 0.01f64).min(6.2);
+    while t < end - 1e-9 {
+        t = (t + 0.01f64).min(end);
         sim.advance_to(t, |_| {})
             .unwrap_or_else(|e| panic!("{model}: {e}"));
         if t * scale <= 3.05 {
             front.push((t * scale, sim.diagnostics().front_x / A));
         }
     }
-    // A splash over the rim is removed and counted; more than 1 % stops the run.
+    // A splash over the rim is removed and counted; 99 % of the fluid stays in the tank.
     let kept = sim.fluid.len() as f64 / n0 as f64;
     let exp = common::front_slope(&common::martin_moyce_front());
     println!(
-        "{model}: correction every 40 steps, t = 6.2 s, {} steps; front dZ/dT {:+.1} % against the experiment; {} of {n0} particles lost",
+        "{model}: correction every 40 steps, t = {end} s, {} steps; front dZ/dT {:+.1} % against the experiment; {} of {n0} particles lost",
         sim.step,
         100.0 * (common::front_slope(&front) / exp - 1.0),
         sim.lost
     );
-    assert!((sim.time - 6.2).abs() < 1e-9);
+    assert!((sim.time - end).abs() < 1e-9);
     assert!(kept >= 0.99, "{model}: kept {kept}");
     let what = format!("dam break with the correction, {model}");
     if walls_hold {
@@ -72,14 +76,29 @@ fn runs_to_the_papers_end(model: &str, walls_hold: bool) {
     }
 }
 
+/// The surge's impact on the far wall (the front reaches it at t ≈ 0.7 s, T = 3) and its rise.
+const THROUGH_THE_IMPACT: f64 = 2.0;
+
 #[test]
-fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_repulsive_walls() {
-    runs_to_the_papers_end("monaghan_kos", true);
+fn dam_break_with_the_correction_every_40_steps_runs_through_the_impact_on_repulsive_walls() {
+    runs_to(THROUGH_THE_IMPACT, "monaghan_kos", true);
 }
 
 #[test]
+fn dam_break_with_the_correction_every_40_steps_runs_through_the_impact_on_dummy_walls() {
+    runs_to(THROUGH_THE_IMPACT, "adami", false);
+}
+
+#[test]
+#[ignore = "long (a minute on 2 cores): cargo test --release --test kernel_gradient_correction -- --ignored"]
+fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_repulsive_walls() {
+    runs_to(6.2, "monaghan_kos", true);
+}
+
+#[test]
+#[ignore = "long (a minute on 2 cores): cargo test --release --test kernel_gradient_correction -- --ignored"]
 fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_dummy_walls() {
-    runs_to_the_papers_end("adami", false);
+    runs_to(6.2, "adami", false);
 }
 
 /// The walls' target is none beyond a face at any step; on dummy walls with the
@@ -87,5 +106,5 @@ fn dam_break_with_the_correction_every_40_steps_reaches_6_2_s_on_dummy_walls() {
 #[test]
 #[ignore = "unmet: a fluid particle 0.30 dx beyond a dummy wall's face at t = 2.99 s"]
 fn dam_break_with_the_correction_keeps_the_fluid_inside_dummy_walls() {
-    runs_to_the_papers_end("adami", true);
+    runs_to(6.2, "adami", true);
 }

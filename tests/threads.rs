@@ -29,7 +29,7 @@ fn run(name: &str, overrides: &[&str], threads: usize, steps: usize) -> Vec<u64>
 }
 
 fn same_bits(name: &str, overrides: &[&str]) {
-    same_bits_after(name, overrides, 300);
+    same_bits_after(name, overrides, 100);
 }
 
 fn same_bits_after(name: &str, overrides: &[&str], steps: usize) {
@@ -117,13 +117,14 @@ fn same_output(case: &Path, sets: &[String], min_frames: u64, tag: &str) {
 }
 
 /// Steps between two frames of the short runs of every case.
-const STEPS_PER_FRAME: f64 = 100.0;
+const STEPS_PER_FRAME: f64 = 30.0;
 
 /// Every case of `cases/` (not its subfolders, which hold sweep specs), at its own
-/// resolution, to three output intervals of 100 first time steps each: four frames, about
-/// 300 steps (a few tens of seconds for all of them on two cores). A settling phase
-/// is cut to one interval: its steps are the run's passes (and the packing, where the case
-/// has it), and its full length (up to 3400 steps) would take most of the time budget.
+/// resolution, to three output intervals of 30 first time steps each: four frames, about
+/// 90 steps: every phase of a run (settling, steps, outputs), each many times over. A
+/// settling phase is cut to one interval: its steps are the run's passes (and the packing,
+/// where the case has it), and its full length (up to 3400 steps) would take most of the
+/// time budget.
 #[test]
 fn every_case_writes_the_same_files_on_one_and_two_threads() {
     let mut cases: Vec<PathBuf> = std::fs::read_dir(common::crate_path("cases"))

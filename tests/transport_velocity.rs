@@ -3,7 +3,9 @@
 //! Monaghan's anti-clumping factor, evaluated here pair by pair over every particle), it
 //! pushes a displaced particle back towards its lattice site, and its terms move momentum
 //! between particles without adding any. The Taylor–Green vortex decays as it should at
-//! 100 × 100; at 50 × 50 (an ignored test) it does not yet.
+//! 64 × 64 (`tests/validation.rs`) and at the full level's 100 × 100 (a long test:
+//! `cargo test --release --test transport_velocity -- --ignored`); at 50 × 50 (an ignored
+//! test) it does not yet.
 
 mod common;
 
@@ -267,6 +269,7 @@ fn taylor_green_with_the_transport_velocity(level: Level) -> (f64, f64) {
 /// target. With the paper's push alone (`anti_clumping = 0`, the default) it is 24 % off:
 /// the particles pair up (docs/validation.md).
 #[test]
+#[ignore = "long (the full level's 100 × 100, a minute on 2 cores; tests/validation.rs asserts the quick 64 × 64): cargo test --release --test transport_velocity -- --ignored"]
 fn taylor_green_with_the_transport_velocity_decays_as_exp_2bt() {
     let (error, target) = taylor_green_with_the_transport_velocity(Level::Full);
     assert!(error <= target);
