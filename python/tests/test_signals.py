@@ -13,8 +13,12 @@ SETS = {"time.end": 0.6, "time.output_interval": 0.05, "time.checkpoint_interval
 # The child presses Ctrl-C on itself (a real SIGINT to its process) at the first step past
 # t = 0.1 s, after its first checkpoint: the interruption lands mid-run however fast the
 # machine is. The hook only reads the time, so the run's bytes are a plain run's.
+#
+# Python leaves SIGINT ignored when it starts with it ignored (a job a shell starts in the
+# background, as a CI runner may): the child installs the handler an interactive Python has.
 SCRIPT = """
 import os, signal, sys, sphfsi
+signal.signal(signal.SIGINT, signal.default_int_handler)
 case = sphfsi.Case.load(sys.argv[1], set={sets!r})
 pressed = []
 def press(sim):
