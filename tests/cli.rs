@@ -10,6 +10,26 @@ fn tmp(name: &str) -> std::path::PathBuf {
     common::cli::tmp(&format!("cli-{name}"))
 }
 
+/// `sphfsi run cases/hydrostatic.toml --out <out> --quiet` with `--set` for each of `sets`.
+fn run_tank(out: &std::path::Path, sets: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "run",
+        "cases/hydrostatic.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    sphfsi(&args)
+}
+
+/// The `summary.json` of the run in `out`.
+fn summary_of(out: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
 #[test]
 fn run_writes_every_output_and_applies_overrides() {
     let out = tmp("run");
@@ -61,23 +81,12 @@ fn run_writes_every_output_and_applies_overrides() {
 fn a_diverging_run_exits_3_and_keeps_its_frames() {
     let out = tmp("diverge");
     // An acoustic Courant number of 1: beyond the leapfrog's stability, the tank blows up.
-    let o = sphfsi(&[
-        "run",
-        "cases/hydrostatic.toml",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--set",
-        "time.cfl=1",
-        "--set",
-        "time.output_interval=0.05",
-    ]);
+    let o = run_tank(&out, &["time.cfl=1", "time.output_interval=0.05"]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{stderr}");
     assert!(stderr.contains("diverged at t = "), "{stderr}");
     assert!(!stderr.contains("panicked"));
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let summary = summary_of(&out);
     assert_eq!(summary["status"], "diverged");
     let frames = summary["frames"].as_u64().unwrap();
     assert!(frames >= 2, "frames before the divergence are kept");
@@ -99,21 +108,10 @@ fn a_diverging_run_exits_3_and_keeps_its_frames() {
 #[test]
 fn splash_of_any_amount_is_counted_and_a_supersonic_escape_is_a_blow_up() {
     let out = tmp("all-splash");
-    let o = sphfsi(&[
-        "run",
-        "cases/hydrostatic.toml",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--set",
-        "gravity=[0.0, 9.81]",
-        "--set",
-        "time.end=1.0",
-    ]);
+    let o = run_tank(&out, &["gravity=[0.0, 9.81]", "time.end=1.0"]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let summary = summary_of(&out);
     assert_eq!(summary["status"], "completed");
     assert_eq!(summary["escaped_particles"], 2500, "{summary}");
     let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
@@ -138,15 +136,7 @@ fn splash_of_any_amount_is_counted_and_a_supersonic_escape_is_a_blow_up() {
     let _ = std::fs::remove_dir_all(&out);
 
     let out = tmp("supersonic");
-    let o = sphfsi(&[
-        "run",
-        "cases/hydrostatic.toml",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--set",
-        "fluid.blocks.0.velocity=[0.0, 300.0]",
-    ]);
+    let o = run_tank(&out, &["fluid.blocks.0.velocity=[0.0, 300.0]"]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{stderr}");
     assert!(
