@@ -2,8 +2,7 @@
 //! the neighbour walk of the mixed-precision passes ([`crate::passes::mixed`] and the
 //! lane extrapolation of [`crate::boundary::extrapolation`]).
 
-use crate::math::{F8, LANES, V8, Vec2};
-use crate::neighbors::{CellGrid, CellIndex};
+use crate::math::{F8, V8, Vec2};
 
 /// The eight lanes `f(i)` for the particles `i0 + l` (`l < len`; the lanes past the end of
 /// the last chunk repeat its last particle, and their results are dropped).
@@ -79,47 +78,3 @@ macro_rules! for_each_run {
 }
 
 pub(crate) use for_each_run;
-
-/// Calls `f(l, j, x_pj, r2, r, 1/r)` for each lane `l` of the chunk of the particles
-/// `i0..i0 + len` of `pos` (in cell order) and every candidate `j` of `index` (positions
-/// `cand`) with `0 < r2 < support2`: what [`crate::neighbors::iter::for_each_within`]
-/// gives the lane's own particle, in the same order (its 3 × 3 block's rows, each in index
-/// order), with the same `f64` distance and `r`, `1/r`. The candidates are those of the
-/// lanes' runs' merged blocks, each screened for the eight lanes at once by an `f32`
-/// distance with a margin no rounding crosses (1e-3 of `support2`), so each lane's sums
-/// are those of its own walk to the bit. Bounded grids only.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(crate) fn for_each_lane_neighbour(
-    grid: &CellGrid,
-    index: &CellIndex,
-    pos: &[Vec2],
-    i0: usize,
-    len: usize,
-    cand: &[Vec2],
-    support2: f64,
-    mut f: impl FnMut(usize, usize, Vec2, f64, f64, f64),
-) {
-    let screen = F8::splat((support2 * (1.0 + 1e-3)) as f32);
-    let lane_pos: [Vec2; LANES] = std::array::from_fn(|l| pos[i0 + l.min(len - 1)]);
-    for_each_run!(grid, pos, i0, len, |run| {
-        for range in grid.row_block_ranges(index, run.row, run.first, run.last) {
-            for (j, &q) in range.clone().zip(&cand[range]) {
-                let xq = q - run.origin;
-                let x = run.x - V8::splat(xq.x as f32, xq.y as f32);
-                let mut lanes = (x.dot(x).simd_lt(screen) & run.active).to_bitmask();
-                while lanes != 0 {
-                    let l = lanes.trailing_zeros() as usize;
-                    lanes &= lanes - 1;
-                    let xp = lane_pos[l];
-                    let (dx, dy) = (xp.x - q.x, xp.y - q.y);
-                    let r2 = dx * dx + dy * dy;
-                    if (r2 < support2) & (r2 > 0.0) {
-                        let inv_r = 1.0 / r2.sqrt();
-                        f(l, j, xp - q, r2, r2 * inv_r, inv_r);
-                    }
-                }
-            }
-        }
-    });
-}
