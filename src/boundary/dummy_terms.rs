@@ -7,9 +7,8 @@ use crate::equations::continuity::continuity_term;
 use crate::equations::pair_acceleration::{ViscousPartner, momentum_acceleration};
 use crate::equations::strain_rate::add_velocity_gradient_term;
 use crate::kernel::Kernel;
-use crate::math::{F8, LANES, Mat2, V8, Vec2};
+use crate::math::{Mat2, Vec2};
 use crate::neighbors::iter::{Neighbours, for_each_wall_neighbour};
-use crate::neighbors::runs::for_each_run;
 use crate::particles::Boundary;
 use crate::scheme::Scheme;
 use crate::scheme::forms::ViscousForm;
@@ -201,67 +200,28 @@ pub(crate) fn add_dummy_pair_rates<const STRAIN: bool>(
     }
 }
 
-/// [`add_dummy_rates`] and the dummy walls' share of the acceleration (the pair terms of
-/// [`dummy_pair_acceleration`]) in one loop, for the eight fluid particles `i0..i0 + len` of
-/// a chunk of the mixed pass ([`crate::passes::mixed`]) at once: `fi`, `div`, `g` and `a`
-/// per lane; one distance and one kernel gradient a pair. The dummy candidates are those of
-/// the lanes' runs' merged cell blocks ([`crate::neighbors::runs`]); an `f32` distance in
-/// lanes, with a margin no rounding crosses, screens each candidate for the eight, and each
-/// lane it passes gets the `f64` test of [`for_each_wall_neighbour`] and the `f64` terms.
-/// Every lane meets its own neighbours in the order of its own 3 × 3 block, so its sums are
-/// those of a walk of its own neighbours to the bit. Without kernel-gradient correction;
-/// bounded grids only (the mixed pass's).
+/// [`add_dummy_rates`] and the dummy walls' [`add_wall_acceleration`] in one loop over
+/// the dummy particles near fluid particle `fi`: one distance and one kernel gradient a
+/// pair, where the two walk them apart. Returns `a` plus the walls' acceleration. Without
+/// kernel-gradient correction: the wall terms of the mixed pass
+/// ([`crate::passes::mixed`]).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub(crate) fn add_dummy_terms_in_runs<K: Kernel, V: ViscousForm, const STRAIN: bool>(
+pub(crate) fn add_dummy_terms<K: Kernel, V: ViscousForm, const STRAIN: bool>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
     boundary: &Boundary,
-    pos: &[Vec2],
-    i0: usize,
-    len: usize,
-    fi: &[FluidPoint; LANES],
-    div: &mut [f64; LANES],
-    g: &mut [[f64; 4]; LANES],
-    a: &mut [Vec2; LANES],
-) {
+    fi: &FluidPoint,
+    div: &mut f64,
+    g: &mut [f64; 4],
+    mut a: Vec2,
+) -> Vec2 {
     let s2 = k.support() * k.support();
-    let screen = F8::splat((s2 * (1.0 + 1e-3)) as f32);
-    let wall_pos = &boundary.pos[..];
-    for_each_run!(nb.grid, pos, i0, len, |run| {
-        for range in nb
-            .grid
-            .row_block_ranges(nb.boundary, run.row, run.first, run.last)
-        {
-            for (w, &q) in range.clone().zip(&wall_pos[range]) {
-                let xq = q - run.origin;
-                let x = run.x - V8::splat(xq.x as f32, xq.y as f32);
-                let mut lanes = (x.dot(x).simd_lt(screen) & run.active).to_bitmask();
-                while lanes != 0 {
-                    let l = lanes.trailing_zeros() as usize;
-                    lanes &= lanes - 1;
-                    // The test and the distance of `for_each_wall_neighbour`.
-                    let xp = fi[l].x;
-                    let (dx, dy) = (xp.x - q.x, xp.y - q.y);
-                    let r2 = dx * dx + dy * dy;
-                    if !((r2 < s2) & (r2 > 0.0)) {
-                        continue;
-                    }
-                    let inv_r = 1.0 / r2.sqrt();
-                    let (x_iw, r) = (xp - q, r2 * inv_r);
-                    let grad = x_iw * k.grad_factor(r, inv_r);
-                    add_dummy_pair_rates::<STRAIN>(
-                        boundary,
-                        w,
-                        fi[l].v,
-                        grad,
-                        &mut div[l],
-                        &mut g[l],
-                    );
-                    a[l] += dummy_pair_terms::<K, V>(k, s, boundary, w, &fi[l], x_iw, r2, r, grad);
-                }
-            }
-        }
+    for_each_wall_neighbour(nb, &boundary.pos, fi.x, s2, |w, x_iw, r2, r, inv_r| {
+        let grad = x_iw * k.grad_factor(r, inv_r);
+        add_dummy_pair_rates::<STRAIN>(boundary, w, fi.v, grad, div, g);
+        a += dummy_pair_terms::<K, V>(k, s, boundary, w, fi, x_iw, r2, r, grad);
     });
+    a
 }

@@ -23,7 +23,7 @@
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
 
-use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms_in_runs};
+use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
 use crate::boundary::wall_acceleration::{add_wall_acceleration, repulsive_divergence};
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term};
 use crate::equations::momentum::momentum_pair;
@@ -160,17 +160,16 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
         let (div, diff) = (div.to_array(), diff.to_array());
         let (ax, ay) = (acc.x.to_array(), acc.y.to_array());
         let g = g.map(|v| v.to_array());
-        // Each lane's sums in f64, the walls' terms added to them below.
-        let mut div: [f64; LANES] = std::array::from_fn(|l| f64::from(div[l]));
-        let mut g: [[f64; 4]; LANES] = std::array::from_fn(|l| g.map(|c| f64::from(c[l])));
-        let mut a_sum: [Vec2; LANES] =
-            std::array::from_fn(|l| s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l])));
-        if walls_near {
-            let fi: [FluidPoint; LANES] = std::array::from_fn(|l| {
-                let (i, l) = (i0 + l.min(len - 1), l.min(len - 1));
-                FluidPoint {
-                    x: pos[i],
-                    v: vel[i],
+        for l in 0..len {
+            let i = i0 + l;
+            let (xi, vi) = (pos[i], vel[i]);
+            let mut div = f64::from(div[l]);
+            let mut g = g.map(|c| f64::from(c[l]));
+            let pairs = s.gravity + Vec2::new(f64::from(ax[l]), f64::from(ay[l]));
+            a[l] = if walls_near {
+                let fi = FluidPoint {
+                    x: xi,
+                    v: vi,
                     rho: rho[i],
                     wall: wall_strength.get(i).copied().unwrap_or(0.0),
                     l: Mat2::identity(),
@@ -178,30 +177,23 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     // The lagged τ_i (zero without the stress tensor), read before it is
                     // replaced.
                     tau: if STRAIN { t[l] } else { [0.0; 3] },
-                }
-            });
-            if W::DUMMY {
-                add_dummy_terms_in_runs::<K, V, STRAIN>(
-                    k, s, nb, boundary, pos, i0, len, &fi, &mut div, &mut g, &mut a_sum,
-                );
-            } else {
-                for l in 0..len {
-                    let (xi, vi) = (fi[l].x, fi[l].v);
+                };
+                if W::DUMMY {
+                    add_dummy_terms::<K, V, STRAIN>(
+                        k, s, nb, boundary, &fi, &mut div, &mut g, pairs,
+                    )
+                } else {
                     if s.wall.restores_missing_support() {
-                        div[l] += repulsive_divergence(s, nb, boundary, xi, vi);
+                        div += repulsive_divergence(s, nb, boundary, xi, vi);
                     }
-                    a_sum[l] = add_wall_acceleration::<K, V, W, false>(
-                        k, s, nb, boundary, &fi[l], a_sum[l],
-                    );
+                    add_wall_acceleration::<K, V, W, false>(k, s, nb, boundary, &fi, pairs)
                 }
-            }
-        }
-        for l in 0..len {
-            let i = i0 + l;
-            a[l] = a_sum[l];
-            d[l] = rho[i] * div[l] + f64::from(diff[l]);
+            } else {
+                pairs
+            };
+            d[l] = rho[i] * div + f64::from(diff[l]);
             t[l] = if STRAIN {
-                viscous_stress(s.mu, &g[l])
+                viscous_stress(s.mu, &g)
             } else {
                 [0.0; 3]
             };
