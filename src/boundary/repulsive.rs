@@ -169,12 +169,6 @@ impl RepulsiveWall {
         }
     }
 
-    /// The square of the farthest distance [`Self::reach`] reaches: `2h` normal to the wall
-    /// and `Δp` along it (m²).
-    pub fn reach_squared(&self) -> f64 {
-        4.0 * self.h * self.h + self.spacing * self.spacing
-    }
-
     /// `(ξ, χ(ψ))` of a fluid particle at `x_ik = x_i - x_k` from boundary particle `k`
     /// with normal `n_k`; `None` out of its reach (behind it, beyond `2h` or `Δp` along it).
     #[inline(always)]
