@@ -4,48 +4,30 @@
 mod common;
 
 use common::cli::sphfsi;
+use common::outputs::summary;
 use std::process::Command;
 
 fn tmp(name: &str) -> std::path::PathBuf {
     common::cli::tmp(&format!("cli-{name}"))
 }
 
-/// `sphfsi run cases/hydrostatic.toml --out <out> --quiet` with `--set` for each of `sets`.
-fn run_tank(out: &std::path::Path, sets: &[&str]) -> std::process::Output {
-    let mut args = vec![
-        "run",
-        "cases/hydrostatic.toml",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ];
-    for s in sets {
-        args.extend(["--set", s]);
-    }
-    sphfsi(&args)
-}
-
-/// The `summary.json` of the run in `out`.
-fn summary_of(out: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+/// The hydrostatic tank run into `out` with the overrides `set`.
+fn run_tank(out: &std::path::Path, set: &[&str]) -> std::process::Output {
+    common::cli::run_case("cases/hydrostatic.toml", out, set)
 }
 
 #[test]
 fn run_writes_every_output_and_applies_overrides() {
     let out = tmp("run");
-    let o = sphfsi(&[
-        "run",
+    let o = common::cli::run_case(
         "cases/dam_break.toml",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--set",
-        "time.end=0.02",
-        "--set",
-        "time.output_interval=0.01",
-        "--set",
-        "settling.duration=0.01",
-    ]);
+        &out,
+        &[
+            "time.end=0.02",
+            "time.output_interval=0.01",
+            "settling.duration=0.01",
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in [
         "case.toml",
@@ -69,8 +51,7 @@ fn run_writes_every_output_and_applies_overrides() {
         "header + rows at t = 0, 0.01, 0.02"
     );
     assert!(csv.starts_with("time,step,dt,particles,fluid_mass,kinetic_energy,"));
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let summary = summary(&out);
     assert_eq!(summary["status"], "completed");
     assert_eq!(summary["fluid_particles"], 1682);
     let pvd = std::fs::read_to_string(out.join("fluid.pvd")).unwrap();
@@ -86,7 +67,7 @@ fn a_diverging_run_exits_3_and_keeps_its_frames() {
     assert_eq!(o.status.code(), Some(3), "{stderr}");
     assert!(stderr.contains("diverged at t = "), "{stderr}");
     assert!(!stderr.contains("panicked"));
-    let summary = summary_of(&out);
+    let summary = summary(&out);
     assert_eq!(summary["status"], "diverged");
     let frames = summary["frames"].as_u64().unwrap();
     assert!(frames >= 2, "frames before the divergence are kept");
@@ -111,9 +92,9 @@ fn splash_of_any_amount_is_counted_and_a_supersonic_escape_is_a_blow_up() {
     let o = run_tank(&out, &["gravity=[0.0, 9.81]", "time.end=1.0"]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
-    let summary = summary_of(&out);
+    let summary = summary(&out);
     assert_eq!(summary["status"], "completed");
-    assert_eq!(summary["escaped_particles"], 2500, "{summary}");
+    assert_eq!(summary["escaped_particles"], 2500, "{summary:?}");
     let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();

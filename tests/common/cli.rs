@@ -31,14 +31,19 @@ pub fn run_once(
 ) -> &'static Path {
     cell.get_or_init(|| {
         let out = tmp(name);
-        let mut args = vec!["run", case, "--out", out.to_str().unwrap(), "--quiet"];
-        for s in set {
-            args.extend(["--set", s]);
-        }
-        let o = sphfsi(&args);
+        let o = run_case(case, &out, set);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         out
     })
+}
+
+/// `sphfsi run case --out out --quiet` with `--set` for each of `set`.
+pub fn run_case(case: &str, out: &Path, set: &[&str]) -> Output {
+    let mut args = vec!["run", case, "--out", out.to_str().unwrap(), "--quiet"];
+    for s in set {
+        args.extend(["--set", s]);
+    }
+    sphfsi(&args)
 }
 
 /// Runs `sphfsi args...`, which must fail with exit code 2 and a message containing
