@@ -17,6 +17,7 @@ mod common;
 
 use sphfsi::Simulation;
 use sphfsi::case::Precision;
+use sphfsi::kernel::{Kernel, KernelKind, WendlandC2};
 use sphfsi::math::Vec2;
 use sphfsi::particles::Boundary;
 
@@ -213,4 +214,77 @@ fn mixed_rates_match_double_with_the_wendland_kernel_and_no_viscosity() {
         1500,
         false,
     );
+}
+
+/// The scale the mixed plan's shifts are compared on: one neighbour's largest term in a
+/// shift, `A h U dt V max|∇W|` (`V = dx²`, the Wendland C2 kernel of the shifted cases).
+/// The mixed rate pass sums each particle's concentration gradient in its `f32` lanes for
+/// the shift after the step (the walls' terms stay `f64`). `∇C` is a sum of ~21 nonzero
+/// terms, none much larger than that (the anti-clumping factor is 1 at the lattice spacing
+/// and above), which cancel in the bulk: each of the ~21 roundings of a partial sum is at
+/// most ε = 6·10⁻⁸ of ~21 terms, so the shift's error is below `21² ε ≈ 2.6·10⁻⁵` of the
+/// scale, and the positions' rounding (relative to a run's first particle, a few cells away:
+/// 10⁻⁷ of a cell) moves each term by less than that. A wrong volume, a term left out or a
+/// wall's part missed moves a shift by a sizeable part of the scale.
+const SHIFT_TOLERANCE: f64 = 21.0 * 21.0 * f32::EPSILON as f64 / 2.0;
+
+/// Runs `name` in double precision for `steps` steps, then compares the flow shifts of
+/// that one state from the `f64` shifting pass and from the mixed rate pass's sums.
+fn compare_shifts(name: &str, steps: usize) {
+    let mut sim: Simulation = common::settled(name, &[]);
+    let s = sim.scheme();
+    assert!(s.mixed && s.kernel == KernelKind::WendlandC2);
+    let (a, u, h, dx) = (s.shifting.unwrap(), s.shifting_speed.unwrap(), s.h, s.dx);
+    sim.set_precision(Precision::Double).unwrap();
+    for _ in 0..steps {
+        sim.advance(f64::INFINITY).unwrap();
+    }
+    // One evaluation first, so that the particles are in cell order for both below.
+    sim.refresh_rates();
+    sim.refresh_rates();
+    let dt = 1e-4;
+    let double = sim.flow_shifts(dt).expect("shifting is on").to_vec();
+    let tau = sim.fluid.tau.clone();
+    sim.set_precision(Precision::Mixed).unwrap();
+    sim.fluid.tau = tau;
+    sim.refresh_rates();
+    let mixed = sim.flow_shifts(dt).expect("shifting is on").to_vec();
+    let k = WendlandC2::new(h);
+    let max_grad = (1..1000)
+        .map(|q| k.dw_dr(q as f64 * 2e-3 * h).abs())
+        .fold(0.0, f64::max);
+    let scale = a * h * u * dt * dx * dx * max_grad;
+    let worst = (mixed.iter().zip(&double))
+        .map(|(m, d)| (m - d).norm())
+        .fold(0.0, f64::max);
+    let largest = double.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let moved = double.iter().filter(|v| v.norm() > 0.0).count();
+    println!(
+        "{name} ({} particles, {moved} shifted): shifts differ by {:.2e} of one term's {scale:.3e} m (the largest shift {largest:.3e} m)",
+        double.len(),
+        worst / scale
+    );
+    assert!(
+        largest > 0.0 && moved > double.len() / 2,
+        "{name}: nothing compared"
+    );
+    assert!(
+        worst < SHIFT_TOLERANCE * scale,
+        "{name}: the mixed plan's shift differs by {:e} of one term",
+        worst / scale
+    );
+}
+
+/// The shifted dam break (repulsive walls: the shift loses its part into a wall) as the
+/// surge runs along the floor.
+#[test]
+fn mixed_shifts_match_double_on_the_dam_break_with_repulsive_walls() {
+    compare_shifts("dam_break", 1500);
+}
+
+/// The dam break against the obstacle (dummy walls: their particles count in the
+/// concentration).
+#[test]
+fn mixed_shifts_match_double_on_the_obstacle_with_dummy_walls() {
+    compare_shifts("dam_break_obstacle", 1500);
 }

@@ -13,7 +13,7 @@
 //! the fluid and shifting would pull the surface apart. Each shift is capped at `0.2 h`.
 
 use crate::equations::anti_clumping::{MONAGHAN_R, anti_clumping_factor};
-use crate::math::Vec2;
+use crate::math::{Real, Vec2, Xy};
 
 /// The bulk-versus-surface threshold on `∇·r = -Σ_j V_j x_ij·∇_iW_ij`.
 pub const SURFACE_DIVERGENCE: f64 = 1.5;
@@ -23,11 +23,17 @@ pub const SURFACE_DIVERGENCE: f64 = 1.5;
 /// al. 2017, `R = 0.2`) pushes apart particles closer than the lattice spacing even where the
 /// concentration is uniform: a lattice squeezed in one direction and stretched in the other
 /// (a stagnation point) has no concentration gradient, only close pairs.
+/// Generic over the precision: the `f64` pass and the `f32` lanes of the mixed one share it.
 #[inline(always)]
-pub fn concentration_terms(volume_j: f64, x_ij: Vec2, grad_w: Vec2, w_ratio: f64) -> (Vec2, f64) {
+pub fn concentration_terms<T: Real>(
+    volume_j: T,
+    x_ij: Xy<T>,
+    grad_w: Xy<T>,
+    w_ratio: T,
+) -> (Xy<T>, T) {
     (
-        (volume_j * anti_clumping_factor(MONAGHAN_R, w_ratio)) * grad_w,
-        -volume_j * x_ij.dot(&grad_w),
+        grad_w.scale(volume_j * anti_clumping_factor(MONAGHAN_R, w_ratio)),
+        -volume_j * x_ij.dot(grad_w),
     )
 }
 

@@ -6,12 +6,14 @@
 //! up. The factor, 1 at the lattice spacing and above and growing as `W⁴` inside it, pushes
 //! such pairs apart. `R = 0.2` is Monaghan's value, the one of δ⁺-SPH (Sun et al. 2017).
 
+use crate::math::Real;
+
 /// Monaghan's coefficient `R`.
 pub const MONAGHAN_R: f64 = 0.2;
 
 /// `1 + r (W_ij/W(Δx))⁴` for `w_ratio = W_ij/W(Δx)`.
 #[inline(always)]
-pub fn anti_clumping_factor(r: f64, w_ratio: f64) -> f64 {
+pub fn anti_clumping_factor<T: Real>(r: f64, w_ratio: T) -> T {
     let q2 = w_ratio * w_ratio;
-    1.0 + r * q2 * q2
+    T::c(1.0) + T::c(r) * q2 * q2
 }

@@ -25,6 +25,7 @@
 
 use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
 use crate::boundary::wall_acceleration::{add_wall_acceleration, repulsive_divergence};
+use crate::corrections::shifting::concentration_terms;
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term};
 use crate::equations::momentum::momentum_pair;
 use crate::equations::strain_rate::{add_velocity_gradient_term, viscous_stress};
@@ -33,6 +34,7 @@ use crate::math::{F8, LANES, Mat2, V8, Vec2, sqrt_and_recip};
 use crate::neighbors::iter::Neighbours;
 use crate::neighbors::runs::{for_each_run, gather};
 use crate::particles::{Boundary, Fluid};
+use crate::passes::shifting::FluidSums;
 use crate::scheme::Scheme;
 use crate::scheme::forms::{ViscousForm, WallModel};
 use rayon::prelude::*;
@@ -42,9 +44,18 @@ use rayon::prelude::*;
 /// `V` with the lagged stress `sigma` = `σ/ρ²`, artificial viscosity, gravity, and the
 /// walls of model `W`) with the fluid pair terms in `f32` lanes; the walls' terms are the
 /// `f64` ones of the scalar pass. The scheme must be one [`Scheme::mixed`] allows. It is
-/// always fused: it records no neighbour masks.
+/// always fused: it records no neighbour masks. With `SHIFT` (particle shifting on) it
+/// also sums each particle's concentration gradient over its fluid neighbours into `sums`
+/// ([`FluidSums`]), from the same distances, volumes and kernel gradients: the shift after
+/// the step then needs no neighbour pass of its own.
 #[allow(clippy::too_many_arguments)]
-pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bool>(
+pub fn rate_pass_mixed<
+    K: Kernel,
+    V: ViscousForm,
+    W: WallModel,
+    const STRAIN: bool,
+    const SHIFT: bool,
+>(
     k: K,
     s: &Scheme,
     nb: Neighbours<'_>,
@@ -53,6 +64,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     sigma: &[[f64; 3]],
     sigma_own: &[[f64; 3]],
     boundary: &Boundary,
+    sums: &mut Vec<FluidSums>,
 ) {
     // Bounded grids only: the merged ranges would leave a periodic one. The plan allows
     // the mixed pass on bounded grids alone (`Scheme::mixed_obstacle`); the passes are
@@ -81,7 +93,15 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
     let half = F8::splat(0.5);
     // The terms' constants in lanes, once a pass.
     let (diffusion, artificial) = (s.diffusion.lanes(), s.artificial.lanes());
-    let chunk = |c: usize, d: &mut [f64], t: &mut [[f64; 3]], a: &mut [Vec2]| {
+    let inv_w_dx = F8::splat((1.0 / k.w(s.dx)) as f32);
+    // A chunk's outputs: dρ/dt, τ, the acceleration and (with `SHIFT`) the shift's sums.
+    type Out<'a> = (
+        &'a mut [f64],
+        &'a mut [[f64; 3]],
+        &'a mut [Vec2],
+        &'a mut [FluidSums],
+    );
+    let chunk = |c: usize, (d, t, a, sums): Out<'_>| {
         let (i0, len) = (c * LANES, d.len());
         let vi = V8 {
             x: gather(i0, len, |i| vel[i].x as f32),
@@ -94,6 +114,7 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
         let mut diff = F8::ZERO;
         let mut g = [F8::ZERO; 4];
         let mut acc = V8::splat(0.0, 0.0);
+        let (mut grad_c, mut div_r) = (V8::splat(0.0, 0.0), F8::ZERO);
         // Whether any wall particle is in the runs' merged blocks (which hold every lane's
         // 3 × 3 block): most chunks are far from the walls, and skip their wall sums
         // (which would add nothing) whole.
@@ -151,6 +172,12 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
                     let sj = s_j.map(|v| F8::splat(v as f32));
                     let rho_mean = half * (rhoi + rhoj);
                     acc += momentum_pair(&artificial, mj, si, sj, rho_mean, v_dot_x, r2, grad);
+                    if SHIFT {
+                        let w_ratio = k.w_lanes(r) * inv_w_dx;
+                        let (g, dv) = concentration_terms(volj, x_ij, grad, w_ratio);
+                        grad_c += g;
+                        div_r += dv;
+                    }
                 }
             }
         });
@@ -160,6 +187,16 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
         let (div, diff) = (div.to_array(), diff.to_array());
         let (ax, ay) = (acc.x.to_array(), acc.y.to_array());
         let g = g.map(|v| v.to_array());
+        if SHIFT {
+            let (gx, gy, dr) = (grad_c.x.to_array(), grad_c.y.to_array(), div_r.to_array());
+            for (l, c) in sums.iter_mut().enumerate() {
+                *c = FluidSums {
+                    grad_c: [gx[l], gy[l]],
+                    div_r: dr[l],
+                    walls_near,
+                };
+            }
+        }
         for l in 0..len {
             let i = i0 + l;
             let (xi, vi) = (pos[i], vel[i]);
@@ -199,9 +236,19 @@ pub fn rate_pass_mixed<K: Kernel, V: ViscousForm, W: WallModel, const STRAIN: bo
             };
         }
     };
-    drho.par_chunks_mut(LANES)
+    let outputs = drho
+        .par_chunks_mut(LANES)
         .zip(tau.par_chunks_mut(LANES))
-        .zip(acc.par_chunks_mut(LANES))
-        .enumerate()
-        .for_each(|(c, ((d, t), a))| chunk(c, d, t, a));
+        .zip(acc.par_chunks_mut(LANES));
+    if SHIFT {
+        sums.resize(n, FluidSums::default());
+        outputs
+            .zip(sums.par_chunks_mut(LANES))
+            .enumerate()
+            .for_each(|(c, (((d, t), a), f))| chunk(c, (d, t, a, f)));
+    } else {
+        outputs
+            .enumerate()
+            .for_each(|(c, ((d, t), a))| chunk(c, (d, t, a, &mut [])));
+    }
 }

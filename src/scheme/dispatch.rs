@@ -9,6 +9,7 @@ use crate::math::Vec2;
 use crate::neighbors::iter::{Neighbours, RowMasks};
 use crate::particles::{Boundary, Fluid};
 use crate::passes;
+use crate::passes::shifting::FluidSums;
 use crate::profile::{PhaseTimes, lap};
 use crate::scheme::Scheme;
 use crate::scheme::forms::{
@@ -108,6 +109,9 @@ pub struct PassBuffers {
     pub reinit: Vec<f64>,
     /// The shifts of a shifting or packing pass.
     pub shift: Vec<Vec2>,
+    /// With shifting in a mixed plan, every particle's concentration sums over its fluid
+    /// neighbours, taken by the mixed rate pass for the shift after the step; else empty.
+    pub concentration: Vec<FluidSums>,
 }
 
 /// The `σ_i/ρ_i²` each particle uses for itself: its neighbours' `sigma` unless the plan
@@ -218,19 +222,22 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     }
     let masks_valid = if s.mixed {
         // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
-        match (strain, visc_form) {
-            (true, _) => passes::mixed::rate_pass_mixed::<K, StressTensor, W, true>(
-                k, s, nb, fluid, vol, sg, own, b,
-            ),
-            (false, Viscous::StressTensor) => {
-                passes::mixed::rate_pass_mixed::<K, StressTensor, W, false>(
-                    k, s, nb, fluid, vol, sg, own, b,
-                )
+        let sums = &mut bf.concentration;
+        with_flag!(s.shifting.is_some(), SHIFT, {
+            match (strain, visc_form) {
+                (true, _) => passes::mixed::rate_pass_mixed::<K, StressTensor, W, true, SHIFT>(
+                    k, s, nb, fluid, vol, sg, own, b, sums,
+                ),
+                (false, Viscous::StressTensor) => {
+                    passes::mixed::rate_pass_mixed::<K, StressTensor, W, false, SHIFT>(
+                        k, s, nb, fluid, vol, sg, own, b, sums,
+                    )
+                }
+                _ => passes::mixed::rate_pass_mixed::<K, Inviscid, W, false, SHIFT>(
+                    k, s, nb, fluid, vol, sg, own, b, sums,
+                ),
             }
-            _ => passes::mixed::rate_pass_mixed::<K, Inviscid, W, false>(
-                k, s, nb, fluid, vol, sg, own, b,
-            ),
-        }
+        });
         false
     } else {
         match (strain, fused, visc_form) {
@@ -339,33 +346,39 @@ pub enum Shift {
     Packing,
 }
 
-/// The shift of every fluid particle of kind `kind` into `out`.
+/// The shift of every fluid particle of kind `kind` into `buffers.shift`, after an
+/// evaluation (a mixed plan's flow shift takes that evaluation's `buffers.concentration`).
 pub fn shift(
     s: &Scheme,
     nb: Neighbours<'_>,
     fluid: &Fluid,
     boundary: &Boundary,
     kind: Shift,
-    out: &mut Vec<Vec2>,
+    buffers: &mut PassBuffers,
 ) {
+    let out = &mut buffers.shift;
     let (h, vel) = (s.h, &fluid.vel);
     // U = own · |v_i| + fixed: the particle's speed (Lind) or the reference speed (Sun).
     let (own, fixed) = s.shifting_speed.map_or((1.0, 0.0), |u| (0.0, u));
     with_kernel_and_wall!(s, K, W, {
         let k = K::new(h);
         match kind {
-            Shift::Flow { coefficient, dt } => passes::shifting::shifting_pass::<K, W>(
-                k,
-                s,
-                nb,
-                fluid,
-                boundary,
-                out,
-                |i, g, d| {
+            Shift::Flow { coefficient, dt } => {
+                let flow = |i: usize, g, d| {
                     let u = own * vel[i].norm() + fixed;
                     shifting::shift(coefficient, h, u, dt, g, d)
-                },
-            ),
+                };
+                // The flow's shift runs after the final kick, on the evaluation's cell
+                // order, in the rates' precision.
+                if s.mixed {
+                    let sums = &buffers.concentration;
+                    passes::shifting::shifting_from_sums::<K, W>(
+                        k, s, nb, fluid, boundary, sums, out, flow,
+                    )
+                } else {
+                    passes::shifting::shifting_pass::<K, W>(k, s, nb, fluid, boundary, out, flow)
+                }
+            }
             Shift::Packing => passes::shifting::shifting_pass::<K, W>(
                 k,
                 s,

@@ -354,8 +354,8 @@ impl Simulation {
             fluid: &self.fluid_index,
             boundary: &self.boundary_index,
         };
-        let (f, b, out) = (&self.fluid, &self.boundary, &mut self.buffers.shift);
-        dispatch::shift(&self.scheme, nb, f, b, kind, out);
+        let (f, b, buffers) = (&self.fluid, &self.boundary, &mut self.buffers);
+        dispatch::shift(&self.scheme, nb, f, b, kind, buffers);
         let grid = &self.grid;
         for (p, d) in self.fluid.pos.iter_mut().zip(&self.buffers.shift) {
             *p += d;

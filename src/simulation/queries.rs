@@ -11,8 +11,10 @@ use crate::diagnostics::Diagnostics;
 use crate::error::CaseError;
 use crate::kernel::Kernel;
 use crate::math::Vec2;
+use crate::neighbors::iter::Neighbours;
 use crate::passes;
 use crate::passes::interpolation::Sample;
+use crate::scheme::dispatch::Shift;
 use crate::scheme::{Scheme, dispatch};
 
 /// Particle-steps per second assumed by the cost estimates of `sphfsi check` and
@@ -121,9 +123,36 @@ impl Simulation {
             origin: format!("{} (precision set by the caller)", self.case.name),
         };
         loaded.case.scheme.precision = precision;
+        // What the run resolved into the plan beyond the case (Sun's shifting speed, from
+        // the initial state) stays.
+        let shifting_speed = self.scheme.shifting_speed;
         self.scheme = Scheme::for_run(&loaded)?;
+        self.scheme.shifting_speed = shifting_speed;
         self.case = loaded.case;
         Ok(())
+    }
+
+    /// The shifts the flow's particle shifting would give every particle now, after a step
+    /// of `dt` ending in the last evaluation (call [`Simulation::refresh_rates`] first), in
+    /// the particles' current order; the particles do not move. `None` without
+    /// `[scheme.shifting]`. For comparing the two precisions' shifts on one state.
+    pub fn flow_shifts(&mut self, dt: f64) -> Option<&[Vec2]> {
+        let coefficient = self.scheme.shifting?;
+        let nb = Neighbours {
+            grid: &self.grid,
+            fluid: &self.fluid_index,
+            boundary: &self.boundary_index,
+        };
+        let kind = Shift::Flow { coefficient, dt };
+        dispatch::shift(
+            &self.scheme,
+            nb,
+            &self.fluid,
+            &self.boundary,
+            kind,
+            &mut self.buffers,
+        );
+        Some(&self.buffers.shift)
     }
 
     /// The plan of the scheme this run follows.
