@@ -62,12 +62,15 @@ pub(crate) fn ghia(ctx: &Context, re: u32) -> Result<Report, Error> {
     let (u_ref, v_ref) = (column(GHIA_U, col), column(GHIA_V, col));
     let target = ghia_target(re);
     let window = if re == 100 { 5.0 } else { 10.0 };
-    let quick_end = if re == 100 {
-        "time.end=20.0"
+    // The quick level coarsens the spacing (to 50²), not the time: Re = 100 keeps its
+    // case's end, 30 s, so that the steadiness compares the windows the full run compares.
+    // Re = 1000 stops at 30 s of its 40, to keep its quick run within minutes.
+    let quick: &[&str] = if re == 100 {
+        &["discretization.dx=2e-5"]
     } else {
-        "time.end=30.0"
+        &["discretization.dx=2e-5", "time.end=30.0"]
     };
-    let sim = ctx.simulation(&["discretization.dx=2e-5", quick_end], &[])?;
+    let sim = ctx.simulation(quick, &[])?;
     centrelines(
         ctx,
         sim,
