@@ -4,7 +4,7 @@
 //! the forces fused in ([`rates`], or [`mixed`] in `f32` lanes), the forces on their own
 //! ([`forces`]), the energy ([`energy`]), the transport velocity's push ([`transport`])
 //! and, after the step, particle shifting
-//! ([`shifting`]); and, outside the step, the fields at arbitrary points
+//! ([`shifting`], whose fluid sums a mixed plan's rate pass takes); and, outside the step, the fields at arbitrary points
 //! ([`interpolation`]) and the free surface along a vertical line ([`surface`]). The walls' terms in these passes live in [`crate::boundary`].
 //!
 //! Every pass is a gather: particle `i` reads its neighbours and writes only its own
