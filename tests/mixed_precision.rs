@@ -219,13 +219,16 @@ fn mixed_rates_match_double_with_the_wendland_kernel_and_no_viscosity() {
 /// The scale the mixed plan's shifts are compared on: one neighbour's largest term in a
 /// shift, `A h U dt V max|∇W|` (`V = dx²`, the Wendland C2 kernel of the shifted cases).
 /// The mixed rate pass sums each particle's concentration gradient in its `f32` lanes for
-/// the shift after the step (the walls' terms stay `f64`). `∇C` is a sum of ~21 nonzero
-/// terms, none much larger than that (the anti-clumping factor is 1 at the lattice spacing
-/// and above), which cancel in the bulk: each of the ~21 roundings of a partial sum is at
-/// most ε = 6·10⁻⁸ of ~21 terms, so the shift's error is below `21² ε ≈ 2.6·10⁻⁵` of the
-/// scale, and the positions' rounding (relative to a run's first particle, a few cells away:
-/// 10⁻⁷ of a cell) moves each term by less than that. A wrong volume, a term left out or a
-/// wall's part missed moves a shift by a sizeable part of the scale.
+/// the shift after the step (the walls' terms stay `f64`). `∇C` is a sum of n ≈ 21 nonzero
+/// terms (the neighbours within 2h = 2.6 dx), none much larger than that (the anti-clumping
+/// factor is 1 at the lattice spacing and above), which cancel in the bulk. A recursive
+/// sum's rounding is at most (n − 1) ε Σ|t_k| (Higham 2002, §4.2), ε = 6·10⁻⁸: below
+/// `21² ε ≈ 2.6·10⁻⁵` of the scale. The positions' rounding (relative to a run's first
+/// particle, a few cells away: 10⁻⁷ of a cell) moves each term by less than that. The bound
+/// is on one term, not on the largest shift: free-surface particles are not shifted, so the
+/// largest shift is a bulk sum cancelled to about a tenth of one term. A wrong volume, a
+/// term left out or a wall's part missed moves a shift by a sizeable part of the scale (a
+/// 1 % error in the anti-clumping ratio: 1.2·10⁻²).
 const SHIFT_TOLERANCE: f64 = 21.0 * 21.0 * f32::EPSILON as f64 / 2.0;
 
 /// Runs `name` in double precision for `steps` steps, then compares the flow shifts of

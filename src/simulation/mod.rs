@@ -347,8 +347,9 @@ impl Simulation {
         true
     }
 
-    /// Moves every fluid particle by its shift of kind `kind` (and wraps it).
-    fn move_by(&mut self, kind: Shift) {
+    /// Every fluid particle's shift of kind `kind` at the current state, into
+    /// `buffers.shift` (the particles do not move).
+    pub(super) fn shifts(&mut self, kind: Shift) -> &[Vec2] {
         let nb = Neighbours {
             grid: &self.grid,
             fluid: &self.fluid_index,
@@ -356,6 +357,12 @@ impl Simulation {
         };
         let (f, b, buffers) = (&self.fluid, &self.boundary, &mut self.buffers);
         dispatch::shift(&self.scheme, nb, f, b, kind, buffers);
+        &self.buffers.shift
+    }
+
+    /// Moves every fluid particle by its shift of kind `kind` (and wraps it).
+    fn move_by(&mut self, kind: Shift) {
+        self.shifts(kind);
         let grid = &self.grid;
         for (p, d) in self.fluid.pos.iter_mut().zip(&self.buffers.shift) {
             *p += d;

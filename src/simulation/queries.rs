@@ -11,7 +11,6 @@ use crate::diagnostics::Diagnostics;
 use crate::error::CaseError;
 use crate::kernel::Kernel;
 use crate::math::Vec2;
-use crate::neighbors::iter::Neighbours;
 use crate::passes;
 use crate::passes::interpolation::Sample;
 use crate::scheme::dispatch::Shift;
@@ -138,21 +137,7 @@ impl Simulation {
     /// `[scheme.shifting]`. For comparing the two precisions' shifts on one state.
     pub fn flow_shifts(&mut self, dt: f64) -> Option<&[Vec2]> {
         let coefficient = self.scheme.shifting?;
-        let nb = Neighbours {
-            grid: &self.grid,
-            fluid: &self.fluid_index,
-            boundary: &self.boundary_index,
-        };
-        let kind = Shift::Flow { coefficient, dt };
-        dispatch::shift(
-            &self.scheme,
-            nb,
-            &self.fluid,
-            &self.boundary,
-            kind,
-            &mut self.buffers,
-        );
-        Some(&self.buffers.shift)
+        Some(self.shifts(Shift::Flow { coefficient, dt }))
     }
 
     /// The plan of the scheme this run follows.
