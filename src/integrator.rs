@@ -8,11 +8,30 @@
 //! 4. `v_{n+1} = v½ + dt/2 a_{n+1}`, `ρ_{n+1} = ρ½ + dt/2 Dρ_{n+1}`.
 //!
 //! The scheme is time-reversible and symplectic for position-dependent forces (the pressure
-//! and wall forces, which set the stability limit); the velocity-dependent viscous terms use
-//! the predicted velocity, which keeps second order, except a lagged viscous stress
+//! and wall forces); the velocity-dependent viscous terms use the predicted velocity, which
+//! keeps second order, except a lagged viscous stress
 //! ([`crate::scheme::Scheme::lagged_stress`]: the last evaluation's, first order in `dt` on
 //! a term the step resolves 10 to 10⁶ times over). See
 //! [`crate::scheme::Scheme::time_step`] for the step limits.
+//!
+//! With a continuity density, though, the pressure waves couple two kicked quantities,
+//! `ρ` and `v`, each kicked with a rate evaluated at the other's prediction: for a wave
+//! of frequency ω that amplifies the wave by about `1 + (ω dt)⁴/4` a step, and the
+//! shortest waves of the lattice grow fast near `ω dt ≈ 0.8`. The cases' artificial
+//! viscosity and density diffusion damp that at the default `cfl = 0.25`; the main job
+//! diverges at 0.5.
+//!
+//! **Staggered** (`time.integrator = "staggered"`, continuity density only): the density
+//! is advanced like a position instead, with the half-step velocity at the new positions,
+//! before the forces are evaluated:
+//! 1. `v½ = v_n + dt/2 a_n`; `x_{n+1} = x_n + dt v½`;
+//! 2. `ρ_{n+1} = ρ_n + dt Dρ(x_{n+1}, v½, ρ_n)` (a pass for `Dρ` alone, [`advance_density`]);
+//! 3. evaluate the forces at `x_{n+1}` with `ρ_{n+1}` and `v* = v½ + dt/2 a_n`;
+//! 4. `v_{n+1} = v½ + dt/2 a_{n+1}`.
+//!
+//! For the linear pressure waves this is Störmer–Verlet in (ρ, v), neutrally stable for
+//! `ω dt < 2`, so the step is bounded by the flow rather than by the scheme; its cost is the
+//! density pass (`tests/integrator.rs`, docs/performance.md).
 
 use crate::diagnostics::StepScan;
 use crate::math::Vec2;
@@ -108,6 +127,16 @@ fn final_kick_scalar(q: &mut [f64], q_half: &[f64], dq: &[f64], half: f64) {
         .zip(dq.par_iter())
         .with_min_len(cheap_part(dq.len()))
         .for_each(|((r, rh), d)| *r = *rh + half * d);
+}
+
+/// The staggered integrator's density update `ρ = ρ + dt Dρ`, `Dρ` from the half-step
+/// velocity at the new positions (see the module's doc).
+pub fn advance_density(fluid: &mut Fluid, dt: f64) {
+    let Fluid { rho, drho, .. } = fluid;
+    rho.par_iter_mut()
+        .zip(drho.par_iter())
+        .with_min_len(cheap_part(drho.len()))
+        .for_each(|(r, d)| *r += dt * d);
 }
 
 /// Step 4: second kick with the new rates, velocity and density in one parallel loop, which

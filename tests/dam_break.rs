@@ -9,11 +9,15 @@ use std::sync::OnceLock;
 const A: f64 = 1.0;
 const G: f64 = 9.81;
 
-/// (T, Z) of the simulated front every 0.01 s up to T = 3.05.
-fn front(dx: &str, model: &str) -> Vec<(f64, f64)> {
+/// (T, Z) of the simulated front every 0.01 s up to T = 3.05, with `more` overrides.
+fn front(dx: &str, model: &str, more: &[&str]) -> Vec<(f64, f64)> {
     let dx = format!("discretization.dx={dx}");
     let model = format!("boundary.model=\"{model}\"");
-    let mut sim = common::settled("dam_break", &[&dx, &model]);
+    let sets: Vec<&str> = [dx.as_str(), model.as_str()]
+        .into_iter()
+        .chain(more.iter().copied())
+        .collect();
+    let mut sim = common::settled("dam_break", &sets);
     let scale = (2.0 * G / A).sqrt();
     let mut out = vec![(0.0, sim.diagnostics().front_x / A)];
     let mut t = 0.0;
@@ -38,11 +42,13 @@ fn runs(model: &'static str) -> &'static Runs {
     static DUMMY: OnceLock<Runs> = OnceLock::new();
     let cell = if model == "adami" { &DUMMY } else { &REPULSIVE };
     cell.get_or_init(|| Runs {
-        coarse: front("0.034482758620689655", model), // 1/29 m: 29 × 58 = 1682 particles
-        fine: front("0.017241379310344827", model),   // dx/2: 6728 particles
+        coarse: front(COARSE, model, &[]),
+        fine: front("0.017241379310344827", model, &[]), // dx/2: 6728 particles
     })
 }
 
+/// 1/29 m: 29 × 58 = 1682 particles.
+const COARSE: &str = "0.034482758620689655";
 const REPULSIVE: &str = "monaghan_kos";
 const DUMMY: &str = "adami";
 
@@ -146,4 +152,26 @@ fn dam_break_front_slope_within_3_percent_on_dummy_walls() {
 #[test]
 fn dam_break_front_slope_within_3_percent() {
     slope_within_3_percent(REPULSIVE);
+}
+
+/// The staggered integrator (`time.integrator = "staggered"`) at its default step,
+/// `time.cfl = 0.5`, twice the leapfrog's, on the case's repulsive walls at 1682 particles:
+/// the leapfrog's targets (dZ/dT within 3 %, RMS deviation within 12 %, no particle
+/// beyond a wall).
+#[test]
+fn dam_break_front_with_the_staggered_integrator() {
+    let f = front(COARSE, REPULSIVE, &["time.integrator=\"staggered\""]);
+    let exp = common::front_slope(&common::martin_moyce_front());
+    let (slope, rms) = (common::front_slope(&f), rms_deviation(&f, 0.0));
+    println!(
+        "staggered, 1682 particles: dZ/dT = {slope:.4} ({:+.1} %), RMS deviation {:.1} % ({:.1} % with the release delay)",
+        100.0 * (slope / exp - 1.0),
+        100.0 * rms,
+        100.0 * rms_deviation(&f, RELEASE_DELAY_T)
+    );
+    assert!(
+        (slope / exp - 1.0).abs() <= 0.03,
+        "dZ/dT {slope:.4} vs {exp:.4}"
+    );
+    assert!(rms <= 0.12, "RMS deviation {:.1} % > 12 %", 100.0 * rms);
 }

@@ -4,7 +4,7 @@
 //! pass combinations (kernel, wall model, precision, density form, viscosity form, fused or
 //! two-pass stress, kernel-gradient correction, XSPH, re-initialisation, shifting, the
 //! transport velocity (the Re = 1000 cavity), packing,
-//! energy, bodies, joints, periodic axes) for a few hundred steps, and hashes every state
+//! energy, bodies, joints, periodic axes, the integrator) for a few hundred steps, and hashes every state
 //! and rate array, the boundary's extrapolated state, the bodies, the reactions and an
 //! interpolation. A change of code that is meant to move no result (a restructuring, a
 //! faster loop) must leave every digest as it is. A change that is meant to move results
@@ -285,6 +285,33 @@ fn configs() -> Vec<Config> {
             &["discretization.dx=0.05"],
             200,
         ),
+        // The staggered integrator: its density pass in lanes on both wall models, and as
+        // a whole evaluation in double precision.
+        c(
+            "dam_staggered",
+            "dam_break",
+            &["discretization.dx=0.05", "time.integrator=\"staggered\""],
+            200,
+        ),
+        c(
+            "dam_staggered_double",
+            "dam_break",
+            &[
+                "discretization.dx=0.05",
+                "time.integrator=\"staggered\"",
+                "scheme.precision=\"double\"",
+            ],
+            200,
+        ),
+        Config {
+            reactions: true,
+            ..c(
+                "main_staggered",
+                "dam_break_floating_box",
+                &["discretization.dx=0.05", "time.integrator=\"staggered\""],
+                300,
+            )
+        },
     ]
 }
 

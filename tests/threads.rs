@@ -65,6 +65,11 @@ fn floating_box_with_dummy_walls_is_the_same_on_one_and_two_threads() {
         "dam_break_floating_box",
         &[dx, "scheme.precision=\"double\""],
     );
+    // The staggered integrator's density pass (in lanes).
+    same_bits(
+        "dam_break_floating_box",
+        &[dx, "time.integrator=\"staggered\""],
+    );
 }
 
 /// Runs the binary on `case` with `threads` threads and `sets` into a fresh folder named

@@ -197,9 +197,13 @@ pub struct TimeSpec {
     pub end: f64,
     /// Time between output frames and rows (s).
     pub output_interval: f64,
-    /// Acoustic (CFL) constant: `dt ≤ cfl · h / (c + |v|max)`.
-    #[serde(default = "default_cfl")]
-    pub cfl: f64,
+    /// The time integration ([`Integrator`]).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub integrator: Integrator,
+    /// Acoustic (CFL) constant: `dt ≤ cfl · h / (c + |v|max)`; unset, the integrator's
+    /// ([`TimeSpec::cfl`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cfl: Option<f64>,
     /// Force constant: `dt ≤ force_factor · sqrt(h / |a|max)`.
     #[serde(default = "default_force_factor")]
     pub force_factor: f64,
@@ -227,8 +231,38 @@ fn is_default<T: Default + PartialEq>(v: &T) -> bool {
     *v == T::default()
 }
 
-fn default_cfl() -> f64 {
-    0.25
+/// The time integration of the fluid (`time.integrator`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Kick–drift–kick leapfrog with the density kicked like the velocity: one evaluation
+    /// a step ([`crate::integrator`]).
+    #[default]
+    Leapfrog,
+    /// The same with a continuity density advanced like a position, from the half-step
+    /// velocity at the new positions, before the forces are evaluated: Störmer–Verlet for
+    /// the pressure waves, stable at about twice the leapfrog's step, for a continuity
+    /// pass a step.
+    Staggered,
+}
+
+impl Integrator {
+    /// The acoustic constant a case gets when it sets none: about half the largest at
+    /// which the main job runs (leapfrog: 0.4 runs, 0.5 diverges; staggered: 0.75 runs,
+    /// 1.0 diverges; docs/performance.md).
+    pub fn default_cfl(self) -> f64 {
+        match self {
+            Integrator::Leapfrog => 0.25,
+            Integrator::Staggered => 0.5,
+        }
+    }
+}
+
+impl TimeSpec {
+    /// The acoustic time-step constant: the case's, or its integrator's default.
+    pub fn cfl(&self) -> f64 {
+        self.cfl.unwrap_or(self.integrator.default_cfl())
+    }
 }
 fn default_force_factor() -> f64 {
     0.25

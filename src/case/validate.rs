@@ -198,7 +198,7 @@ impl Case {
             positive(text, o, "time.max_dt", m)?;
         }
         self.check_frames(text, o)?;
-        in_range(text, o, "time.cfl", t.cfl, 1e-6, 1.0)?;
+        in_range(text, o, "time.cfl", t.cfl(), 1e-6, 1.0)?;
         in_range(text, o, "time.force_factor", t.force_factor, 1e-6, 1.0)?;
         in_range(text, o, "time.viscous_factor", t.viscous_factor, 1e-6, 1.0)?;
         for (key, v) in self.health.positive_keys() {
@@ -293,6 +293,14 @@ impl Case {
                     o,
                     key,
                     "has no effect with scheme.density = \"summation\", which recomputes every density from the particles' positions at each step; remove one of the two",
+                ));
+            }
+            if self.time.integrator == super::Integrator::Staggered {
+                return Err(invalid(
+                    text,
+                    o,
+                    "time.integrator",
+                    "\"staggered\" advances the continuity density, and scheme.density = \"summation\" has none (its density follows the positions, which the leapfrog already staggers); remove one of the two",
                 ));
             }
         }

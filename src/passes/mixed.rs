@@ -23,7 +23,7 @@
 //! Each chunk of eight writes only its own particles and reads its neighbours in index
 //! order: the result is independent of the thread count, like every other pass.
 
-use crate::boundary::dummy_terms::{FluidPoint, add_dummy_terms};
+use crate::boundary::dummy_terms::{FluidPoint, add_dummy_rates, add_dummy_terms};
 use crate::boundary::wall_acceleration::{add_wall_acceleration, repulsive_divergence};
 use crate::corrections::shifting::concentration_terms;
 use crate::equations::continuity::{continuity_sum_from_velocity_gradient, continuity_term};
@@ -48,6 +48,12 @@ use rayon::prelude::*;
 /// also sums each particle's concentration gradient over its fluid neighbours into `sums`
 /// ([`FluidSums`]), from the same distances, volumes and kernel gradients: the shift after
 /// the step then needs no neighbour pass of its own.
+///
+/// The staggered integrator ([`crate::integrator`]) splits the pass in two: without
+/// `FORCES` it computes `dρ/dt` alone (continuity from the velocities as they are, density
+/// diffusion, the walls' continuity terms) for the density update, leaving the
+/// acceleration, `τ` and the sums as they were; without `DENSITY` the forces after it,
+/// leaving `dρ/dt`. The leapfrog's pass has both.
 #[allow(clippy::too_many_arguments)]
 pub fn rate_pass_mixed<
     K: Kernel,
@@ -55,6 +61,8 @@ pub fn rate_pass_mixed<
     W: WallModel,
     const STRAIN: bool,
     const SHIFT: bool,
+    const DENSITY: bool,
+    const FORCES: bool,
 >(
     k: K,
     s: &Scheme,
@@ -156,16 +164,22 @@ pub fn rate_pass_mixed<
                     let grad = x_ij.scale(f);
                     let volj = F8::splat(vol_j as f32);
                     let v_ij = vi - V8::splat(vj.x as f32, vj.y as f32);
-                    let rhoj = F8::splat(rho_j as f32);
                     let drj = F8::splat((rho_j - rho0) as f32);
                     let v_dot_x = v_ij.dot(x_ij);
-                    // x_ij·∇W/r² = F.
-                    diff += diffusion.term(dri, drj, volj, x_ij, f, F8::ONE);
+                    if DENSITY {
+                        // x_ij·∇W/r² = F.
+                        diff += diffusion.term(dri, drj, volj, x_ij, f, F8::ONE);
+                    }
+                    if !FORCES {
+                        div += continuity_term(volj, f * v_dot_x);
+                        continue;
+                    }
+                    let rhoj = F8::splat(rho_j as f32);
                     if STRAIN {
                         // The continuity sum is then -tr G, after the loop: one sum (and
                         // one register of the sixteen) fewer.
                         add_velocity_gradient_term(&mut g, volj, -v_ij, grad);
-                    } else {
+                    } else if DENSITY {
                         div += continuity_term(volj, f * v_dot_x);
                     }
                     let mj = F8::splat(m_j as f32);
@@ -181,10 +195,29 @@ pub fn rate_pass_mixed<
                 }
             }
         });
-        if STRAIN {
+        if STRAIN && FORCES {
             div = continuity_sum_from_velocity_gradient(&g);
         }
         let (div, diff) = (div.to_array(), diff.to_array());
+        if !FORCES {
+            for l in 0..len {
+                let i = i0 + l;
+                let mut div = f64::from(div[l]);
+                if walls_near {
+                    if W::DUMMY {
+                        let (id, mut no_g) = (Mat2::identity(), [0.0; 4]);
+                        let (xi, vi) = (pos[i], vel[i]);
+                        add_dummy_rates::<K, false, false>(
+                            k, nb, boundary, xi, vi, id, &mut div, &mut no_g,
+                        );
+                    } else if s.wall.restores_missing_support() {
+                        div += repulsive_divergence(s, nb, boundary, pos[i], vel[i]);
+                    }
+                }
+                d[l] = rho[i] * div + f64::from(diff[l]);
+            }
+            return;
+        }
         let (ax, ay) = (acc.x.to_array(), acc.y.to_array());
         let g = g.map(|v| v.to_array());
         if SHIFT {
@@ -228,7 +261,9 @@ pub fn rate_pass_mixed<
             } else {
                 pairs
             };
-            d[l] = rho[i] * div + f64::from(diff[l]);
+            if DENSITY {
+                d[l] = rho[i] * div + f64::from(diff[l]);
+            }
             t[l] = if STRAIN {
                 viscous_stress(s.mu, &g)
             } else {

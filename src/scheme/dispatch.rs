@@ -223,20 +223,37 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
     let masks_valid = if s.mixed {
         // The mixed pass is always fused (Scheme::mixed_obstacle): no masks.
         let sums = &mut bf.concentration;
-        with_flag!(s.shifting.is_some(), SHIFT, {
-            match (strain, visc_form) {
-                (true, _) => passes::mixed::rate_pass_mixed::<K, StressTensor, W, true, SHIFT>(
-                    k, s, nb, fluid, vol, sg, own, b, sums,
-                ),
-                (false, Viscous::StressTensor) => {
-                    passes::mixed::rate_pass_mixed::<K, StressTensor, W, false, SHIFT>(
-                        k, s, nb, fluid, vol, sg, own, b, sums,
-                    )
+        // The staggered integrator's density pass has computed dρ/dt already.
+        with_flag!(!s.staggered, DENSITY, {
+            with_flag!(s.shifting.is_some(), SHIFT, {
+                match (strain, visc_form) {
+                    (true, _) => passes::mixed::rate_pass_mixed::<
+                        K,
+                        StressTensor,
+                        W,
+                        true,
+                        SHIFT,
+                        DENSITY,
+                        true,
+                    >(k, s, nb, fluid, vol, sg, own, b, sums),
+                    (false, Viscous::StressTensor) => {
+                        passes::mixed::rate_pass_mixed::<
+                            K,
+                            StressTensor,
+                            W,
+                            false,
+                            SHIFT,
+                            DENSITY,
+                            true,
+                        >(k, s, nb, fluid, vol, sg, own, b, sums)
+                    }
+                    _ => {
+                        passes::mixed::rate_pass_mixed::<K, Inviscid, W, false, SHIFT, DENSITY, true>(
+                            k, s, nb, fluid, vol, sg, own, b, sums,
+                        )
+                    }
                 }
-                _ => passes::mixed::rate_pass_mixed::<K, Inviscid, W, false, SHIFT>(
-                    k, s, nb, fluid, vol, sg, own, b, sums,
-                ),
-            }
+            });
         });
         false
     } else {
@@ -269,6 +286,52 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
         }
         lap(&mut t, &mut phases.corrections);
     }
+}
+
+/// The staggered integrator's density rate ([`crate::integrator`]): `fluid.drho` at the
+/// current positions, velocities and densities. A mixed plan computes it alone (the mixed pass without `FORCES`); any other
+/// plan by a whole evaluation, whose other rates the step's evaluation then overwrites.
+pub fn density_rate(s: &Scheme, ev: Evaluation<'_>) {
+    with_kernel_and_wall!(s, K, W, density_rate_with::<K, W>(s, ev))
+}
+
+/// [`density_rate`] for kernel `K` and wall model `W`.
+fn density_rate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
+    if !s.mixed {
+        return evaluate_with::<K, W>(s, ev);
+    }
+    let k = K::new(s.h);
+    let Evaluation {
+        nb,
+        fluid,
+        boundary,
+        buffers: bf,
+        phases,
+        ..
+    } = ev;
+    let mut t = Instant::now();
+    passes::density::update_pressure_volume_and_stress(
+        &s.eos,
+        fluid,
+        &mut bf.volume,
+        &mut bf.sigma,
+    );
+    // The dummy walls' density is the last evaluation's, extrapolated from this `ρ_n`: the
+    // time level of the fluid's own, so the update needs no extrapolation of its own. A
+    // moving wall's particles are where it is now, with its velocity now.
+    let (vol, sg, b) = (&bf.volume, &bf.sigma, &*boundary);
+    passes::mixed::rate_pass_mixed::<K, Inviscid, W, false, false, true, false>(
+        k,
+        s,
+        nb,
+        fluid,
+        vol,
+        sg,
+        sg,
+        b,
+        &mut bf.concentration,
+    );
+    lap(&mut t, &mut phases.density_strain);
 }
 
 /// The force pass (unless [`Scheme::fused`] into the rate pass), the energy pass and the

@@ -3,7 +3,7 @@
 //! allows. [`super::dispatch`] maps it to the compiled passes.
 
 use crate::boundary::{BoundaryModel, RepulsiveWall};
-use crate::case::{Case, DensityForm, LoadedCase, Precision, ViscosityModel};
+use crate::case::{Case, DensityForm, Integrator, LoadedCase, Precision, ViscosityModel};
 use crate::corrections::ReinitMethod;
 use crate::equations::artificial_viscosity::{ArtificialViscosity, Monaghan1992Viscosity};
 use crate::equations::density_diffusion::DensityDiffusion;
@@ -66,6 +66,9 @@ pub struct Scheme {
     pub wall: RepulsiveWall,
     /// Acoustic time-step constant.
     pub cfl: f64,
+    /// The staggered density update (`time.integrator = "staggered"`): the continuity
+    /// density is advanced from the half-step velocity before the forces are evaluated.
+    pub staggered: bool,
     /// The largest step allowed (`time.max_dt`; infinite without it).
     pub max_dt: f64,
     /// Force time-step constant.
@@ -179,7 +182,8 @@ impl Scheme {
             lagged_stress: false,
             tensile_control: s.tensile_instability_control,
             mixed: false,
-            cfl: case.time.cfl,
+            cfl: case.time.cfl(),
+            staggered: case.time.integrator == Integrator::Staggered,
             max_dt: case.time.max_dt.unwrap_or(f64::INFINITY),
             force_factor: case.time.force_factor,
             viscous_factor: case.time.viscous_factor,

@@ -12,7 +12,7 @@ use crate::error::{CaseError, RunError};
 use crate::health::faces::WallFaceSet;
 use crate::health::solids::BodySolids;
 use crate::health::{Health, HealthPlan};
-use crate::integrator::{final_kick, kick_drift_predict};
+use crate::integrator::{advance_density, final_kick, kick_drift_predict};
 use crate::math::Vec2;
 use crate::neighbors::iter::Neighbours;
 use crate::neighbors::{CellGrid, CellIndex};
@@ -264,6 +264,13 @@ impl Simulation {
 
     /// Evaluates all rates at the current positions, velocities and densities.
     fn evaluate(&mut self) {
+        self.prepare_evaluation();
+        self.evaluate_prepared();
+    }
+
+    /// What every evaluation starts with: the bodies' particles where the bodies are, both
+    /// kinds of particle sorted by cell, the density diffusion in a moving tank's frame.
+    fn prepare_evaluation(&mut self) {
         let mut t = Instant::now();
         let moved = self.coupling.update_boundaries(&mut self.boundary);
         lap(&mut t, &mut self.phases.rigid_coupling);
@@ -286,6 +293,35 @@ impl Simulation {
                 self.scheme.diffusion.in_frame(g, a);
             }
         }
+    }
+
+    /// The staggered integrator's density update (see [`crate::integrator`]):
+    /// `ρ_{n+1} = ρ_n + dt Dρ(x_{n+1}, v½, ρ_n)`, on a prepared evaluation.
+    fn advance_density(&mut self, dt: f64) {
+        // The continuity sum reads `vel`: v½ there for the pass (it holds the prediction).
+        std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
+        let ev = Evaluation {
+            nb: Neighbours {
+                grid: &self.grid,
+                fluid: &self.fluid_index,
+                boundary: &self.boundary_index,
+            },
+            fluid: &mut self.fluid,
+            boundary: &mut self.boundary,
+            buffers: &mut self.buffers,
+            reactions: None,
+            step: self.step,
+            phases: &mut self.phases,
+        };
+        dispatch::density_rate(&self.scheme, ev);
+        std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
+        let mut t = Instant::now();
+        advance_density(&mut self.fluid, dt);
+        lap(&mut t, &mut self.phases.integration);
+    }
+
+    /// [`Simulation::evaluate`] after [`Simulation::prepare_evaluation`].
+    fn evaluate_prepared(&mut self) {
         // Averaged, the walls' loads are needed every step of an output interval; sampled,
         // at its last.
         let every = self.compute_reactions || self.walls_due || self.loads.averages_walls();
@@ -397,7 +433,9 @@ impl Simulation {
         let dt = self.dt.min(max_dt);
         // A step that lands on the time asked for (an output's) ends with the walls' loads.
         self.walls_due = self.dt >= max_dt;
-        let kick_density = self.scheme.density == DensityForm::Continuity;
+        // The staggered integrator advances the density before the evaluation instead.
+        let staggered = self.scheme.staggered;
+        let kick_density = self.scheme.density == DensityForm::Continuity && !staggered;
         let mut t = Instant::now();
         kick_drift_predict(&mut self.fluid, dt, kick_density);
         if self.grid.is_periodic() {
@@ -419,7 +457,11 @@ impl Simulation {
         self.step += 1;
         self.update_wall_temperatures();
         lap(&mut t, &mut self.phases.boundaries);
-        self.evaluate();
+        self.prepare_evaluation();
+        if staggered {
+            self.advance_density(dt);
+        }
+        self.evaluate_prepared();
         let mut t = Instant::now();
         let (min, max) = self.domain;
         // The checks and the next time step come from the final kick's scan, or from a scan
