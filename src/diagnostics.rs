@@ -120,6 +120,8 @@ pub struct StepScan {
     pub max_speed2: f64,
     /// Largest `|a|²`.
     pub max_acc2: f64,
+    /// Largest density (kg/m³).
+    pub max_rho: f64,
     /// A particle with a finite position outside `[min, max]`.
     pub escaped: bool,
     /// A particle with a non-finite state or a density ≤ 0.
@@ -158,6 +160,7 @@ impl StepScan {
     pub fn add(&mut self, x: Vec2, v: Vec2, a: Vec2, rho: f64, min: Vec2, max: Vec2) {
         self.max_speed2 = self.max_speed2.max(v.norm_squared());
         self.max_acc2 = self.max_acc2.max(a.norm_squared());
+        self.max_rho = self.max_rho.max(rho);
         self.bad |= state_is_bad(x, v, rho);
         self.escaped |= escaped(x, min, max);
     }
@@ -167,6 +170,7 @@ impl StepScan {
         StepScan {
             max_speed2: a.max_speed2.max(b.max_speed2),
             max_acc2: a.max_acc2.max(b.max_acc2),
+            max_rho: a.max_rho.max(b.max_rho),
             escaped: a.escaped | b.escaped,
             bad: a.bad | b.bad,
         }

@@ -155,7 +155,7 @@ fn dam_break_front_slope_within_3_percent() {
 }
 
 /// The staggered integrator (`time.integrator = "staggered"`) at its default step,
-/// `time.cfl = 0.5`, twice the leapfrog's, on the case's repulsive walls at 1682 particles:
+/// `time.cfl = 0.4`, 1.6 × the leapfrog's, on the case's repulsive walls at 1682 particles:
 /// the leapfrog's targets (dZ/dT within 3 %, RMS deviation within 12 %, no particle
 /// beyond a wall).
 #[test]

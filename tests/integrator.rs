@@ -107,8 +107,9 @@ fn period_and_peaks(samples: &[(f64, f64)]) -> (f64, f64, f64) {
     (2.0 * half, max, min)
 }
 
-/// At twice the leapfrog's default step (`time.cfl = 0.5`, the staggered default) and at
-/// 0.75, the staggered integrator keeps the wave's period and amplitude for five periods.
+/// At its default step (`time.cfl = 0.4`), at 0.5 and at 0.75 (three times the leapfrog's
+/// default), the staggered integrator keeps the wave's period and amplitude for five
+/// periods.
 ///
 /// Tolerances, from the discretisation: the kernel smooths the pressure gradient and the
 /// divergence each by about `1 − k²⟨x²⟩/2`, `⟨x²⟩ ≈ h²/3` (the cubic B-spline's variance),
@@ -119,7 +120,7 @@ fn period_and_peaks(samples: &[(f64, f64)]) -> (f64, f64, f64) {
 #[test]
 fn the_staggered_integrator_keeps_a_standing_pressure_wave() {
     let exact = 2.0 * PI / (C * K);
-    for cfl in ["time.cfl=0.5", "time.cfl=0.75"] {
+    for cfl in ["time.cfl=0.4", "time.cfl=0.5", "time.cfl=0.75"] {
         let samples = run(&["time.integrator=\"staggered\"", cfl]).expect("runs");
         let (period, max, min) = period_and_peaks(&samples);
         println!(
@@ -156,4 +157,75 @@ fn the_leapfrog_needs_dissipation_at_the_staggered_step() {
             assert!(max > 1.03 * P || min < 0.97 * P, "kept the wave");
         }
     }
+}
+
+/// The staggered density update reads the walls' velocity at the half step, the time level
+/// of the fluid's `v½` (`v_w − dt/2 a_w`). With the velocity of the step's end, a wall that
+/// accelerates compresses the fluid ahead of it by `a dt/2` too much every step: in this
+/// tank the water's tilt came out 2.7 % steep (and at `time.cfl = 0.4` a piston's seal let
+/// the fluid through).
+///
+/// `cases/sloshing.toml` at dx = 0.02 m (h = 0.5 m, L = 1 m) under a uniform acceleration
+/// `a = 0.05 g`, ramped over three periods of the first mode and averaged over the two
+/// after the next: the water's centre of mass in the tank's frame against a plane surface
+/// of slope `a/g`, `x_c = −s L² (1 + g h / 2c²) / (12 h)` (the factor: the water's
+/// compression under its own weight), within the validation's 1 %
+/// (`sphfsi validate sloshing` holds the leapfrog to it).
+#[test]
+fn the_staggered_density_follows_an_accelerating_tank() {
+    let g = 9.81;
+    let (width, depth) = (1.0, 0.5);
+    let k = PI / width;
+    let t1 = 2.0 * PI / (g * k * (k * depth).tanh()).sqrt();
+    let a = 0.05 * g;
+    let ramp = 3.0 * t1;
+    let (from, to) = (ramp + t1, ramp + 3.0 * t1);
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/sloshing.toml"))
+        .expect("the case reads");
+    let motion = format!(
+        "motion = {{ type = \"uniform_acceleration\", acceleration = [{a}, 0.0], ramp = {ramp} }}"
+    );
+    assert!(text.lines().any(|l| l.starts_with("motion = ")));
+    let text: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("motion = ") {
+                motion.as_str()
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let sets: Vec<String> = [
+        "discretization.dx=0.02".to_string(),
+        "time.integrator=\"staggered\"".to_string(),
+        format!("time.end={to}"),
+    ]
+    .into();
+    let loaded = Case::from_text(&text, "sloshing", &sets).expect("case loads");
+    let mut sim = Simulation::new(&loaded).expect("case builds");
+    let c = sim.scheme().c0;
+    let h = sim.fluid.mass.iter().sum::<f64>() / (sim.scheme().rho0 * width);
+    let (mut com, mut next) = (Vec::new(), from);
+    sim.advance_to(to, |s| {
+        if s.time >= next {
+            let f = s.wall_frame("tank").expect("the tank moves");
+            let n = s.fluid.len() as f64;
+            let x = s.fluid.pos.iter().map(|p| p.x).sum::<f64>() / n;
+            com.push(x - f.state.origin.x - 0.5 * width);
+            next = s.time + 0.01 * t1;
+        }
+    })
+    .expect("runs");
+    let mean = com.iter().sum::<f64>() / com.len() as f64;
+    let slope = -12.0 * h * mean / (width * width * (1.0 + g * h / (2.0 * c * c)));
+    let error = (slope.abs() - a / g).abs() / (a / g);
+    println!(
+        "staggered, tank at a = {a:.4} m/s²: slope {slope:.5} against a/g = {:.3} ({:.2} %), {} samples",
+        a / g,
+        100.0 * error,
+        com.len()
+    );
+    assert!(error < 0.01, "tilt {:.2} % off", 100.0 * error);
 }

@@ -241,19 +241,20 @@ pub enum Integrator {
     Leapfrog,
     /// The same with a continuity density advanced like a position, from the half-step
     /// velocity at the new positions, before the forces are evaluated: Störmer–Verlet for
-    /// the pressure waves, stable at about twice the leapfrog's step, for a continuity
-    /// pass a step.
+    /// the pressure waves, which it keeps without damping, for a density pass a step.
     Staggered,
 }
 
 impl Integrator {
-    /// The acoustic constant a case gets when it sets none: about half the largest at
-    /// which the main job runs (leapfrog: 0.4 runs, 0.5 diverges; staggered: 0.75 runs,
-    /// 1.0 diverges; docs/performance.md).
+    /// The acoustic constant a case gets when it sets none. The leapfrog's is where every
+    /// validated figure was measured. The staggered one's is the largest at which the
+    /// 20 000-particle dam break ran to its wall impact and beyond: at 0.5 a film of
+    /// particles in tension along the wall diverges there (the 1682-particle dam break runs
+    /// at 0.9, where the leapfrog diverges from 0.6; docs/performance.md).
     pub fn default_cfl(self) -> f64 {
         match self {
             Integrator::Leapfrog => 0.25,
-            Integrator::Staggered => 0.5,
+            Integrator::Staggered => 0.4,
         }
     }
 }

@@ -120,6 +120,17 @@ impl Eos {
         }
     }
 
+    /// The sound speed `sqrt(dP/dρ)` at density `rho` (m/s): Morris `c`; Tait
+    /// `c0 (ρ/ρ0)^((γ−1)/2)`, 1.4 × `c0` in water compressed by 10 %.
+    pub fn sound_speed(&self, rho: f64) -> f64 {
+        match *self {
+            Eos::Morris1997 { c } => c,
+            Eos::Tait {
+                rho0, c0, gamma, ..
+            } => c0 * libm::pow(rho / rho0, 0.5 * (gamma - 1.0)),
+        }
+    }
+
     /// Reference sound speed (m/s).
     pub fn c0(&self) -> f64 {
         match *self {

@@ -289,8 +289,9 @@ fn evaluate_with<K: Kernel, W: WallModel>(s: &Scheme, ev: Evaluation<'_>) {
 }
 
 /// The staggered integrator's density rate ([`crate::integrator`]): `fluid.drho` at the
-/// current positions, velocities and densities. A mixed plan computes it alone (the mixed pass without `FORCES`); any other
-/// plan by a whole evaluation, whose other rates the step's evaluation then overwrites.
+/// current positions, velocities and densities. A mixed plan computes it alone (the mixed
+/// pass without `FORCES`); any other plan by a whole evaluation, whose other rates the
+/// step's evaluation then overwrites.
 pub fn density_rate(s: &Scheme, ev: Evaluation<'_>) {
     with_kernel_and_wall!(s, K, W, density_rate_with::<K, W>(s, ev))
 }

@@ -273,9 +273,20 @@ impl Scheme {
     }
 
     /// The time step allowed by the acoustic, force and viscous limits for the given
-    /// largest speed and acceleration.
-    pub fn time_step(&self, max_speed: f64, max_acc: f64) -> f64 {
-        let acoustic = self.cfl * self.h / (self.c0 + max_speed);
+    /// largest speed, acceleration and density.
+    ///
+    /// The acoustic limit takes the reference sound speed `c0` with the leapfrog, whose
+    /// step (`cfl = 0.25`) leaves the margin for the faster sound of compressed fluid, and
+    /// the largest sound speed of the fluid (at its largest density, never below `c0`) with
+    /// the staggered integrator, whose larger step does not: in water compressed by 5 % at a
+    /// wall impact the sound is 1.16 × `c0`.
+    pub fn time_step(&self, max_speed: f64, max_acc: f64, max_rho: f64) -> f64 {
+        let c = if self.staggered {
+            self.eos.sound_speed(max_rho).max(self.c0)
+        } else {
+            self.c0
+        };
+        let acoustic = self.cfl * self.h / (c + max_speed);
         let force = if max_acc > 0.0 {
             self.force_factor * (self.h / max_acc).sqrt()
         } else {

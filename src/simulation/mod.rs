@@ -16,7 +16,7 @@ use crate::integrator::{advance_density, final_kick, kick_drift_predict};
 use crate::math::Vec2;
 use crate::neighbors::iter::Neighbours;
 use crate::neighbors::{CellGrid, CellIndex};
-use crate::particles::{Boundary, Fluid, Lent, PermuteScratch, Rates};
+use crate::particles::{Boundary, Fluid, Lent, OwnerKind, PermuteScratch, Rates};
 use crate::profile::{PhaseTimes, lap};
 use crate::scheme::Scheme;
 use crate::scheme::dispatch::{self, Evaluation, PassBuffers, Shift};
@@ -76,6 +76,12 @@ pub struct Simulation {
     fluid_index: CellIndex,
     boundary_index: CellIndex,
     scratch: PermuteScratch,
+    /// The boundary's velocities at the end of the step, kept while the staggered
+    /// integrator's density pass reads them at the half step (empty otherwise).
+    wall_vel_end: Vec<Vec2>,
+    /// Whether each boundary owner moves by a prescribed law (a wall, fixed or moving, or a
+    /// body with a `motion`), not by the fluid's forces.
+    prescribed: Vec<bool>,
     buffers: PassBuffers,
     /// Wall time per phase since the start.
     pub phases: PhaseTimes,
@@ -216,6 +222,8 @@ impl Simulation {
             fluid_index: CellIndex::default(),
             boundary_index: CellIndex::default(),
             scratch: PermuteScratch::default(),
+            wall_vel_end: Vec::new(),
+            prescribed: Vec::new(),
             buffers: PassBuffers::default(),
             phases: PhaseTimes::default(),
             health: Health::default(),
@@ -228,6 +236,16 @@ impl Simulation {
             damping,
             loads,
         };
+        sim.prescribed = (sim.boundary.owners.iter())
+            .map(|o| {
+                o.kind == OwnerKind::Wall
+                    || sim
+                        .case
+                        .bodies
+                        .get(&o.name)
+                        .is_some_and(|b| b.motion.is_some())
+            })
+            .collect();
         sim.sort_boundary();
         sim.evaluate();
         if sim.scheme.lagged_stress {
@@ -298,8 +316,25 @@ impl Simulation {
     /// The staggered integrator's density update (see [`crate::integrator`]):
     /// `ρ_{n+1} = ρ_n + dt Dρ(x_{n+1}, v½, ρ_n)`, on a prepared evaluation.
     fn advance_density(&mut self, dt: f64) {
-        // The continuity sum reads `vel`: v½ there for the pass (it holds the prediction).
+        // The continuity sum reads `vel`: v½ there for the pass (it holds the prediction),
+        // the velocity of the step's middle. A wall or body whose motion is prescribed
+        // takes its own there too, `v − dt/2 a` from its law's velocity and acceleration
+        // at the step's end: with the end's velocity a wall that accelerates compresses the
+        // fluid ahead of it by `a dt/2` too much every step (a piston's seal leaks, a
+        // tank's water tilts too far). A body the fluid moves keeps its velocity at the
+        // end: its acceleration holds the contacts' impulses, and rapier moves it with that
+        // velocity.
         std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
+        self.wall_vel_end.clone_from(&self.boundary.vel);
+        let half = 0.5 * dt;
+        let Boundary {
+            vel, acc, owner, ..
+        } = &mut self.boundary;
+        for ((v, a), o) in vel.iter_mut().zip(acc.iter()).zip(owner.iter()) {
+            if self.prescribed[*o as usize] {
+                *v -= half * a;
+            }
+        }
         let ev = Evaluation {
             nb: Neighbours {
                 grid: &self.grid,
@@ -315,6 +350,7 @@ impl Simulation {
         };
         dispatch::density_rate(&self.scheme, ev);
         std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
+        std::mem::swap(&mut self.boundary.vel, &mut self.wall_vel_end);
         let mut t = Instant::now();
         advance_density(&mut self.fluid, dt);
         lap(&mut t, &mut self.phases.integration);
@@ -413,7 +449,7 @@ impl Simulation {
     fn next_dt(&self) -> f64 {
         let scan = StepScan::of(&self.fluid, self.domain.0, self.domain.1);
         self.scheme
-            .time_step(scan.max_speed2.sqrt(), scan.max_acc2.sqrt())
+            .time_step(scan.max_speed2.sqrt(), scan.max_acc2.sqrt(), scan.max_rho)
     }
 
     /// Sets the temperature of walls whose temperature depends on time to its value now.
@@ -495,7 +531,7 @@ impl Simulation {
             )?;
         }
         let (vmax, amax) = (scan.max_speed2.sqrt(), scan.max_acc2.sqrt());
-        self.dt = self.scheme.time_step(vmax, amax);
+        self.dt = self.scheme.time_step(vmax, amax, scan.max_rho);
         lap(&mut t, &mut self.phases.integration);
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(RunError::Diverged {
