@@ -79,8 +79,8 @@ pub struct Simulation {
     /// The boundary's velocities at the end of the step, kept while the staggered
     /// integrator's density pass reads them at the half step (empty otherwise).
     wall_vel_end: Vec<Vec2>,
-    /// Whether each boundary owner moves by a prescribed law (a wall, fixed or moving, or a
-    /// body with a `motion`), not by the fluid's forces.
+    /// Whether each boundary owner moves by a prescribed law (a wall or a body with a
+    /// `motion`), not by the fluid's forces or not at all.
     prescribed: Vec<bool>,
     buffers: PassBuffers,
     /// Wall time per phase since the start.
@@ -237,13 +237,17 @@ impl Simulation {
             loads,
         };
         sim.prescribed = (sim.boundary.owners.iter())
-            .map(|o| {
-                o.kind == OwnerKind::Wall
-                    || sim
-                        .case
-                        .bodies
-                        .get(&o.name)
-                        .is_some_and(|b| b.motion.is_some())
+            .map(|o| match o.kind {
+                OwnerKind::Wall => sim
+                    .case
+                    .walls
+                    .get(&o.name)
+                    .is_some_and(|w| w.motion().is_some()),
+                OwnerKind::Body => sim
+                    .case
+                    .bodies
+                    .get(&o.name)
+                    .is_some_and(|b| b.motion.is_some()),
             })
             .collect();
         sim.sort_boundary();
@@ -325,14 +329,19 @@ impl Simulation {
         // end: its acceleration holds the contacts' impulses, and rapier moves it with that
         // velocity.
         std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
-        self.wall_vel_end.clone_from(&self.boundary.vel);
-        let half = 0.5 * dt;
-        let Boundary {
-            vel, acc, owner, ..
-        } = &mut self.boundary;
-        for ((v, a), o) in vel.iter_mut().zip(acc.iter()).zip(owner.iter()) {
-            if self.prescribed[*o as usize] {
-                *v -= half * a;
+        // Only where something moves by a law: the copy and its restoring are 2 × the
+        // boundary's velocities every step.
+        let by_law = self.prescribed.contains(&true);
+        if by_law {
+            self.wall_vel_end.clone_from(&self.boundary.vel);
+            let half = 0.5 * dt;
+            let Boundary {
+                vel, acc, owner, ..
+            } = &mut self.boundary;
+            for ((v, a), o) in vel.iter_mut().zip(acc.iter()).zip(owner.iter()) {
+                if self.prescribed[*o as usize] {
+                    *v -= half * a;
+                }
             }
         }
         let ev = Evaluation {
@@ -350,7 +359,9 @@ impl Simulation {
         };
         dispatch::density_rate(&self.scheme, ev);
         std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
-        std::mem::swap(&mut self.boundary.vel, &mut self.wall_vel_end);
+        if by_law {
+            std::mem::swap(&mut self.boundary.vel, &mut self.wall_vel_end);
+        }
         let mut t = Instant::now();
         advance_density(&mut self.fluid, dt);
         lap(&mut t, &mut self.phases.integration);
