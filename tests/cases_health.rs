@@ -2,8 +2,8 @@
 //! for the long ones, to a stated time past the events where a scheme goes wrong (the
 //! surge's impacts, the still tanks' first seconds), with no health warning and no fluid
 //! particle's centre beyond a wall face. The main job runs to its end in `tests/health.rs`.
-//! The cases that do warn are listed in docs/validation.md (the still tanks', the
-//! spin-down's and the cavities' pairs, the shear cavity's leaks, the sinking disc's
+//! The cases that do warn are listed in docs/validation.md (the floating box's still tank's,
+//! the spin-down's and the cavities' pairs, the shear cavity's leaks, the sinking disc's
 //! landing) and are not run here.
 
 mod common;
@@ -56,6 +56,8 @@ healthy! {
     dam_break: "dam_break", Some(2.0);
     dam_break_obstacle: "dam_break_obstacle", Some(2.0);
     flap_gate: "flap_gate", None;
+    // Still water, with the shifting against the cubic spline's pairing (from 1.9 s).
+    hydrostatic: "hydrostatic", None;
     // Channels, heat, vortices.
     couette: "couette", None;
     poiseuille: "poiseuille", None;

@@ -13,12 +13,16 @@ const G: f64 = 9.81;
 const WIDTH: f64 = 1.0;
 const DEPTH: f64 = 1.0;
 
-/// The hydrostatic tank on repulsive walls, started at t = 0 from its lattice without
-/// settling, to `t_end`; the pressure of every particle (by id) averaged over the last
-/// `window` seconds.
+/// The hydrostatic tank on repulsive walls (the case runs dummy walls), without the case's
+/// shifting (beside repulsive walls the support is cut, and the shift with it), started at
+/// t = 0 from its lattice without settling, to `t_end`; the pressure of every particle (by
+/// id) averaged over the last `window` seconds.
 fn still_water(overrides: &[&str], t_end: f64, window: f64) -> (Simulation, Vec<f64>) {
-    let mut loaded = common::load("hydrostatic", overrides);
+    let mut o = vec!["boundary.model=\"monaghan_kos\""];
+    o.extend(overrides);
+    let mut loaded = common::load("hydrostatic", &o);
     loaded.case.settling = None;
+    loaded.case.scheme.shifting = None;
     let mut sim = Simulation::new(&loaded).expect("case builds");
     let mut p_sum = vec![0.0; sim.fluid.len()];
     let mut samples = 0usize;
