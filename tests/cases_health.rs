@@ -56,7 +56,8 @@ healthy! {
     dam_break: "dam_break", Some(2.0);
     dam_break_obstacle: "dam_break_obstacle", Some(2.0);
     flap_gate: "flap_gate", None;
-    // Still water, with the shifting against the cubic spline's pairing (from 1.9 s).
+    // Still water, with the shifting against the cubic spline's pairing (on the tank's
+    // dummy walls without it, from 1.9 s).
     hydrostatic: "hydrostatic", None;
     // Channels, heat, vortices.
     couette: "couette", None;

@@ -15,7 +15,7 @@ mod common;
 
 use std::f64::consts::FRAC_PI_4;
 
-const W: f64 = 2.0; // tank width (the case's)
+const TANK_WIDTH: f64 = 2.0; // the case's
 const H: f64 = 0.4; // the box's side (the case's)
 const LEVEL: f64 = 1.0; // the still water's level (the case's block)
 
@@ -48,7 +48,11 @@ fn run(density: f64, y0: f64, submerged: f64) -> (f64, f64, f64) {
     let v_fluid: f64 = (0..sim.fluid.len())
         .map(|i| sim.fluid.mass[i] / sim.fluid.rho[i])
         .sum();
-    (angle / n as f64, y / n as f64, (v_fluid + submerged) / W)
+    (
+        angle / n as f64,
+        y / n as f64,
+        (v_fluid + submerged) / TANK_WIDTH,
+    )
 }
 
 /// `GM` of the upright square at relative density `s`.

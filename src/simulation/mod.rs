@@ -3,7 +3,7 @@
 use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
+use crate::case::{BodyKind, Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
 use crate::corrections::damping::{DampingZone, damp};
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
@@ -79,8 +79,8 @@ pub struct Simulation {
     /// The boundary's velocities at the end of the step, kept while the staggered
     /// integrator's density pass reads them at the half step (empty otherwise).
     wall_vel_end: Vec<Vec2>,
-    /// Whether each boundary owner moves by a prescribed law (a wall or a body with a
-    /// `motion`), not by the fluid's forces or not at all.
+    /// Whether each boundary owner moves by a prescribed law (a wall with a `motion`, a
+    /// kinematic body), not by the fluid's forces or not at all.
     prescribed: Vec<bool>,
     buffers: PassBuffers,
     /// Wall time per phase since the start.
@@ -247,7 +247,7 @@ impl Simulation {
                     .case
                     .bodies
                     .get(&o.name)
-                    .is_some_and(|b| b.motion.is_some()),
+                    .is_some_and(|b| b.kind == BodyKind::Kinematic && b.motion.is_some()),
             })
             .collect();
         sim.sort_boundary();
