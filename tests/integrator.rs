@@ -12,6 +12,7 @@
 
 use sphfsi::Simulation;
 use sphfsi::case::Case;
+use sphfsi::validation::sloshing::tilt_slopes;
 use std::f64::consts::PI;
 
 /// A 1 m × 0.2 m periodic box of water-like fluid (ρ0 = 1000 kg/m³, c = 10 m/s, the linear
@@ -167,10 +168,9 @@ fn the_leapfrog_needs_dissipation_at_the_staggered_step() {
 ///
 /// `cases/sloshing.toml` at dx = 0.02 m (h = 0.5 m, L = 1 m) under a uniform acceleration
 /// `a = 0.05 g`, ramped over three periods of the first mode and averaged over the two
-/// after the next: the water's centre of mass in the tank's frame against a plane surface
-/// of slope `a/g`, `x_c = −s L² (1 + g h / 2c²) / (12 h)` (the factor: the water's
-/// compression under its own weight), within the validation's 1 %
-/// (`sphfsi validate sloshing` holds the leapfrog to it).
+/// after the next, as `sphfsi validate sloshing` runs it: the surface slope from the water's
+/// centre of mass in the tank's frame ([`tilt_slopes`]) against `a/g`, within the
+/// validation's 1 % (which it holds the leapfrog to).
 #[test]
 fn the_staggered_density_follows_an_accelerating_tank() {
     let g = 9.81;
@@ -180,52 +180,30 @@ fn the_staggered_density_follows_an_accelerating_tank() {
     let a = 0.05 * g;
     let ramp = 3.0 * t1;
     let (from, to) = (ramp + t1, ramp + 3.0 * t1);
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/sloshing.toml"))
-        .expect("the case reads");
-    let motion = format!(
-        "motion = {{ type = \"uniform_acceleration\", acceleration = [{a}, 0.0], ramp = {ramp} }}"
-    );
-    assert!(text.lines().any(|l| l.starts_with("motion = ")));
-    let text: String = text
-        .lines()
-        .map(|l| {
-            if l.starts_with("motion = ") {
-                motion.as_str()
-            } else {
-                l
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    let sets: Vec<String> = [
+    let sets = [
+        format!(
+            "walls.tank.motion={{ type = \"uniform_acceleration\", acceleration = [{a}, 0.0], ramp = {ramp} }}"
+        ),
         "discretization.dx=0.02".to_string(),
         "time.integrator=\"staggered\"".to_string(),
         format!("time.end={to}"),
-    ]
-    .into();
-    let loaded = Case::from_text(&text, "sloshing", &sets).expect("case loads");
+    ];
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/sloshing.toml");
+    let loaded = Case::load(std::path::Path::new(path), &sets).expect("case loads");
     let mut sim = Simulation::new(&loaded).expect("case builds");
-    let c = sim.scheme().c0;
-    let h = sim.fluid.mass.iter().sum::<f64>() / (sim.scheme().rho0 * width);
-    let (mut com, mut next) = (Vec::new(), from);
-    sim.advance_to(to, |s| {
-        if s.time >= next {
-            let f = s.wall_frame("tank").expect("the tank moves");
-            let n = s.fluid.len() as f64;
-            let x = s.fluid.pos.iter().map(|p| p.x).sum::<f64>() / n;
-            com.push(x - f.state.origin.x - 0.5 * width);
-            next = s.time + 0.01 * t1;
-        }
-    })
+    let gauge = |name: &str| loaded.case.gauges[name].x;
+    let (by_gauges, slope) = tilt_slopes(
+        &mut sim,
+        (gauge("left"), gauge("right")),
+        (from, to),
+        0.01 * t1,
+    )
     .expect("runs");
-    let mean = com.iter().sum::<f64>() / com.len() as f64;
-    let slope = -12.0 * h * mean / (width * width * (1.0 + g * h / (2.0 * c * c)));
     let error = (slope.abs() - a / g).abs() / (a / g);
     println!(
-        "staggered, tank at a = {a:.4} m/s²: slope {slope:.5} against a/g = {:.3} ({:.2} %), {} samples",
+        "staggered, tank at a = {a:.4} m/s²: slope {slope:.5} against a/g = {:.3} ({:.2} %); by the gauges {by_gauges:.5}",
         a / g,
         100.0 * error,
-        com.len()
     );
     assert!(error < 0.01, "tilt {:.2} % off", 100.0 * error);
 }

@@ -80,7 +80,7 @@ pub struct Simulation {
     /// integrator's density pass reads them at the half step (empty otherwise).
     wall_vel_end: Vec<Vec2>,
     /// Whether each boundary owner moves by a prescribed law (a wall with a `motion`, a
-    /// kinematic body), not by the fluid's forces or not at all.
+    /// kinematic body), not by the fluid's forces or not at all; empty when none does.
     prescribed: Vec<bool>,
     buffers: PassBuffers,
     /// Wall time per phase since the start.
@@ -250,6 +250,9 @@ impl Simulation {
                     .is_some_and(|b| b.kind == BodyKind::Kinematic && b.motion.is_some()),
             })
             .collect();
+        if !sim.prescribed.contains(&true) {
+            sim.prescribed.clear();
+        }
         sim.sort_boundary();
         sim.evaluate();
         if sim.scheme.lagged_stress {
@@ -331,7 +334,7 @@ impl Simulation {
         std::mem::swap(&mut self.fluid.vel, &mut self.fluid.vel_half);
         // Only where something moves by a law: the copy and its restoring are 2 × the
         // boundary's velocities every step.
-        let by_law = self.prescribed.contains(&true);
+        let by_law = !self.prescribed.is_empty();
         if by_law {
             self.wall_vel_end.clone_from(&self.boundary.vel);
             let half = 0.5 * dt;

@@ -13,7 +13,7 @@ pub mod cavity;
 mod channel;
 mod heat;
 pub mod reference;
-mod sloshing;
+pub mod sloshing;
 mod spin_down;
 mod taylor_green;
 mod waves;

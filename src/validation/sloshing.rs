@@ -22,6 +22,7 @@
 //! the tank (`4L/c`), which the tank's impulsive start sets ringing.
 
 use super::{Context, Error, Report, Row};
+use crate::error::RunError;
 use crate::output::plot::{Plot, Series};
 use crate::simulation::Simulation;
 use crate::waves::analysis::Record;
@@ -195,7 +196,7 @@ fn variant(text: &str, motion: &str, h: f64) -> String {
         .join("\n")
 }
 
-pub fn validate(ctx: &Context) -> Result<Report, Error> {
+pub(crate) fn validate(ctx: &Context) -> Result<Report, Error> {
     let quick = ["discretization.dx=0.02"];
     let base = ctx.simulation(&quick, &[])?;
     super::expect_param(
@@ -354,7 +355,7 @@ pub fn validate(ctx: &Context) -> Result<Report, Error> {
     }
 
     rows.push(galilean(ctx, &quick, dx)?);
-    rows.extend(tilt(ctx, &quick, g, c, t1, dx)?);
+    rows.extend(tilt(ctx, &quick, g, t1, dx)?);
     Ok(Report {
         rows,
         plots,
@@ -461,30 +462,17 @@ fn galilean(ctx: &Context, quick: &[&str], dx: f64) -> Result<Row, Error> {
 }
 
 /// A tank under uniform acceleration, reached over three periods of the first mode,
-/// averaged over two periods after one more, against `tan θ = a/g`, read two ways: the
-/// case's two gauges in the tank's frame (the surface itself, a support from each side
-/// wall), and the water's centre of mass in the tank's frame (the whole surface's first
-/// moment). For a plane surface of slope s, `x_c = −s L² (1 + g h/2c²) / (12 h)`, h the
-/// mean depth (the factor: the fluid's compression under its own weight, which puts more
-/// mass under the higher side).
-fn tilt(
-    ctx: &Context,
-    quick: &[&str],
-    g: f64,
-    c: f64,
-    t1: f64,
-    dx: f64,
-) -> Result<[Row; 2], Error> {
+/// averaged over two periods after one more, against `tan θ = a/g`, read two ways by
+/// [`tilt_slopes`].
+fn tilt(ctx: &Context, quick: &[&str], g: f64, t1: f64, dx: f64) -> Result<[Row; 2], Error> {
     let a = 0.05 * g;
     let ramp = 3.0 * t1;
     let (from, to) = (ramp + t1, ramp + 3.0 * t1);
     let motion =
         format!("{{ type = \"uniform_acceleration\", acceleration = [{a}, 0.0], ramp = {ramp} }}");
-    let sim = ctx.simulation_of(quick, |text| {
+    let mut sim = ctx.simulation_of(quick, |text| {
         variant(text, &motion, DEPTH).replace("end = 10.0", &format!("end = {to}"))
     })?;
-    let rho0 = sim.scheme().rho0;
-    let h = sim.fluid.mass.iter().sum::<f64>() / (rho0 * WIDTH);
     let gauge = |name: &str| sim.case.gauges.get(name).map(|g| g.x);
     let (Some(xl), Some(xr)) = (gauge("left"), gauge("right")) else {
         return Err(Error::Mismatch {
@@ -494,38 +482,8 @@ fn tilt(
             expected: 2.0,
         });
     };
-    // The gauges' difference, in the tank's frame, every step of the window.
-    let mut differences = Vec::new();
-    let mut com = Vec::new();
-    let mut sim = sim;
-    let read = |s: &Simulation, differences: &mut Vec<f64>, com: &mut Vec<f64>| {
-        if s.time < from {
-            return;
-        }
-        let Some(f) = s.wall_frame("tank") else {
-            return;
-        };
-        let up = f.rotate(crate::math::Vec2::new(0.0, 1.0));
-        let level = |x: f64| {
-            s.surface_along(f.to_world(crate::math::Vec2::new(x, 0.0)), up)
-                .unwrap_or(f64::NAN)
-        };
-        differences.push(level(xl) - level(xr));
-        let n = s.fluid.len() as f64;
-        com.push(s.fluid.pos.iter().map(|p| p.x).sum::<f64>() / n - f.state.origin.x - 0.5 * WIDTH);
-    };
-    let mut next = from;
-    sim.advance_to(to, |s| {
-        // Every hundredth of a period is plenty for a mean over two.
-        if s.time >= next {
-            read(s, &mut differences, &mut com);
-            next = s.time + 0.01 * t1;
-        }
-    })
-    .map_err(|e| ctx.run_error(e))?;
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let by_gauges = mean(&differences) / (xr - xl);
-    let by_mass = -12.0 * h * mean(&com) / (WIDTH * WIDTH * (1.0 + g * h / (2.0 * c * c)));
+    let (by_gauges, by_mass) =
+        tilt_slopes(&mut sim, (xl, xr), (from, to), 0.01 * t1).map_err(|e| ctx.run_error(e))?;
     let expected = a / g;
     let case = format!("{} accelerating at {:.4} m/s² (dx = {dx} m)", ctx.name, a);
     let row = |how: &str, slope: f64| Row {
@@ -541,4 +499,48 @@ fn tilt(
         row("the gauges (x = 0.05, 0.95 m)", by_gauges),
         row("the centre of mass", by_mass),
     ])
+}
+
+/// The surface slope of the sloshing tank (its moving wall `tank`, `WIDTH` wide) run on to
+/// `to`, averaged over `(from, to)` with a sample every `every` seconds, read two ways:
+/// the difference of the surface heights at `gauges` (x in the tank's frame: the surface
+/// itself, a support from each side wall), and the water's centre of mass in the tank's
+/// frame (the whole surface's first moment). For a plane surface of slope s,
+/// `x_c = −s L² (1 + g h/2c²) / (12 h)`, h the mean depth (the factor: the fluid's
+/// compression under its own weight, which puts more mass under the higher side).
+/// Returns `(by the gauges, by the centre of mass)`.
+pub fn tilt_slopes(
+    sim: &mut Simulation,
+    (xl, xr): (f64, f64),
+    (from, to): (f64, f64),
+    every: f64,
+) -> Result<(f64, f64), RunError> {
+    let (g, c) = (sim.case.g(), sim.scheme().c0);
+    let h = sim.fluid.mass.iter().sum::<f64>() / (sim.scheme().rho0 * WIDTH);
+    let mut differences = Vec::new();
+    let mut com = Vec::new();
+    let read = |s: &Simulation, differences: &mut Vec<f64>, com: &mut Vec<f64>| {
+        let Some(f) = s.wall_frame("tank") else {
+            return;
+        };
+        let up = f.rotate(crate::math::Vec2::new(0.0, 1.0));
+        let level = |x: f64| {
+            s.surface_along(f.to_world(crate::math::Vec2::new(x, 0.0)), up)
+                .unwrap_or(f64::NAN)
+        };
+        differences.push(level(xl) - level(xr));
+        let n = s.fluid.len() as f64;
+        com.push(s.fluid.pos.iter().map(|p| p.x).sum::<f64>() / n - f.state.origin.x - 0.5 * WIDTH);
+    };
+    let mut next = from;
+    sim.advance_to(to, |s| {
+        if s.time >= next {
+            read(s, &mut differences, &mut com);
+            next = s.time + every;
+        }
+    })?;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let by_gauges = mean(&differences) / (xr - xl);
+    let by_mass = -12.0 * h * mean(&com) / (WIDTH * WIDTH * (1.0 + g * h / (2.0 * c * c)));
+    Ok((by_gauges, by_mass))
 }
