@@ -2,9 +2,9 @@
 //! for the long ones, to a stated time past the events where a scheme goes wrong (the
 //! surge's impacts, the still tanks' first seconds), with no health warning and no fluid
 //! particle's centre beyond a wall face. The main job runs to its end in `tests/health.rs`.
-//! The cases that do warn are listed in docs/validation.md (the floating box's still tank's,
-//! the spin-down's and the cavities' pairs, the shear cavity's leaks, the sinking disc's
-//! landing) and are not run here.
+//! The cases that do warn are listed in docs/validation.md (the floating box's still tank's
+//! and the Re = 1000 cavity's pairs, the shear cavity's leaks, the sinking disc's landing)
+//! and are not run here; nor is the Re = 100 cavity (clean to 2 s, 72 s of the suite).
 
 mod common;
 
@@ -66,6 +66,7 @@ healthy! {
     heat_fixed_walls: "heat_fixed_walls", None;
     heat_varying_walls: "heat_varying_walls", Some(0.2);
     taylor_green: "taylor_green", Some(0.3);
+    vortex_spin_down: "vortex_spin_down", None;
     // The sloshing tank's first sway periods. The flumes (20 000 to 50 000 particles) are
     // not run here: the suite's time; their runs to 3 s and 5 s were clean
     // (docs/validation.md).
