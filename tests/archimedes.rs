@@ -92,9 +92,7 @@ fn settle_on(disc: bool, density: f64, y0: f64, dx: f64, model: &str) -> Rest {
     let y = y_sum / n as f64;
     let bottom = y - R;
     // The water level from the fluid's volume: W L = V_fluid + A_submerged(L - bottom).
-    let v_fluid: f64 = (0..sim.fluid.len())
-        .map(|i| sim.fluid.mass[i] / sim.fluid.rho[i])
-        .sum();
+    let v_fluid = common::fluid_volume(&sim);
     let mut level = v_fluid / W;
     for _ in 0..50 {
         level = (v_fluid + submerged(disc, level - bottom)) / W;

@@ -45,9 +45,7 @@ fn run(density: f64, y0: f64, submerged: f64) -> (f64, f64, f64) {
         }
     }
     common::assert_walls_hold(&sim, &format!("box of density {density}"));
-    let v_fluid: f64 = (0..sim.fluid.len())
-        .map(|i| sim.fluid.mass[i] / sim.fluid.rho[i])
-        .sum();
+    let v_fluid = common::fluid_volume(&sim);
     (
         angle / n as f64,
         y / n as f64,

@@ -46,6 +46,17 @@ pub struct BodySpec {
     pub locked: Vec<Dof>,
 }
 
+impl BodySpec {
+    /// The motion the body moves by: a kinematic body's; on a dynamic or fixed body a
+    /// `motion` is not followed (the fluid, gravity and contacts move the one, nothing the
+    /// other).
+    pub fn prescribed_motion(&self) -> Option<&MotionSpec> {
+        self.motion
+            .as_ref()
+            .filter(|_| self.kind == BodyKind::Kinematic)
+    }
+}
+
 fn default_friction() -> f64 {
     0.5
 }

@@ -32,6 +32,7 @@ struct Body {
     handle: RigidBodyHandle,
     owner: u32,
     kind: BodyKind,
+    /// The law a kinematic body moves by ([`crate::case::BodySpec::prescribed_motion`]).
     motion: Option<Motion>,
     pose0: (Vec2, f64),
     force: Vec2,
@@ -157,7 +158,7 @@ impl RapierCoupling {
                 handle,
                 owner,
                 kind: spec.kind,
-                motion: spec.motion.as_ref().map(|m| {
+                motion: spec.prescribed_motion().map(|m| {
                     let level = case.water_in_front(&g.name).map_or(0.0, |w| w.top);
                     Motion::new(m, case.g(), level)
                 }),

@@ -3,7 +3,7 @@
 use crate::boundary::BoundaryModel;
 use crate::case::InitialState;
 use crate::case::WallGeometry;
-use crate::case::{BodyKind, Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
+use crate::case::{Case, DensityForm, Field, LoadedCase, ShiftingModel, ShiftingSpec};
 use crate::corrections::damping::{DampingZone, damp};
 use crate::coupling::rapier::RapierCoupling;
 use crate::coupling::{Coupling, NoBodies};
@@ -247,7 +247,7 @@ impl Simulation {
                     .case
                     .bodies
                     .get(&o.name)
-                    .is_some_and(|b| b.kind == BodyKind::Kinematic && b.motion.is_some()),
+                    .is_some_and(|b| b.prescribed_motion().is_some()),
             })
             .collect();
         if !sim.prescribed.contains(&true) {

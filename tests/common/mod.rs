@@ -86,3 +86,11 @@ pub fn assert_walls_hold(sim: &Simulation, what: &str) {
         "{what}: a fluid particle stood {depth:.3} dx beyond a wall face at t = {t} s"
     );
 }
+
+/// The fluid's volume, `Σ m / ρ` (m² per metre of depth): where its free surface stands
+/// in a tank, without reading the surface itself.
+pub fn fluid_volume(sim: &Simulation) -> f64 {
+    (0..sim.fluid.len())
+        .map(|i| sim.fluid.mass[i] / sim.fluid.rho[i])
+        .sum()
+}
